@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(sepdyn VERSION 0.1.0 LANGUAGES CXX)
+
+option(SEPDYN_WERROR "Treat warnings as errors on project code" ON)
+option(SEPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEPDYN_NAN_INIT "Initialise Eigen matrices with NaN (catches reads of unset entries)" OFF)
+option(SEPDYN_BUILD_TESTS "Build the test suite" ON)
+option(SEPDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# warnings, sanitizers and Eigen settings for project targets only
+add_library(sepdyn_options INTERFACE)
+target_compile_options(sepdyn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                -Wno-sign-conversion -Wimplicit-fallthrough -Wvla
+                                                # designated initializers omit defaulted fields on purpose
+                                                -Wno-missing-field-initializers)
+if(SEPDYN_WERROR)
+  target_compile_options(sepdyn_options INTERFACE -Werror)
+endif()
+if(SEPDYN_SANITIZE)
+  target_compile_options(sepdyn_options INTERFACE -fsanitize=address,undefined
+                                                  -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(sepdyn_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(SEPDYN_NAN_INIT)
+  target_compile_definitions(sepdyn_options INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/sepdyn)
+
+if(SEPDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SEPDYN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

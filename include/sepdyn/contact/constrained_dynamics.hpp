@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// Constrained forward dynamics (paper Eq. 7-8 and, with prescribed base coordinates, Eq. 9-11).
+///
+/// Coordinates split into dynamic ones d (the body, and any dynamic base coordinate) and
+/// prescribed ones p (base coordinates whose motion beta(t) is known). With the prescribed
+/// accelerations given, the dynamic accelerations and the contact forces solve
+/// \f[ M_{dd}\ddot q_d = f_d + J_d^T\lambda,\quad f_d = S_d u - h_d - M_{dp}\ddot\beta \f]
+/// \f[ J_d \ddot q_d + J_p \ddot\beta + \dot J\dot q = -2\alpha\dot g - \alpha^2 g \f]
+/// by the Schur complement (M_dd factored once, Cholesky; no inverse is formed):
+/// \f[ (J_d M_{dd}^{-1} J_d^T)\lambda = -\big(J_d M_{dd}^{-1} f_d + J_p\ddot\beta + \dot J\dot q
+///     + 2\alpha\dot g + \alpha^2 g\big) \f]
+/// The last two terms are Baumgarte's drift stabilisation (alpha = 0 switches it off). The forces
+/// thus depend on beta, betad and betadd as well as on the state and the inputs: the reduction.
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+
+#include "sepdyn/contact/contact.hpp"
+
+namespace sepdyn {
+
+/// Outcome of a solve.
+enum class SolveStatus {
+  Ok,
+  MassMatrixNotPositiveDefinite,  ///< M_dd is singular (a massless coordinate?)
+  ConstraintsSingular,            ///< J M^-1 J^T is singular (redundant or degenerate contacts)
+};
+
+/// Workspace and results of constrained_dynamics; sized once from the model and contacts.
+struct ConstrainedData {
+  ConstrainedData(const Model& model, std::size_t num_contacts);
+
+  std::vector<int> dynamic;     ///< indices of the dynamic coordinates in q
+  std::vector<int> prescribed;  ///< indices of the prescribed coordinates
+  std::vector<ContactKinematics> contacts;  ///< per contact, whatever its mode
+  MatrixN mass_dd;
+  Eigen::LLT<MatrixN> mass_llt;
+  MatrixCN jacobian;  ///< active constraint rows x dynamic coordinates
+  VectorC rhs;
+  MatrixNC minv_jt;   ///< M_dd^-1 J_d^T
+  MatrixC schur;      ///< J_d M_dd^-1 J_d^T
+  Eigen::LLT<MatrixC> schur_llt;
+  VectorN free_force;        ///< f_d
+  VectorN free_acceleration; ///< M_dd^-1 f_d
+  VectorC lambda;            ///< multipliers of the active rows
+  int num_rows = 0;
+
+  /// Results.
+  VectorN qdd;                        ///< every coordinate's acceleration (dim n)
+  std::vector<Vector2> contact_force; ///< [shear, normal] of the base on the body, N
+};
+
+/// Solves for the accelerations and contact forces.
+/// \param[in] tau   generalized forces of the actuators and servos (dim n)
+/// \param[in] qdd_prescribed accelerations of the prescribed coordinates, stored at their indices
+///                  in a vector of dim n (other entries ignored)
+/// \param[in] modes mode of each contact (Separated ones add no rows)
+/// \param[in] baumgarte alpha of the drift stabilisation, 1/s (>= 0)
+/// Needs forward_kinematics on `data`; computes mass_matrix and bias_forces itself.
+SolveStatus constrained_dynamics(const Model& model,
+                                 Data& data,
+                                 const std::vector<Contact>& contacts,
+                                 const std::vector<ContactMode>& modes,
+                                 const VectorN& tau,
+                                 const VectorN& qdd_prescribed,
+                                 double baumgarte,
+                                 ConstrainedData& out);
+
+}  // namespace sepdyn

@@ -1,0 +1,72 @@
+#pragma once
+/// \file
+/// Contacts between a point of the body and the base's surface (paper Eq. 3-6).
+///
+/// A contact is written as the position of the body point P relative to the base point Q,
+/// expressed in the contact frame (tangent t, normal n) fixed in the base:
+/// \f[ g = [t\; n]^T \big(R_B^T (p_P - o_B) - c_Q\big) \f]
+/// One constraint gives both subsystems their force (the body gets W^T lambda through P's
+/// Jacobian, the base the opposite through its own coordinates), so Gamma_1 = -Gamma_2 holds by
+/// construction. lambda = [shear, normal] is the force of the base on the body in the contact
+/// frame (N).
+
+#include <string>
+#include <vector>
+
+#include "sepdyn/dynamics/kinematics.hpp"
+
+namespace sepdyn {
+
+/// State of a contact.
+enum class ContactMode {
+  Stuck,      ///< pinned: tangential and normal constraints
+  Sliding,    ///< normal constraint, Coulomb friction mu_k lambda_n against the slip
+  Separated,  ///< no constraint; the gap is monitored
+};
+
+/// Name of a mode ("stuck", "sliding", "separated").
+const char* to_string(ContactMode mode);
+
+/// Description of one contact.
+struct ContactSpec {
+  std::string name;                       ///< e.g. "foot2"
+  std::string point;                      ///< name of a model point on a body
+  Vector2 base_point = Vector2::Zero();   ///< Q in the base frame, m
+  Vector2 normal = Vector2::UnitY();      ///< surface normal in the base frame (normalised)
+  double friction_static = 1.0;           ///< mu_s >= 0
+  double friction_kinetic = 1.0;          ///< mu_k >= 0, <= mu_s
+  ContactMode mode = ContactMode::Stuck;  ///< initial mode
+};
+
+/// A compiled contact.
+struct Contact {
+  ContactSpec spec;
+  int body = 0;                        ///< body index of P
+  Vector2 local = Vector2::Zero();     ///< P in that body's frame
+  Vector2 tangent = Vector2::UnitX();  ///< t = -S n (so n = +y gives t = +x)
+  Vector2 normal = Vector2::UnitY();
+};
+
+/// Validates contact specs against a model (names, points, normals, friction).
+std::vector<Contact> compile_contacts(const Model& model, const std::vector<ContactSpec>& specs);
+
+/// Gap, gap rate and their Jacobian for one contact, in the contact frame (row 0 tangent,
+/// row 1 normal).
+struct ContactKinematics {
+  Vector2 gap = Vector2::Zero();       ///< m
+  Vector2 gap_rate = Vector2::Zero();  ///< m/s
+  Matrix2N jacobian;                   ///< d gap / dq (2 x n)
+  Vector2 bias = Vector2::Zero();      ///< Jdot qd, m/s^2
+  PointKinematics point;               ///< kinematics of P in S
+};
+
+/// Gap kinematics of `contact`; needs forward_kinematics on `data` first. Allocation-free.
+void contact_kinematics(const Model& model,
+                        const Data& data,
+                        const Contact& contact,
+                        ContactKinematics& out);
+
+/// Rotation of the base frame into S; needs forward_kinematics first.
+Matrix2 base_rotation(const Data& data);
+
+}  // namespace sepdyn

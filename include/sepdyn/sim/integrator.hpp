@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// Time integrators of a System: SUNDIALS CVODE (Adams for non-stiff, BDF for stiff problems,
+/// adaptive), SUNDIALS ARKODE explicit Runge-Kutta (Verner 6(5), adaptive), and a fixed-step RK4
+/// for sweeps where a fixed cost per run matters more than adaptivity.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "sepdyn/sim/system.hpp"
+
+namespace sepdyn {
+
+/// The integration method.
+enum class IntegratorKind {
+  CvodeBdf,    ///< CVODE, BDF orders 1-5, Newton iteration with a dense Jacobian (stiff)
+  CvodeAdams,  ///< CVODE, Adams-Moulton orders 1-12, fixed-point iteration (non-stiff)
+  ArkodeErk,   ///< ARKODE ERKStep, Verner 8-stage 6(5) pair (non-stiff, high accuracy)
+  Rk4,         ///< classical fixed-step Runge-Kutta 4
+};
+
+/// Name used in scenario files and summaries: cvode-bdf, cvode-adams, arkode-erk, rk4.
+const char* to_string(IntegratorKind kind);
+/// Parses a name; throws InputError naming `field` for an unknown one.
+IntegratorKind integrator_from_string(const std::string& name, const std::string& field);
+
+/// Integrator settings.
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::CvodeBdf;
+  double relative_tolerance = 1e-8;   ///< adaptive methods
+  double absolute_tolerance = 1e-10;  ///< adaptive methods
+  double max_step = 0.0;              ///< adaptive methods; 0: no limit, s
+  double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
+  long max_steps = 1000000;           ///< adaptive methods: steps allowed between two outputs
+};
+
+/// Counters since reset().
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long error_test_failures = 0;
+};
+
+/// An integrator bound to one System. Not thread-safe; make one per thread.
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Starts (again) at (t0, x0).
+  virtual void reset(double t0, const Eigen::VectorXd& x0) = 0;
+  /// Advances to `t` (> current time) and writes x(t); adaptive methods step past `t` and
+  /// interpolate. Throws SimulationError (with the time reached) on failure.
+  virtual void advance(double t, Eigen::VectorXd& x) = 0;
+  virtual IntegratorStats stats() const = 0;
+};
+
+/// Makes an integrator for `system`; validates the options (InputError naming the field).
+std::unique_ptr<Integrator> make_integrator(const System& system, const IntegratorOptions& options);
+
+}  // namespace sepdyn

@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// The simulation loop: integrate, sample at a fixed output interval, record every sample.
+
+#include <functional>
+#include <string>
+
+#include "sepdyn/sim/integrator.hpp"
+#include "sepdyn/sim/trajectory.hpp"
+
+namespace sepdyn {
+
+/// Settings of a run.
+struct SimulationOptions {
+  double start_time = 0.0;       ///< s
+  double end_time = 10.0;        ///< s
+  double output_interval = 0.01; ///< s between recorded samples
+  IntegratorOptions integrator;
+};
+
+/// What a run produced. A failed run keeps every sample recorded before the failure.
+struct SimulationResult {
+  Trajectory trajectory;
+  IntegratorStats stats;
+  double wall_time = 0.0;  ///< s
+  bool completed = false;
+  std::string error;       ///< why the run stopped early (empty if completed)
+  double failed_at = 0.0;  ///< simulated time of the failure, s
+};
+
+/// Called after each sample with (t, end_time); may be empty.
+using ProgressFn = std::function<void(double, double)>;
+
+/// Columns recorded for a system: time; every coordinate (its name) and rate (name + "d");
+/// every actuator input; `<contact>.shear`, `<contact>.normal` (force of the base on the body
+/// in the contact frame, N); com_x, com_y; cop_x (centre of pressure along the base surface);
+/// energy (kinetic + potential, inertial frame); spin_momentum (if the base spins);
+/// drift_position, drift_velocity (largest constraint violation of the active contacts).
+Trajectory make_trajectory(const System& system);
+
+/// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
+/// SimulationError if the state is not finite or the evaluation fails.
+void record_sample(const System& system, double t, const Eigen::VectorXd& x, Workspace& ws,
+                   Trajectory& trajectory);
+
+/// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad
+/// options; a failure during the run ends it and is reported in the result.
+SimulationResult simulate(const System& system,
+                          const Eigen::VectorXd& x0,
+                          const SimulationOptions& options,
+                          const ProgressFn& progress = {});
+
+}  // namespace sepdyn

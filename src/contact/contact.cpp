@@ -1,0 +1,92 @@
+#include "sepdyn/contact/contact.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+
+const char* to_string(ContactMode mode) {
+  switch (mode) {
+    case ContactMode::Stuck:
+      return "stuck";
+    case ContactMode::Sliding:
+      return "sliding";
+    case ContactMode::Separated:
+      return "separated";
+  }
+  return "?";
+}
+
+std::vector<Contact> compile_contacts(const Model& model, const std::vector<ContactSpec>& specs) {
+  std::vector<Contact> contacts;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const ContactSpec& s = specs[i];
+    const std::string f = "contacts[" + std::to_string(i) + "]";
+    check_input(!s.name.empty(), f + ".name", "''", "must not be empty");
+    check_input(names.insert(s.name).second, f + ".name", "'" + s.name + "'",
+                "is used by another contact; names must be unique");
+    const std::string fc = "contacts." + s.name;
+    const Point& p = model.point(s.point, fc + ".point");
+    check_input(p.body != 0, fc + ".point", "'" + s.point + "'",
+                "must be a point of a body, not of the base");
+    check_input(std::isfinite(s.base_point.x()) && std::isfinite(s.base_point.y()),
+                fc + ".base_point", s.base_point.transpose(), "must be finite");
+    const double norm = s.normal.norm();
+    check_input(std::isfinite(norm) && norm > 1e-12, fc + ".normal", s.normal.transpose(),
+                "must be a finite non-zero vector");
+    check_input(std::isfinite(s.friction_static) && s.friction_static >= 0.0,
+                fc + ".friction_static", s.friction_static, "must be finite and >= 0");
+    check_input(std::isfinite(s.friction_kinetic) && s.friction_kinetic >= 0.0 &&
+                    s.friction_kinetic <= s.friction_static,
+                fc + ".friction_kinetic", s.friction_kinetic,
+                "must be finite, >= 0 and <= friction_static");
+    Contact c;
+    c.spec = s;
+    c.body = p.body;
+    c.local = p.local;
+    c.normal = s.normal / norm;
+    c.tangent = -perp(c.normal);
+    contacts.push_back(c);
+  }
+  return contacts;
+}
+
+Matrix2 base_rotation(const Data& data) {
+  const BodyKinematics& b = data.bodies[0];
+  Matrix2 r;
+  r << b.cos, -b.sin, b.sin, b.cos;
+  return r;
+}
+
+void contact_kinematics(const Model& model,
+                        const Data& data,
+                        const Contact& contact,
+                        ContactKinematics& out) {
+  point_kinematics(model, data, contact.body, contact.local, out.point);
+  const BodyKinematics& base = data.bodies[0];
+  const Body& base_body = model.bodies()[0];
+  // relative position d = p_P - o_B and velocity in S
+  const Vector2 d = out.point.position - base.origin;
+  const Vector2 dv = out.point.velocity - base.origin_jacobian * data.qd;
+  const double w = base.omega;
+  // contact frame axes in S: rows of E = [t n]^T R_B^T
+  Eigen::Matrix2d E;
+  E.row(0) = base.rotate(contact.tangent).transpose();
+  E.row(1) = base.rotate(contact.normal).transpose();
+  const Vector2 q_base(contact.tangent.dot(contact.spec.base_point),
+                       contact.normal.dot(contact.spec.base_point));
+  out.gap = E * d - q_base;
+  // J = E [(J_P - J_OB) - S d a_B^T]
+  Matrix2N rel = out.point.jacobian - base.origin_jacobian;
+  const Vector2 sd = perp(d);
+  for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
+  out.jacobian.noalias() = E * rel;
+  // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
+  out.gap_rate = E * (dv - w * sd);
+  out.bias = E * ((out.point.bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
+}
+
+}  // namespace sepdyn

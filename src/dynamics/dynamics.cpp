@@ -1,0 +1,124 @@
+#include "sepdyn/dynamics/dynamics.hpp"
+
+namespace sepdyn {
+
+const MatrixN& mass_matrix(const Model& model, Data& data) {
+  MatrixN& M = data.mass_matrix;
+  M.setZero();
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    const Matrix2N& J = data.bodies[b].com_jacobian;
+    // M += m J^T J + I a a^T
+    M.noalias() += body.mass * J.transpose() * J;
+    for (const auto& [i, ci] : body.angle_terms) {
+      for (const auto& [j, cj] : body.angle_terms) M(i, j) += body.inertia * ci * cj;
+    }
+  }
+  for (const BaseCoordinate& c : model.base_coordinates()) M(c.index, c.index) += c.spec.inertia;
+  if (model.has_spin()) {
+    M(model.spin_index(), model.spin_index()) += spin_moment_of_inertia(model, data);
+  }
+  return M;
+}
+
+const VectorN& bias_forces(const Model& model, Data& data) {
+  VectorN& h = data.bias;
+  h.setZero();
+  const auto& bodies = model.bodies();
+  const double g = model.gravity();
+  const bool spin = model.has_spin();
+  const double betad = spin ? data.qd[model.spin_index()] : 0.0;
+  double spin_row = 0.0;
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const double m = bodies[b].mass;
+    const BodyKinematics& k = data.bodies[b];
+    // generalized force of m (Jdot qd) + gravity - centrifugal, through J^T
+    Vector2 w = m * k.com_bias;
+    w.y() += m * g;
+    if (spin) {
+      const double rho = model.spin_radius() + k.com.x();
+      w.x() -= m * betad * betad * rho;
+      spin_row += 2.0 * betad * m * rho * k.com_velocity.x();
+    }
+    h.noalias() += k.com_jacobian.transpose() * w;
+  }
+  if (spin) h[model.spin_index()] += spin_row;
+  for (const BaseCoordinate& c : model.base_coordinates()) {
+    h[c.index] += c.spec.damping * data.qd[c.index] + c.spec.stiffness * data.q[c.index];
+  }
+  return h;
+}
+
+double kinetic_energy(const Model& model, const Data& data) {
+  double T = 0.0;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const BodyKinematics& k = data.bodies[b];
+    T += 0.5 * bodies[b].mass * k.com_velocity.squaredNorm() +
+         0.5 * bodies[b].inertia * k.omega * k.omega;
+  }
+  for (const BaseCoordinate& c : model.base_coordinates()) {
+    const double v = data.qd[c.index];
+    T += 0.5 * c.spec.inertia * v * v;
+  }
+  if (model.has_spin()) {
+    const double betad = data.qd[model.spin_index()];
+    T += 0.5 * spin_moment_of_inertia(model, data) * betad * betad;
+  }
+  return T;
+}
+
+double potential_energy(const Model& model, const Data& data) {
+  double V = 0.0;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    V += bodies[b].mass * model.gravity() * data.bodies[b].com.y();
+  }
+  for (const BaseCoordinate& c : model.base_coordinates()) {
+    const double x = data.q[c.index];
+    V += 0.5 * c.spec.stiffness * x * x;
+  }
+  return V;
+}
+
+Vector2 centre_of_mass(const Model& model, const Data& data) {
+  Vector2 c = Vector2::Zero();
+  double mass = 0.0;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    c += bodies[b].mass * data.bodies[b].com;
+    mass += bodies[b].mass;
+  }
+  return mass > 0.0 ? Vector2(c / mass) : c;
+}
+
+Vector2 centre_of_mass_velocity(const Model& model, const Data& data) {
+  Vector2 v = Vector2::Zero();
+  double mass = 0.0;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    v += bodies[b].mass * data.bodies[b].com_velocity;
+    mass += bodies[b].mass;
+  }
+  return mass > 0.0 ? Vector2(v / mass) : v;
+}
+
+double spin_moment_of_inertia(const Model& model, const Data& data) {
+  double inertia = 0.0;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const double rho = model.spin_radius() + data.bodies[b].com.x();
+    inertia += bodies[b].mass * rho * rho + bodies[b].inertia_vertical;
+  }
+  return inertia;
+}
+
+double spin_angular_momentum(const Model& model, const Data& data) {
+  if (!model.has_spin()) return 0.0;
+  const int k = model.spin_index();
+  const double platform = model.base_coordinates()[model.coordinates()[k].base].spec.inertia;
+  return (platform + spin_moment_of_inertia(model, data)) * data.qd[k];
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,100 @@
+#include "sepdyn/dynamics/kinematics.hpp"
+
+#include <cmath>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+namespace {
+
+// adds the rotation part of d(R(alpha) v)/dq = S R(alpha) v (d alpha/dq) to jacobian
+void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Matrix2N& jacobian) {
+  const Vector2 s = perp(rotated);
+  for (const auto& [k, coefficient] : frame.angle_terms) jacobian.col(k) += coefficient * s;
+}
+
+}  // namespace
+
+void forward_kinematics(const Model& model,
+                        Data& data,
+                        const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  const int n = model.num_coordinates();
+  SEPDYN_DEMAND(q.size() == n && qd.size() == n);
+  data.q = q;
+  data.qd = qd;
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    BodyKinematics& k = data.bodies[b];
+    // angle and angular velocity, linear in q
+    double angle = body.angle_offset, omega = 0.0;
+    for (const auto& [j, coefficient] : body.angle_terms) {
+      angle += coefficient * q[j];
+      omega += coefficient * qd[j];
+    }
+    k.angle = angle;
+    k.omega = omega;
+    k.cos = std::cos(angle);
+    k.sin = std::sin(angle);
+    // origin: parent's origin plus this joint's terms
+    if (body.parent >= 0) {
+      const BodyKinematics& p = data.bodies[body.parent];
+      k.origin = p.origin;
+      k.origin_jacobian = p.origin_jacobian;
+      k.origin_bias = p.origin_bias;
+    } else {
+      k.origin.setZero();
+      k.origin_jacobian.setZero(2, n);
+      k.origin_bias.setZero();
+    }
+    for (const TranslationTerm& t : body.origin_terms) {
+      Vector2 v = t.constant;
+      if (t.coordinate >= 0) v += t.direction * q[t.coordinate];
+      if (t.frame < 0) {  // plane frame: no rotation
+        k.origin += v;
+        if (t.coordinate >= 0) k.origin_jacobian.col(t.coordinate) += t.direction;
+        continue;
+      }
+      const BodyKinematics& f = data.bodies[t.frame];
+      const Vector2 rv = f.rotate(v);
+      k.origin += rv;
+      add_rotation_jacobian(bodies[t.frame], rv, k.origin_jacobian);
+      // Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
+      k.origin_bias -= rv * (f.omega * f.omega);
+      if (t.coordinate >= 0) {
+        const Vector2 re = f.rotate(t.direction);
+        k.origin_jacobian.col(t.coordinate) += re;
+        k.origin_bias += 2.0 * f.omega * qd[t.coordinate] * perp(re);
+      }
+    }
+    // centre of mass
+    const Vector2 rc = k.rotate(body.com);
+    k.com = k.origin + rc;
+    k.com_jacobian = k.origin_jacobian;
+    add_rotation_jacobian(body, rc, k.com_jacobian);
+    k.com_bias = k.origin_bias - rc * (omega * omega);
+    k.com_velocity.noalias() = k.com_jacobian * qd;
+  }
+}
+
+void point_kinematics(const Model& model,
+                      const Data& data,
+                      int body,
+                      const Vector2& local,
+                      PointKinematics& out) {
+  const BodyKinematics& k = data.bodies[body];
+  const Vector2 rc = k.rotate(local);
+  out.position = k.origin + rc;
+  out.jacobian = k.origin_jacobian;
+  add_rotation_jacobian(model.bodies()[body], rc, out.jacobian);
+  out.bias = k.origin_bias - rc * (k.omega * k.omega);
+  out.velocity.noalias() = out.jacobian * data.qd;
+}
+
+Vector2 point_position(const Data& data, int body, const Vector2& local) {
+  const BodyKinematics& k = data.bodies[body];
+  return k.origin + k.rotate(local);
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,375 @@
+#include "sepdyn/model/model.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+namespace {
+
+bool finite(const Vector2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+std::string str(const Vector2& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << "]";
+  return out.str();
+}
+
+const char* axis_name(BaseAxis axis) {
+  switch (axis) {
+    case BaseAxis::X:
+      return "x";
+    case BaseAxis::Y:
+      return "y";
+    case BaseAxis::Tilt:
+      return "tilt";
+    case BaseAxis::Spin:
+      return "spin";
+  }
+  return "?";
+}
+
+// angle terms as coordinate -> coefficient
+using AngleTerms = std::map<int, double>;
+
+}  // namespace
+
+std::string default_base_coordinate_name(BaseAxis axis) {
+  switch (axis) {
+    case BaseAxis::X:
+      return "xb";
+    case BaseAxis::Y:
+      return "yb";
+    case BaseAxis::Tilt:
+      return "phib";
+    case BaseAxis::Spin:
+      return "beta";
+  }
+  return "?";
+}
+
+int Model::coordinate_index(const std::string& name, const std::string& field) const {
+  for (int i = 0; i < num_coordinates(); ++i) {
+    if (coordinates_[i].name == name) return i;
+  }
+  std::string known;
+  for (const auto& c : coordinates_) known += (known.empty() ? "" : ", ") + c.name;
+  throw InputError(detail::field_message(field, "'" + name + "'",
+                                         "unknown coordinate of model '" + name_ +
+                                             "' (known: " + known + ")"));
+}
+
+int Model::body_index(const std::string& name, const std::string& field) const {
+  for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
+    if (bodies_[i].name == name) return i;
+  }
+  std::string known;
+  for (const auto& b : bodies_) known += (known.empty() ? "" : ", ") + b.name;
+  throw InputError(detail::field_message(
+      field, "'" + name + "'", "unknown body of model '" + name_ + "' (known: " + known + ")"));
+}
+
+const Point& Model::point(const std::string& name, const std::string& field) const {
+  for (const auto& p : points_) {
+    if (p.name == name) return p;
+  }
+  std::string known;
+  for (const auto& p : points_) known += (known.empty() ? "" : ", ") + p.name;
+  throw InputError(detail::field_message(
+      field, "'" + name + "'", "unknown point of model '" + name_ + "' (known: " + known + ")"));
+}
+
+int Model::actuator_index(const std::string& name, const std::string& field) const {
+  for (int i = 0; i < num_actuators(); ++i) {
+    if (actuators_[i].name == name) return i;
+  }
+  std::string known;
+  for (const auto& a : actuators_) known += (known.empty() ? "" : ", ") + a.name;
+  throw InputError(detail::field_message(
+      field, "'" + name + "'", "unknown actuator of model '" + name_ + "' (known: " + known + ")"));
+}
+
+double Model::body_mass() const {
+  double m = 0.0;
+  for (std::size_t b = 1; b < bodies_.size(); ++b) m += bodies_[b].mass;
+  return m;
+}
+
+ModelBuilder::ModelBuilder(std::string model_name, std::string base_name)
+    : name_(std::move(model_name)), base_name_(std::move(base_name)) {}
+
+ModelBuilder& ModelBuilder::add_body(BodySpec body) {
+  bodies_.push_back(std::move(body));
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::add_floating(const std::string& child, const std::string& x_name,
+                                         const std::string& y_name, const std::string& angle_name,
+                                         Vector2 child_point, AngleOptions angle) {
+  JointSpec j;
+  j.floating = true;
+  j.parent = base_name_;
+  j.child = child;
+  j.child_point = child_point;
+  j.x_name = x_name;
+  j.y_name = y_name;
+  j.angle_name = angle_name;
+  j.angle = angle;
+  joints_.push_back(std::move(j));
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::add_revolute(const std::string& parent, const std::string& child,
+                                         Vector2 parent_point, Vector2 child_point,
+                                         const std::string& angle_name, AngleOptions angle) {
+  JointSpec j;
+  j.parent = parent;
+  j.child = child;
+  j.parent_point = parent_point;
+  j.child_point = child_point;
+  j.angle_name = angle_name;
+  j.angle = angle;
+  joints_.push_back(std::move(j));
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::add_point(const std::string& name, const std::string& body,
+                                      Vector2 local) {
+  points_.emplace_back(name, body, local);
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::add_actuator(ActuatorSpec actuator) {
+  actuators_.push_back(std::move(actuator));
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::add_base_coordinate(BaseCoordinateSpec coordinate) {
+  base_.push_back(std::move(coordinate));
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::set_spin_radius(double radius) {
+  spin_radius_ = radius;
+  return *this;
+}
+
+ModelBuilder& ModelBuilder::set_gravity(double g) {
+  gravity_ = g;
+  return *this;
+}
+
+Model ModelBuilder::build() const {
+  Model m;
+  m.name_ = name_;
+  check_input(!base_name_.empty(), "model.base.name", "''", "must not be empty");
+  check_input(std::isfinite(gravity_) && gravity_ >= 0.0, "model.gravity", gravity_,
+              "must be finite and >= 0 (m/s^2, acting along -y)");
+  check_input(std::isfinite(spin_radius_), "model.base.spin_radius", spin_radius_,
+              "must be finite (m)");
+  m.gravity_ = gravity_;
+  m.spin_radius_ = spin_radius_;
+
+  // bodies
+  std::map<std::string, int> spec_of;
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    const BodySpec& b = bodies_[i];
+    const std::string f = "model.bodies[" + std::to_string(i) + "]";
+    check_input(!b.name.empty(), f + ".name", "''", "must not be empty");
+    check_input(b.name != base_name_, f + ".name", "'" + b.name + "'",
+                "is the base's name; give the body another one");
+    check_input(spec_of.count(b.name) == 0, f + ".name", "'" + b.name + "'",
+                "is used by another body; names must be unique");
+    const std::string fb = "model.bodies." + b.name;
+    check_input(std::isfinite(b.mass) && b.mass >= 0.0, fb + ".mass", b.mass,
+                "must be finite and >= 0 (kg)");
+    check_input(std::isfinite(b.inertia) && b.inertia >= 0.0, fb + ".inertia", b.inertia,
+                "must be finite and >= 0 (kg m^2 about the centre of mass)");
+    if (b.inertia_vertical) {
+      check_input(std::isfinite(*b.inertia_vertical) && *b.inertia_vertical >= 0.0,
+                  fb + ".inertia_vertical", *b.inertia_vertical, "must be finite and >= 0");
+    }
+    check_input(finite(b.com), fb + ".com", str(b.com), "must be finite (m, body frame)");
+    spec_of[b.name] = static_cast<int>(i);
+  }
+  check_input(!bodies_.empty(), "model.bodies", 0, "a model needs at least one body");
+
+  // the base body and its frame
+  Body base;
+  base.name = base_name_;
+  m.bodies_.push_back(base);
+  std::map<std::string, int> index_of{{base_name_, 0}};
+
+  // base coordinates, validated now, appended after the body coordinates
+  std::set<BaseAxis> axes;
+  for (std::size_t i = 0; i < base_.size(); ++i) {
+    const BaseCoordinateSpec& c = base_[i];
+    const std::string f = std::string("model.base.") + axis_name(c.axis);
+    check_input(axes.insert(c.axis).second, f, "repeated", "each base axis may appear once");
+    if (c.mode == BaseMode::Dynamic) {
+      check_input(std::isfinite(c.inertia) && c.inertia > 0.0, f + ".inertia", c.inertia,
+                  "a dynamic base coordinate needs a finite inertia > 0");
+      check_input(std::isfinite(c.damping) && c.damping >= 0.0, f + ".damping", c.damping,
+                  "must be finite and >= 0");
+      check_input(std::isfinite(c.stiffness) && c.stiffness >= 0.0, f + ".stiffness",
+                  c.stiffness, "must be finite and >= 0");
+      check_input(std::isfinite(c.servo.gain) && c.servo.gain >= 0.0, f + ".servo.gain",
+                  c.servo.gain, "must be finite and >= 0");
+      for (auto [name, v] : {std::pair{"kp", c.servo.kp}, {"ki", c.servo.ki}, {"kd", c.servo.kd}}) {
+        check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v, "must be finite and >= 0");
+      }
+    }
+  }
+
+  // body coordinates and bodies in joint order (a parent must come before its children)
+  std::set<std::string> coordinate_names;
+  auto add_coordinate = [&](const std::string& name, bool is_angle, const std::string& field) {
+    check_input(!name.empty(), field, "''", "a coordinate needs a name");
+    check_input(coordinate_names.insert(name).second, field, "'" + name + "'",
+                "is used by another coordinate; names must be unique");
+    m.coordinates_.push_back({name, is_angle, false, -1});
+    return static_cast<int>(m.coordinates_.size()) - 1;
+  };
+  std::vector<AngleTerms> angle_terms{{}};
+  std::vector<double> angle_offsets{0.0};
+  std::set<std::string> jointed;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const JointSpec& j = joints_[i];
+    const std::string f = "model.joints[" + std::to_string(i) + "]";
+    check_input(spec_of.count(j.child) == 1, f + ".child", "'" + j.child + "'",
+                "is not a body of the model");
+    check_input(jointed.insert(j.child).second, f + ".child", "'" + j.child + "'",
+                "already has a joint; each body has exactly one");
+    check_input(index_of.count(j.parent) == 1, f + ".parent", "'" + j.parent + "'",
+                "must be the base or a body joined earlier (joints are listed parent first)");
+    check_input(finite(j.parent_point), f + ".parent_point", str(j.parent_point), "must be finite");
+    check_input(finite(j.child_point), f + ".child_point", str(j.child_point), "must be finite");
+    check_input(std::isfinite(j.angle.offset), f + ".angle_offset", j.angle.offset,
+                "must be finite");
+    const BodySpec& spec = bodies_[spec_of[j.child]];
+    Body body;
+    body.name = spec.name;
+    body.mass = spec.mass;
+    body.inertia = spec.inertia;
+    body.inertia_vertical = spec.inertia_vertical.value_or(spec.inertia);
+    body.com = spec.com;
+    body.parent = index_of[j.parent];
+    const int self = static_cast<int>(m.bodies_.size());
+    if (j.floating) {
+      const int kx = add_coordinate(j.x_name, false, f + ".x");
+      const int ky = add_coordinate(j.y_name, false, f + ".y");
+      body.origin_terms.push_back({0, Vector2::Zero(), kx, Vector2::UnitX()});
+      body.origin_terms.push_back({0, Vector2::Zero(), ky, Vector2::UnitY()});
+    } else {
+      body.origin_terms.push_back({body.parent, j.parent_point, -1, Vector2::Zero()});
+    }
+    if (j.child_point != Vector2::Zero()) {
+      body.origin_terms.push_back({self, -j.child_point, -1, Vector2::Zero()});
+    }
+    const int ka = add_coordinate(j.angle_name, true, f + ".angle");
+    AngleTerms terms;
+    double offset = j.angle.offset;
+    const bool relative = j.angle.reference == AngleReference::Relative;
+    if (relative) {
+      terms = angle_terms[body.parent];
+      offset += angle_offsets[body.parent];
+    }
+    terms[ka] += static_cast<double>(static_cast<int>(j.angle.sense));
+    angle_terms.push_back(terms);
+    angle_offsets.push_back(offset);
+    index_of[spec.name] = self;
+    m.bodies_.push_back(std::move(body));
+  }
+  for (const auto& b : bodies_) {
+    check_input(jointed.count(b.name) == 1, "model.bodies." + b.name, "no joint",
+                "every body needs a joint (add_floating or add_revolute)");
+  }
+  m.num_body_coordinates_ = static_cast<int>(m.coordinates_.size());
+
+  // base coordinates, in axis order
+  for (BaseAxis axis : {BaseAxis::X, BaseAxis::Y, BaseAxis::Tilt, BaseAxis::Spin}) {
+    for (const auto& c : base_) {
+      if (c.axis != axis) continue;
+      BaseCoordinate bc{c, default_base_coordinate_name(axis), 0};
+      bc.index = add_coordinate(bc.name, axis == BaseAxis::Tilt || axis == BaseAxis::Spin,
+                                std::string("model.base.") + axis_name(axis));
+      m.coordinates_.back().is_base = true;
+      m.coordinates_.back().base = static_cast<int>(m.base_.size());
+      switch (axis) {
+        case BaseAxis::X:
+          m.bodies_[0].origin_terms.push_back({-1, Vector2::Zero(), bc.index, Vector2::UnitX()});
+          break;
+        case BaseAxis::Y:
+          m.bodies_[0].origin_terms.push_back({-1, Vector2::Zero(), bc.index, Vector2::UnitY()});
+          break;
+        case BaseAxis::Tilt:
+          // every angle is measured in the base frame, directly (absolute) or through its
+          // parents (relative), so every body turns with the base's tilt
+          for (auto& terms : angle_terms) terms[bc.index] += 1.0;
+          break;
+        case BaseAxis::Spin:
+          m.spin_index_ = bc.index;
+          break;
+      }
+      m.base_.push_back(std::move(bc));
+    }
+  }
+  const int n = m.num_coordinates();
+  check_input(n <= kMaxCoordinates, "model.coordinates", n,
+              "at most " + std::to_string(kMaxCoordinates) + " coordinates are supported");
+
+  for (std::size_t b = 0; b < m.bodies_.size(); ++b) {
+    Body& body = m.bodies_[b];
+    body.angle_offset = angle_offsets[b];
+    body.angle_jacobian = VectorN::Zero(n);
+    for (auto [k, coefficient] : angle_terms[b]) {
+      if (coefficient == 0.0) continue;
+      body.angle_terms.emplace_back(k, coefficient);
+      body.angle_jacobian[k] = coefficient;
+    }
+  }
+
+  // points
+  std::set<std::string> point_names;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const auto& [name, body, local] = points_[i];
+    const std::string f = "model.points[" + std::to_string(i) + "]";
+    check_input(!name.empty(), f + ".name", "''", "must not be empty");
+    check_input(point_names.insert(name).second, f + ".name", "'" + name + "'",
+                "is used by another point; names must be unique");
+    check_input(index_of.count(body) == 1, f + ".body", "'" + body + "'",
+                "is not a body of the model (nor the base)");
+    check_input(finite(local), f + ".local", str(local), "must be finite");
+    m.points_.push_back({name, index_of[body], local});
+  }
+
+  // actuators: tau = sense * (d angle_body/dq - d angle_reaction/dq) * u
+  check_input(static_cast<int>(actuators_.size()) <= kMaxActuators, "model.actuators",
+              actuators_.size(), "at most " + std::to_string(kMaxActuators) + " are supported");
+  m.actuator_map_ = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(actuators_.size()));
+  std::set<std::string> actuator_names;
+  for (std::size_t i = 0; i < actuators_.size(); ++i) {
+    const ActuatorSpec& a = actuators_[i];
+    const std::string f = "model.actuators[" + std::to_string(i) + "]";
+    check_input(!a.name.empty(), f + ".name", "''", "must not be empty");
+    check_input(actuator_names.insert(a.name).second, f + ".name", "'" + a.name + "'",
+                "is used by another actuator; names must be unique");
+    check_input(index_of.count(a.body) == 1, f + ".body", "'" + a.body + "'",
+                "is not a body of the model (nor the base)");
+    check_input(a.reaction_body.empty() || index_of.count(a.reaction_body) == 1,
+                f + ".reaction_body", "'" + a.reaction_body + "'",
+                "is not a body of the model (nor the base); leave empty for no reaction");
+    check_input(a.reaction_body != a.body, f + ".reaction_body", "'" + a.reaction_body + "'",
+                "must differ from the body it acts on");
+    const double sense = static_cast<int>(a.sense);
+    VectorN column = sense * m.bodies_[index_of[a.body]].angle_jacobian;
+    if (!a.reaction_body.empty()) column -= sense * m.bodies_[index_of[a.reaction_body]].angle_jacobian;
+    m.actuator_map_.col(static_cast<Eigen::Index>(i)) = column;
+    m.actuators_.push_back(a);
+  }
+  return m;
+}
+
+}  // namespace sepdyn

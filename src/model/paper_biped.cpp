@@ -1,0 +1,89 @@
+#include "sepdyn/model/paper_biped.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+
+BaseCoordinateSpec paper_spin_constant_rate(double rate) {
+  BaseCoordinateSpec s;
+  s.axis = BaseAxis::Spin;
+  s.mode = BaseMode::Prescribed;
+  s.profile = MotionProfile::constant_rate(0.0, rate);
+  return s;
+}
+
+BaseCoordinateSpec paper_spin_sine_rate() {
+  BaseCoordinateSpec s;
+  s.axis = BaseAxis::Spin;
+  s.mode = BaseMode::Prescribed;
+  s.profile = MotionProfile::sine(1.0, std::numbers::pi).of_rate(0.0);
+  return s;
+}
+
+Model paper_biped(const PaperBipedParameters& p, const BaseCoordinateSpec& spin) {
+  ModelBuilder b("paper-biped", "platform");
+  b.set_gravity(p.g).set_spin_radius(p.r);
+  b.add_body({.name = "torso", .mass = p.m1, .inertia = p.I1, .com = {0.0, 0.0}});
+  b.add_body({.name = "leg2", .mass = p.m2, .inertia = p.I2, .com = {0.0, p.k2}});
+  b.add_body({.name = "leg3", .mass = p.m3, .inertia = p.I3, .com = {0.0, p.k3}});
+  // absolute angles from +y towards +x: clockwise in the x-right, y-up plane
+  const AngleOptions absolute_cw{AngleReference::Absolute, AngleSense::Clockwise, 0.0};
+  b.add_floating("torso", "x", "y", "th1", Vector2::Zero(), absolute_cw);
+  // a leg's frame sits at the hip and points along the leg (th = pi: straight down)
+  b.add_revolute("torso", "leg2", {0.0, -p.k1}, Vector2::Zero(), "th2", absolute_cw);
+  b.add_revolute("torso", "leg3", {0.0, -p.k1}, Vector2::Zero(), "th3", absolute_cw);
+  b.add_point("hip", "torso", {0.0, -p.k1});
+  b.add_point("head", "torso", {0.0, p.k1});
+  b.add_point("foot2", "leg2", {0.0, p.l2});
+  b.add_point("foot3", "leg3", {0.0, p.l3});
+  // E's columns: u12 on the torso against leg 2, u13 on leg 3 against the torso, u23 on leg 2
+  // against leg 3, each positive towards +th (clockwise)
+  b.add_actuator({"u12", "torso", "leg2", AngleSense::Clockwise});
+  b.add_actuator({"u13", "leg3", "torso", AngleSense::Clockwise});
+  b.add_actuator({"u23", "leg2", "leg3", AngleSense::Clockwise});
+  if (p.ankle_actuators) {
+    b.add_actuator({"ankle2", "leg2", "platform", AngleSense::Clockwise});
+    b.add_actuator({"ankle3", "leg3", "platform", AngleSense::Clockwise});
+  }
+  BaseCoordinateSpec s = spin;
+  s.axis = BaseAxis::Spin;
+  b.add_base_coordinate(s);
+  return b.build();
+}
+
+std::vector<ContactSpec> paper_double_support(double half_stance) {
+  ContactSpec f2, f3;
+  f2.name = "foot2";
+  f2.point = "foot2";
+  f2.base_point = {half_stance, 0.0};
+  f3.name = "foot3";
+  f3.point = "foot3";
+  f3.base_point = {-half_stance, 0.0};
+  return {f2, f3};
+}
+
+std::vector<ContactSpec> paper_single_support() {
+  ContactSpec f2;
+  f2.name = "foot2";
+  f2.point = "foot2";
+  f2.base_point = {0.0, 0.0};
+  return {f2};
+}
+
+Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p, double half_stance,
+                                          double th1) {
+  check_input(p.l2 == p.l3, "paper_biped.l3", p.l3, "the symmetric stance needs l2 == l3");
+  check_input(half_stance >= 0.0 && half_stance < p.l2, "half_stance", half_stance,
+              "must lie in [0, l2)");
+  const double a = std::asin(half_stance / p.l2);
+  const double hip_y = p.l2 * std::cos(a);
+  Eigen::VectorXd q(6);
+  q << p.k1 * std::sin(th1), hip_y + p.k1 * std::cos(th1), th1, std::numbers::pi - a,
+      std::numbers::pi + a, 0.0;
+  return q;
+}
+
+}  // namespace sepdyn

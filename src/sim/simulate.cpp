@@ -1,0 +1,134 @@
+#include "sepdyn/sim/simulate.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
+
+namespace sepdyn {
+
+Trajectory make_trajectory(const System& system) {
+  const Model& m = system.model();
+  Trajectory t;
+  t.add_column("time", "s");
+  for (const auto& c : m.coordinates()) t.add_column(c.name, c.is_angle ? "rad" : "m");
+  for (const auto& c : m.coordinates()) t.add_column(c.name + "d", c.is_angle ? "rad/s" : "m/s");
+  for (const auto& a : m.actuators()) t.add_column(a.name, "N m");
+  for (const auto& c : system.contacts()) {
+    t.add_column(c.spec.name + ".shear", "N");
+    t.add_column(c.spec.name + ".normal", "N");
+  }
+  t.add_column("com_x", "m");
+  t.add_column("com_y", "m");
+  if (!system.contacts().empty()) t.add_column("cop_x", "m");
+  t.add_column("energy", "J");
+  if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
+  t.add_column("drift_position", "m");
+  t.add_column("drift_velocity", "m/s");
+  return t;
+}
+
+void record_sample(const System& system, double t, const Eigen::VectorXd& x, Workspace& ws,
+                   Trajectory& trajectory) {
+  const Model& m = system.model();
+  for (int i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw SimulationError("at t = " + std::to_string(t) + " s: state entry " +
+                                std::to_string(i) + " is not finite (the simulation diverged)",
+                            t);
+    }
+  }
+  Eigen::VectorXd xdot(x.size());
+  if (!system.derivative(t, x.data(), xdot.data(), ws)) {
+    throw SimulationError("at t = " + std::to_string(t) +
+                              " s: the dynamics could not be evaluated (singular or non-finite)",
+                          t);
+  }
+  std::vector<double> row;
+  row.reserve(trajectory.num_columns());
+  row.push_back(t);
+  for (int k = 0; k < m.num_coordinates(); ++k) row.push_back(ws.q[k]);
+  for (int k = 0; k < m.num_coordinates(); ++k) row.push_back(ws.qd[k]);
+  for (int a = 0; a < m.num_actuators(); ++a) row.push_back(ws.u[a]);
+  const auto& cd = ws.constrained;
+  double drift_p = 0.0, drift_v = 0.0, normal_sum = 0.0, normal_moment = 0.0;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const Contact& contact = system.contacts()[c];
+    const Vector2 f = cd.contact_force[c];
+    row.push_back(f[0]);
+    row.push_back(f[1]);
+    const ContactMode mode = system.modes()[c];
+    if (mode != ContactMode::Separated) {
+      const ContactKinematics& k = cd.contacts[c];
+      drift_p = std::max(drift_p, std::abs(k.gap[1]));
+      drift_v = std::max(drift_v, std::abs(k.gap_rate[1]));
+      if (mode == ContactMode::Stuck) {
+        drift_p = std::max(drift_p, std::abs(k.gap[0]));
+        drift_v = std::max(drift_v, std::abs(k.gap_rate[0]));
+      }
+      // position of the contact point along the base surface
+      const double s = contact.tangent.dot(contact.spec.base_point) + k.gap[0];
+      normal_sum += f[1];
+      normal_moment += f[1] * s;
+    }
+  }
+  const Vector2 com = centre_of_mass(m, ws.data);
+  row.push_back(com.x());
+  row.push_back(com.y());
+  if (!system.contacts().empty()) {
+    row.push_back(normal_sum != 0.0 ? normal_moment / normal_sum
+                                    : std::numeric_limits<double>::quiet_NaN());
+  }
+  row.push_back(kinetic_energy(m, ws.data) + potential_energy(m, ws.data));
+  if (m.has_spin()) row.push_back(spin_angular_momentum(m, ws.data));
+  row.push_back(drift_p);
+  row.push_back(drift_v);
+  trajectory.add_row(row);
+}
+
+SimulationResult simulate(const System& system,
+                          const Eigen::VectorXd& x0,
+                          const SimulationOptions& options,
+                          const ProgressFn& progress) {
+  check_input(std::isfinite(options.start_time), "simulation.start_time", options.start_time,
+              "must be finite (s)");
+  check_input(std::isfinite(options.end_time) && options.end_time > options.start_time,
+              "simulation.end_time", options.end_time, "must be finite and > start_time (s)");
+  check_input(std::isfinite(options.output_interval) && options.output_interval > 0.0,
+              "simulation.output_interval", options.output_interval, "must be finite and > 0 (s)");
+  check_input(x0.size() == system.state_size(), "initial state", x0.size(),
+              "expected " + std::to_string(system.state_size()) + " entries");
+  const auto start = std::chrono::steady_clock::now();
+  SimulationResult result;
+  result.trajectory = make_trajectory(system);
+  Workspace ws(system.model(), system.contacts().size());
+  auto integrator = make_integrator(system, options.integrator);
+  Eigen::VectorXd x = x0;
+  const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
+  const long samples = static_cast<long>(std::floor((t1 - t0) / dt + 1e-9));
+  double t = t0;
+  try {
+    integrator->reset(t0, x);
+    record_sample(system, t0, x, ws, result.trajectory);
+    for (long i = 1; i <= samples + 1; ++i) {
+      // the last sample lands on end_time even when it is not a multiple of the interval
+      const double next = i <= samples ? t0 + static_cast<double>(i) * dt : t1;
+      if (next <= t + 1e-12 * std::max(1.0, std::abs(t))) continue;
+      integrator->advance(next, x);
+      t = next;
+      record_sample(system, t, x, ws, result.trajectory);
+      if (progress) progress(t, t1);
+    }
+    result.completed = true;
+  } catch (const SimulationError& e) {
+    result.error = e.what();
+    result.failed_at = e.time();
+  }
+  result.stats = integrator->stats();
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,112 @@
+#include "sepdyn/sim/system.hpp"
+
+#include <cmath>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/dynamics/kinematics.hpp"
+
+namespace sepdyn {
+
+Workspace::Workspace(const Model& model, std::size_t num_contacts)
+    : data(model), constrained(model, num_contacts) {
+  const int n = model.num_coordinates();
+  q = VectorN::Zero(n);
+  qd = VectorN::Zero(n);
+  qdd_prescribed = VectorN::Zero(n);
+  tau = VectorN::Zero(n);
+  u = VectorU::Zero(model.num_actuators());
+}
+
+System::System(Model model,
+               std::vector<ContactSpec> contacts,
+               std::unique_ptr<Controller> controller,
+               SystemOptions options)
+    : model_(std::move(model)),
+      controller_(controller ? std::move(controller) : std::make_unique<ZeroController>()),
+      options_(options) {
+  contacts_ = compile_contacts(model_, contacts);
+  check_input(2 * contacts_.size() <= static_cast<std::size_t>(kMaxConstraints), "contacts",
+              contacts_.size(),
+              "at most " + std::to_string(kMaxConstraints / 2) + " contacts are supported");
+  for (const auto& c : contacts_) modes_.push_back(c.spec.mode);
+  check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,
+              "simulation.baumgarte", options_.baumgarte, "must be finite and >= 0 (1/s)");
+  for (int k = 0; k < model_.num_coordinates(); ++k) {
+    const Coordinate& c = model_.coordinates()[k];
+    if (!c.is_base) {
+      dynamic_.push_back(k);
+      continue;
+    }
+    const BaseCoordinate& b = model_.base_coordinates()[c.base];
+    if (b.spec.mode == BaseMode::Prescribed) {
+      prescribed_.push_back(&b);
+    } else {
+      dynamic_.push_back(k);
+    }
+  }
+  const int nd = static_cast<int>(dynamic_.size());
+  for (int k : dynamic_) {
+    const Coordinate& c = model_.coordinates()[k];
+    if (!c.is_base) continue;
+    const BaseCoordinate& b = model_.base_coordinates()[c.base];
+    if (b.spec.servo.gain > 0.0) {
+      servos_.push_back({k, 2 * nd + static_cast<int>(servos_.size()), &b});
+    }
+  }
+}
+
+Eigen::VectorXd System::make_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+  const int n = model_.num_coordinates();
+  check_input(q.size() == n, "initial.q", q.size(), "expected " + std::to_string(n) + " entries");
+  check_input(qd.size() == n, "initial.qd", qd.size(), "expected " + std::to_string(n) + " entries");
+  const int nd = static_cast<int>(dynamic_.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(state_size());
+  for (int i = 0; i < nd; ++i) {
+    x[i] = q[dynamic_[i]];
+    x[nd + i] = qd[dynamic_[i]];
+  }
+  return x;
+}
+
+void System::expand(double t, const double* x, Workspace& ws) const {
+  const int nd = static_cast<int>(dynamic_.size());
+  for (int i = 0; i < nd; ++i) {
+    ws.q[dynamic_[i]] = x[i];
+    ws.qd[dynamic_[i]] = x[nd + i];
+  }
+  for (const BaseCoordinate* b : prescribed_) {
+    const ProfileSample s = b->spec.profile.sample(t);
+    ws.q[b->index] = s.value;
+    ws.qd[b->index] = s.rate;
+    ws.qdd_prescribed[b->index] = s.acceleration;
+  }
+}
+
+bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) const {
+  const int nd = static_cast<int>(dynamic_.size());
+  expand(t, x, ws);
+  forward_kinematics(model_, ws.data, ws.q, ws.qd);
+  controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
+  ws.tau.noalias() = model_.actuator_map() * ws.u;
+  // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
+  for (const Servo& s : servos_) {
+    const ProfileSample target = s.base->spec.profile.sample(t);
+    const ServoSpec& g = s.base->spec.servo;
+    const double e = target.value - ws.q[s.coordinate];
+    const double ed = target.rate - ws.qd[s.coordinate];
+    ws.tau[s.coordinate] += g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
+    xdot[s.state] = e;
+  }
+  ws.status = constrained_dynamics(model_, ws.data, contacts_, modes_, ws.tau, ws.qdd_prescribed,
+                                   options_.baumgarte, ws.constrained);
+  if (ws.status != SolveStatus::Ok) return false;
+  bool ok = true;
+  for (int i = 0; i < nd; ++i) {
+    xdot[i] = x[nd + i];
+    xdot[nd + i] = ws.constrained.qdd[dynamic_[i]];
+    ok = ok && std::isfinite(xdot[nd + i]);
+  }
+  return ok;
+}
+
+}  // namespace sepdyn
