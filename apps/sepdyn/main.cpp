@@ -1,9 +1,10 @@
 // The sepdyn command.
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include <CLI/CLI.hpp>
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/csv.hpp"
@@ -48,8 +49,8 @@ int run(const std::string& name, const std::string& out_dir, bool quiet) {
     std::printf("t = %.3f s  th1 = %.6f rad\n", tr.at(last, "time"), tr.at(last, "th1"));
     for (const auto& c : scenario.system->contacts()) {
       const std::string& n = c.spec.name;
-      std::printf("%s: shear = %.3f N  normal = %.3f N\n", n.c_str(),
-                  tr.at(last, n + ".shear"), tr.at(last, n + ".normal"));
+      std::printf("%s: shear = %.3f N  normal = %.3f N\n", n.c_str(), tr.at(last, n + ".shear"),
+                  tr.at(last, n + ".normal"));
     }
   }
   if (!quiet) {
@@ -77,8 +78,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
   run_cmd->add_flag("-q,--quiet", quiet, "print only the final values");
-  run_cmd->footer("Example:\n  sepdyn run                      # paper case 1 into out/\n"
-                  "  sepdyn run --builtin paper-case2 -o out/case2");
+  run_cmd->footer(
+      "Example:\n  sepdyn run                      # paper case 1 into out/\n"
+      "  sepdyn run --builtin paper-case2 -o out/case2");
   auto* list_cmd = app.add_subcommand("list", "list the built-in scenarios");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -13,7 +13,9 @@ LinearFeedback::LinearFeedback(const Model& model,
                                Eigen::MatrixXd kd,
                                Eigen::VectorXd reference,
                                Eigen::VectorXd offset)
-    : kp_(std::move(kp)), kd_(std::move(kd)), reference_(std::move(reference)),
+    : kp_(std::move(kp)),
+      kd_(std::move(kd)),
+      reference_(std::move(reference)),
       offset_(std::move(offset)) {
   const auto nu = model.num_actuators(), n = model.num_coordinates();
   const std::string size = std::to_string(nu) + " x " + std::to_string(n);

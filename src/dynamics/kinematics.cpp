@@ -78,11 +78,8 @@ void forward_kinematics(const Model& model,
   }
 }
 
-void point_kinematics(const Model& model,
-                      const Data& data,
-                      int body,
-                      const Vector2& local,
-                      PointKinematics& out) {
+void point_kinematics(
+    const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out) {
   const BodyKinematics& k = data.bodies[body];
   const Vector2 rc = k.rotate(local);
   out.position = k.origin + rc;

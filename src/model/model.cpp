@@ -9,7 +9,9 @@
 namespace sepdyn {
 namespace {
 
-bool finite(const Vector2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+bool finite(const Vector2& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
 
 std::string str(const Vector2& v) {
   std::ostringstream out;
@@ -56,9 +58,9 @@ int Model::coordinate_index(const std::string& name, const std::string& field) c
   }
   std::string known;
   for (const auto& c : coordinates_) known += (known.empty() ? "" : ", ") + c.name;
-  throw InputError(detail::field_message(field, "'" + name + "'",
-                                         "unknown coordinate of model '" + name_ +
-                                             "' (known: " + known + ")"));
+  throw InputError(
+      detail::field_message(field, "'" + name + "'",
+                            "unknown coordinate of model '" + name_ + "' (known: " + known + ")"));
 }
 
 int Model::body_index(const std::string& name, const std::string& field) const {
@@ -105,9 +107,12 @@ ModelBuilder& ModelBuilder::add_body(BodySpec body) {
   return *this;
 }
 
-ModelBuilder& ModelBuilder::add_floating(const std::string& child, const std::string& x_name,
-                                         const std::string& y_name, const std::string& angle_name,
-                                         Vector2 child_point, AngleOptions angle) {
+ModelBuilder& ModelBuilder::add_floating(const std::string& child,
+                                         const std::string& x_name,
+                                         const std::string& y_name,
+                                         const std::string& angle_name,
+                                         Vector2 child_point,
+                                         AngleOptions angle) {
   JointSpec j;
   j.floating = true;
   j.parent = base_name_;
@@ -121,9 +126,12 @@ ModelBuilder& ModelBuilder::add_floating(const std::string& child, const std::st
   return *this;
 }
 
-ModelBuilder& ModelBuilder::add_revolute(const std::string& parent, const std::string& child,
-                                         Vector2 parent_point, Vector2 child_point,
-                                         const std::string& angle_name, AngleOptions angle) {
+ModelBuilder& ModelBuilder::add_revolute(const std::string& parent,
+                                         const std::string& child,
+                                         Vector2 parent_point,
+                                         Vector2 child_point,
+                                         const std::string& angle_name,
+                                         AngleOptions angle) {
   JointSpec j;
   j.parent = parent;
   j.child = child;
@@ -135,7 +143,8 @@ ModelBuilder& ModelBuilder::add_revolute(const std::string& parent, const std::s
   return *this;
 }
 
-ModelBuilder& ModelBuilder::add_point(const std::string& name, const std::string& body,
+ModelBuilder& ModelBuilder::add_point(const std::string& name,
+                                      const std::string& body,
                                       Vector2 local) {
   points_.emplace_back(name, body, local);
   return *this;
@@ -213,12 +222,13 @@ Model ModelBuilder::build() const {
                   "a dynamic base coordinate needs a finite inertia > 0");
       check_input(std::isfinite(c.damping) && c.damping >= 0.0, f + ".damping", c.damping,
                   "must be finite and >= 0");
-      check_input(std::isfinite(c.stiffness) && c.stiffness >= 0.0, f + ".stiffness",
-                  c.stiffness, "must be finite and >= 0");
+      check_input(std::isfinite(c.stiffness) && c.stiffness >= 0.0, f + ".stiffness", c.stiffness,
+                  "must be finite and >= 0");
       check_input(std::isfinite(c.servo.gain) && c.servo.gain >= 0.0, f + ".servo.gain",
                   c.servo.gain, "must be finite and >= 0");
       for (auto [name, v] : {std::pair{"kp", c.servo.kp}, {"ki", c.servo.ki}, {"kd", c.servo.kd}}) {
-        check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v, "must be finite and >= 0");
+        check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v,
+                    "must be finite and >= 0");
       }
     }
   }
@@ -365,7 +375,8 @@ Model ModelBuilder::build() const {
                 "must differ from the body it acts on");
     const double sense = static_cast<int>(a.sense);
     VectorN column = sense * m.bodies_[index_of[a.body]].angle_jacobian;
-    if (!a.reaction_body.empty()) column -= sense * m.bodies_[index_of[a.reaction_body]].angle_jacobian;
+    if (!a.reaction_body.empty())
+      column -= sense * m.bodies_[index_of[a.reaction_body]].angle_jacobian;
     m.actuator_map_.col(static_cast<Eigen::Index>(i)) = column;
     m.actuators_.push_back(a);
   }

@@ -37,10 +37,10 @@ Derivs eval(const MotionProfile::SmoothRamp& p, double t) {
     return {p.from * t + jump * (0.5 * T + (t - p.start - T)), p.to, 0.0, 0.0};
   }
   const double u = (t - p.start) / T, u2 = u * u, u3 = u2 * u;
-  const double s = u3 * (10.0 - 15.0 * u + 6.0 * u2);   // 10u^3 - 15u^4 + 6u^5
-  const double ds = 30.0 * u2 * (1.0 - 2.0 * u + u2);    // 30u^2 - 60u^3 + 30u^4
+  const double s = u3 * (10.0 - 15.0 * u + 6.0 * u2);        // 10u^3 - 15u^4 + 6u^5
+  const double ds = 30.0 * u2 * (1.0 - 2.0 * u + u2);        // 30u^2 - 60u^3 + 30u^4
   const double dds = 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2);  // 60u - 180u^2 + 120u^3
-  const double S = u3 * u * (2.5 - 3.0 * u + u2);        // integral_0^u s
+  const double S = u3 * u * (2.5 - 3.0 * u + u2);            // integral_0^u s
   return {p.from * t + jump * T * S, p.from + jump * s, jump * ds / T, jump * dds / (T * T)};
 }
 
@@ -52,7 +52,8 @@ Derivs eval(const MotionProfile::Table& p, double t) {
   // integral from 0 (time[0] >= 0 is enforced): the table holds value[0] before time[0]
   const double head = y[0] * x[0];
   if (t <= x[0]) return {y[0] * t, y[0], 0.0, 0.0};
-  if (t >= x[n - 1]) return {head + p.integral[n - 1] + y[n - 1] * (t - x[n - 1]), y[n - 1], 0.0, 0.0};
+  if (t >= x[n - 1])
+    return {head + p.integral[n - 1] + y[n - 1] * (t - x[n - 1]), y[n - 1], 0.0, 0.0};
   const std::size_t i =
       static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin()) - 1;
   const double h = x[i + 1] - x[i];
@@ -85,7 +86,9 @@ MotionProfile MotionProfile::constant_rate(double initial, double rate) {
   return p;
 }
 
-MotionProfile MotionProfile::sine(double amplitude, double angular_frequency, double phase,
+MotionProfile MotionProfile::sine(double amplitude,
+                                  double angular_frequency,
+                                  double phase,
                                   double offset) {
   MotionProfile p;
   p.terms_.push_back(Sine{amplitude, angular_frequency, phase});
@@ -101,7 +104,8 @@ MotionProfile MotionProfile::smooth_ramp(double from, double to, double start, d
   return p;
 }
 
-MotionProfile MotionProfile::table(std::vector<double> time, std::vector<double> value,
+MotionProfile MotionProfile::table(std::vector<double> time,
+                                   std::vector<double> value,
                                    const std::string& field) {
   check_input(time.size() >= 2, field + ".rows", time.size(), "a table needs at least 2 rows");
   check_input(time.size() == value.size(), field + ".rows", value.size(),

@@ -73,7 +73,8 @@ std::vector<ContactSpec> paper_single_support() {
   return {f2};
 }
 
-Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p, double half_stance,
+Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p,
+                                          double half_stance,
                                           double th1) {
   check_input(p.l2 == p.l3, "paper_biped.l3", p.l3, "the symmetric stance needs l2 == l3");
   check_input(half_stance >= 0.0 && half_stance < p.l2, "half_stance", half_stance,

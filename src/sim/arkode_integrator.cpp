@@ -1,10 +1,10 @@
 // ARKODE ERKStep (SUNDIALS) with the Verner 8-stage 6(5) embedded pair.
 
+#include "integrators.hpp"
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
-#include "integrators.hpp"
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn::detail {
@@ -37,6 +37,7 @@ class ArkodeIntegrator final : public Integrator {
   }
 
   void advance(double t, Eigen::VectorXd& x) override {
+    context_.failures = 0;
     const int flag = ERKStepEvolve(mem_, t, y_, &t_, ARK_NORMAL);
     if (flag < 0) {
       throw SimulationError("ARKODE failed (flag " + std::to_string(flag) + ") " +

@@ -1,5 +1,6 @@
 // CVODE (SUNDIALS): Adams with fixed-point iteration, or BDF with Newton and a dense Jacobian.
 
+#include "integrators.hpp"
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -7,7 +8,6 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "integrators.hpp"
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn::detail {
@@ -57,6 +57,7 @@ class CvodeIntegrator final : public Integrator {
   }
 
   void advance(double t, Eigen::VectorXd& x) override {
+    context_.failures = 0;
     const int flag = CVode(mem_, t, y_, &t_, CV_NORMAL);
     if (flag < 0) {
       throw SimulationError("CVODE failed (flag " + std::to_string(flag) + ") " +

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "integrators.hpp"
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
@@ -34,10 +35,10 @@ IntegratorKind integrator_from_string(const std::string& name, const std::string
 std::unique_ptr<Integrator> make_integrator(const System& system,
                                             const IntegratorOptions& options) {
   const auto& o = options;
-  check_input(std::isfinite(o.relative_tolerance) && o.relative_tolerance > 0.0,
-              "simulation.rtol", o.relative_tolerance, "must be finite and > 0");
-  check_input(std::isfinite(o.absolute_tolerance) && o.absolute_tolerance > 0.0,
-              "simulation.atol", o.absolute_tolerance, "must be finite and > 0");
+  check_input(std::isfinite(o.relative_tolerance) && o.relative_tolerance > 0.0, "simulation.rtol",
+              o.relative_tolerance, "must be finite and > 0");
+  check_input(std::isfinite(o.absolute_tolerance) && o.absolute_tolerance > 0.0, "simulation.atol",
+              o.absolute_tolerance, "must be finite and > 0");
   check_input(std::isfinite(o.max_step) && o.max_step >= 0.0, "simulation.max_step", o.max_step,
               "must be finite and >= 0 (0: no limit)");
   check_input(std::isfinite(o.fixed_step) && o.fixed_step > 0.0, "simulation.step", o.fixed_step,
@@ -77,17 +78,24 @@ std::string describe_failure(const RhsContext& context, double t) {
   return out.str();
 }
 
-void record_solver_message(RhsContext& context, const char* module, const char* function,
+void record_solver_message(RhsContext& context,
+                           const char* module,
+                           const char* function,
                            const char* message) {
   const std::string text = std::string("(") + module + "." + function + ": " + message + ")";
   context.message = context.message.empty() ? text : context.message + " " + text;
 }
 
 int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
+  // a non-finite value in a trial step may be the step's fault; many within one output
+  // interval are the model's (a solver would otherwise creep up to the bad time step by step)
+  constexpr int kMaxRetries = 20;
   if (context.system.derivative(t, x, xdot, context.workspace)) return 0;
   context.failed_at = t;
   context.message = describe_failure(context, t);
-  return context.workspace.status == SolveStatus::Ok ? 1 : -1;
+  const bool retry =
+      context.workspace.status == SolveStatus::Ok && ++context.failures <= kMaxRetries;
+  return retry ? 1 : -1;
 }
 
 }  // namespace detail

@@ -13,6 +13,7 @@ struct RhsContext {
   const System& system;
   Workspace workspace;
   double failed_at = 0.0;
+  int failures = 0;     // non-finite evaluations since the last output (reset by advance())
   std::string message;  // last solver or evaluation error
 };
 
@@ -20,10 +21,14 @@ struct RhsContext {
 std::string describe_failure(const RhsContext& context, double t);
 
 /// Appends a SUNDIALS error message to the context (the solvers' own messages are not printed).
-void record_solver_message(RhsContext& context, const char* module, const char* function,
+void record_solver_message(RhsContext& context,
+                           const char* module,
+                           const char* function,
                            const char* message);
 
-/// SUNDIALS right-hand side: 0 ok, 1 recoverable (non-finite), -1 unrecoverable.
+/// SUNDIALS right-hand side: 0 ok, 1 recoverable (a non-finite value: the solver retries with a
+/// smaller step), -1 unrecoverable (a singular solve, or non-finite values that keep coming
+/// back within one output interval: the model's fault, not the step's).
 int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot);
 
 std::unique_ptr<Integrator> make_cvode(const System& system, const IntegratorOptions& options);

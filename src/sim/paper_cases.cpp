@@ -27,7 +27,8 @@ Scenario paper_double_support_case(int number, const PaperBipedParameters& p) {
   s.name = "paper-case" + std::to_string(number);
   s.description = number == 1 ? "paper case 1: double support, betad = 1 rad/s"
                               : "paper case 2: double support, betad = sin(pi t)";
-  Model model = paper_biped(p, number == 1 ? paper_spin_constant_rate(1.0) : paper_spin_sine_rate());
+  Model model =
+      paper_biped(p, number == 1 ? paper_spin_constant_rate(1.0) : paper_spin_sine_rate());
   const double half_stance = std::sin(std::numbers::pi / 4.0);
   auto controller = paper_hip_pd(model);
   s.q0 = paper_double_support_pose(p, half_stance);

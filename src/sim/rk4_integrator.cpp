@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "integrators.hpp"
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn::detail {

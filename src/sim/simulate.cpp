@@ -29,13 +29,16 @@ Trajectory make_trajectory(const System& system) {
   return t;
 }
 
-void record_sample(const System& system, double t, const Eigen::VectorXd& x, Workspace& ws,
+void record_sample(const System& system,
+                   double t,
+                   const Eigen::VectorXd& x,
+                   Workspace& ws,
                    Trajectory& trajectory) {
   const Model& m = system.model();
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      throw SimulationError("at t = " + std::to_string(t) + " s: state entry " +
-                                std::to_string(i) + " is not finite (the simulation diverged)",
+      throw SimulationError("at t = " + std::to_string(t) + " s: state entry " + std::to_string(i) +
+                                " is not finite (the simulation diverged)",
                             t);
     }
   }

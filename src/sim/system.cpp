@@ -58,7 +58,8 @@ System::System(Model model,
 Eigen::VectorXd System::make_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
   const int n = model_.num_coordinates();
   check_input(q.size() == n, "initial.q", q.size(), "expected " + std::to_string(n) + " entries");
-  check_input(qd.size() == n, "initial.qd", qd.size(), "expected " + std::to_string(n) + " entries");
+  check_input(qd.size() == n, "initial.qd", qd.size(),
+              "expected " + std::to_string(n) + " entries");
   const int nd = static_cast<int>(dynamic_.size());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(state_size());
   for (int i = 0; i < nd; ++i) {

@@ -36,7 +36,7 @@ namespace detail {
 template <typename T>
 std::string field_message(const std::string& field, const T& value, const std::string& rule) {
   std::ostringstream out;
-  out.precision(17);
+  out.precision(15);
   out << field << " = " << value << ": " << rule;
   return out.str();
 }
@@ -44,7 +44,9 @@ std::string field_message(const std::string& field, const T& value, const std::s
 
 /// Throws InputError("<field> = <value>: <rule>") unless `condition` holds.
 template <typename T>
-void check_input(bool condition, const std::string& field, const T& value,
+void check_input(bool condition,
+                 const std::string& field,
+                 const T& value,
                  const std::string& rule) {
   if (!condition) throw InputError(detail::field_message(field, value, rule));
 }
@@ -52,5 +54,6 @@ void check_input(bool condition, const std::string& field, const T& value,
 }  // namespace sepdyn
 
 /// Always-on check of an internal invariant; failure is a sepdyn bug.
-#define SEPDYN_DEMAND(condition) \
-  ((condition) ? static_cast<void>(0) : ::sepdyn::detail::demand_failed(#condition, __FILE__, __LINE__))
+#define SEPDYN_DEMAND(condition)      \
+  ((condition) ? static_cast<void>(0) \
+               : ::sepdyn::detail::demand_failed(#condition, __FILE__, __LINE__))

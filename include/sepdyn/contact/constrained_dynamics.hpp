@@ -32,24 +32,24 @@ enum class SolveStatus {
 struct ConstrainedData {
   ConstrainedData(const Model& model, std::size_t num_contacts);
 
-  std::vector<int> dynamic;     ///< indices of the dynamic coordinates in q
-  std::vector<int> prescribed;  ///< indices of the prescribed coordinates
+  std::vector<int> dynamic;                 ///< indices of the dynamic coordinates in q
+  std::vector<int> prescribed;              ///< indices of the prescribed coordinates
   std::vector<ContactKinematics> contacts;  ///< per contact, whatever its mode
   MatrixN mass_dd;
   Eigen::LLT<MatrixN> mass_llt;
   MatrixCN jacobian;  ///< active constraint rows x dynamic coordinates
   VectorC rhs;
-  MatrixNC minv_jt;   ///< M_dd^-1 J_d^T
-  MatrixC schur;      ///< J_d M_dd^-1 J_d^T
+  MatrixNC minv_jt;  ///< M_dd^-1 J_d^T
+  MatrixC schur;     ///< J_d M_dd^-1 J_d^T
   Eigen::LLT<MatrixC> schur_llt;
-  VectorN free_force;        ///< f_d
-  VectorN free_acceleration; ///< M_dd^-1 f_d
-  VectorC lambda;            ///< multipliers of the active rows
+  VectorN free_force;         ///< f_d
+  VectorN free_acceleration;  ///< M_dd^-1 f_d
+  VectorC lambda;             ///< multipliers of the active rows
   int num_rows = 0;
 
   /// Results.
-  VectorN qdd;                        ///< every coordinate's acceleration (dim n)
-  std::vector<Vector2> contact_force; ///< [shear, normal] of the base on the body, N
+  VectorN qdd;                         ///< every coordinate's acceleration (dim n)
+  std::vector<Vector2> contact_force;  ///< [shear, normal] of the base on the body, N
 };
 
 /// Solves for the accelerations and contact forces.

@@ -12,16 +12,16 @@ namespace sepdyn {
 
 /// Kinematics of one body at the current (q, qd), all in the plane frame S.
 struct BodyKinematics {
-  double angle = 0.0;   ///< counter-clockwise angle in S, rad
-  double omega = 0.0;   ///< angular velocity, rad/s
+  double angle = 0.0;  ///< counter-clockwise angle in S, rad
+  double omega = 0.0;  ///< angular velocity, rad/s
   double cos = 1.0, sin = 0.0;
-  Vector2 origin = Vector2::Zero();  ///< body-frame origin, m
-  Matrix2N origin_jacobian;          ///< d origin / dq (2 x n)
-  Vector2 origin_bias = Vector2::Zero();  ///< Jdot qd of the origin, m/s^2
-  Vector2 com = Vector2::Zero();          ///< centre of mass, m
-  Matrix2N com_jacobian;                  ///< d com / dq (2 x n)
-  Vector2 com_bias = Vector2::Zero();     ///< Jdot qd of the centre of mass
-  Vector2 com_velocity = Vector2::Zero(); ///< m/s
+  Vector2 origin = Vector2::Zero();        ///< body-frame origin, m
+  Matrix2N origin_jacobian;                ///< d origin / dq (2 x n)
+  Vector2 origin_bias = Vector2::Zero();   ///< Jdot qd of the origin, m/s^2
+  Vector2 com = Vector2::Zero();           ///< centre of mass, m
+  Matrix2N com_jacobian;                   ///< d com / dq (2 x n)
+  Vector2 com_bias = Vector2::Zero();      ///< Jdot qd of the centre of mass
+  Vector2 com_velocity = Vector2::Zero();  ///< m/s
   /// R(angle) v
   Vector2 rotate(const Vector2& v) const {
     return Vector2(cos * v.x() - sin * v.y(), sin * v.x() + cos * v.y());

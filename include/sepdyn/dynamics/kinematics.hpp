@@ -29,11 +29,8 @@ void forward_kinematics(const Model& model,
                         const Eigen::Ref<const Eigen::VectorXd>& qd);
 
 /// Kinematics of the point `local` (body frame) of body `body`; needs forward_kinematics first.
-void point_kinematics(const Model& model,
-                      const Data& data,
-                      int body,
-                      const Vector2& local,
-                      PointKinematics& out);
+void point_kinematics(
+    const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out);
 
 /// Position in S of the point `local` of body `body`; needs forward_kinematics first.
 Vector2 point_position(const Data& data, int body, const Vector2& local);

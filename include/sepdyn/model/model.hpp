@@ -36,9 +36,9 @@ enum class AngleReference {
 
 /// A rigid body of the influenced subsystem.
 struct BodySpec {
-  std::string name;              ///< unique name
-  double mass = 0.0;             ///< kg, >= 0
-  double inertia = 0.0;          ///< kg m^2 about the centre of mass, axis normal to the plane
+  std::string name;      ///< unique name
+  double mass = 0.0;     ///< kg, >= 0
+  double inertia = 0.0;  ///< kg m^2 about the centre of mass, axis normal to the plane
   /// kg m^2 about the vertical axis through the centre of mass, used only by a spinning base.
   /// Taken independent of the body's orientation (inertia isotropic in the plane). Defaults to
   /// `inertia` when not set.
@@ -95,8 +95,8 @@ std::string default_base_coordinate_name(BaseAxis axis);
 /// Actuator: a torque between two bodies (a hip muscle pair, an ankle torque against the base).
 struct ActuatorSpec {
   std::string name;
-  std::string body;          ///< the torque acts on this body, positive along `sense`
-  std::string reaction_body; ///< and its reaction on this one; empty: no reaction (external)
+  std::string body;           ///< the torque acts on this body, positive along `sense`
+  std::string reaction_body;  ///< and its reaction on this one; empty: no reaction (external)
   AngleSense sense = AngleSense::CounterClockwise;
 };
 
@@ -159,7 +159,7 @@ class Model {
   const Eigen::MatrixXd& actuator_map() const { return actuator_map_; }
   double gravity() const { return gravity_; }  ///< m/s^2, along -y
   bool has_spin() const { return spin_index_ >= 0; }
-  int spin_index() const { return spin_index_; }  ///< index of beta in q, -1 without spin
+  int spin_index() const { return spin_index_; }       ///< index of beta in q, -1 without spin
   double spin_radius() const { return spin_radius_; }  ///< distance of the axis from x = 0, m
   const std::string& name() const { return name_; }
 
@@ -205,14 +205,20 @@ class ModelBuilder {
   ModelBuilder& add_body(BodySpec body);
   /// Joins `child` to the base by a floating joint: coordinates (x_name, y_name) are the position
   /// of the child's point `child_point` in the base frame, `angle_name` its angle.
-  ModelBuilder& add_floating(const std::string& child, const std::string& x_name,
-                             const std::string& y_name, const std::string& angle_name,
-                             Vector2 child_point = Vector2::Zero(), AngleOptions angle = {});
+  ModelBuilder& add_floating(const std::string& child,
+                             const std::string& x_name,
+                             const std::string& y_name,
+                             const std::string& angle_name,
+                             Vector2 child_point = Vector2::Zero(),
+                             AngleOptions angle = {});
   /// Joins `child` to `parent` (a body or the base) by a revolute joint at `parent_point` (parent
   /// frame) = `child_point` (child frame), with angle coordinate `angle_name`.
-  ModelBuilder& add_revolute(const std::string& parent, const std::string& child,
-                             Vector2 parent_point, Vector2 child_point,
-                             const std::string& angle_name, AngleOptions angle = {});
+  ModelBuilder& add_revolute(const std::string& parent,
+                             const std::string& child,
+                             Vector2 parent_point,
+                             Vector2 child_point,
+                             const std::string& angle_name,
+                             AngleOptions angle = {});
   /// Names a point fixed on a body (or the base).
   ModelBuilder& add_point(const std::string& name, const std::string& body, Vector2 local);
   /// Adds an actuator.

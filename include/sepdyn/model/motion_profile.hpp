@@ -51,13 +51,16 @@ class MotionProfile {
   /// initial + rate t.
   static MotionProfile constant_rate(double initial, double rate);
   /// offset + amplitude sin(angular_frequency t + phase).
-  static MotionProfile sine(double amplitude, double angular_frequency, double phase = 0.0,
+  static MotionProfile sine(double amplitude,
+                            double angular_frequency,
+                            double phase = 0.0,
                             double offset = 0.0);
   /// Smooth ramp from `from` to `to`, see SmoothRamp.
   static MotionProfile smooth_ramp(double from, double to, double start, double duration);
   /// Natural cubic spline through a table; times strictly increasing, at least 2 rows.
   /// Throws InputError naming `field` otherwise.
-  static MotionProfile table(std::vector<double> time, std::vector<double> value,
+  static MotionProfile table(std::vector<double> time,
+                             std::vector<double> value,
                              const std::string& field = "table");
   /// Reads a two-column CSV (time, value; an optional header line) into a table profile.
   static MotionProfile table_from_csv(const std::string& path);

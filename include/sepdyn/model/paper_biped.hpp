@@ -17,13 +17,13 @@ namespace sepdyn {
 
 /// Parameters (SI) of the paper's biped; defaults are the paper's.
 struct PaperBipedParameters {
-  double r = 3.0;                    ///< distance of the spin axis, m
-  double l2 = 1.0, l3 = 1.0;         ///< leg lengths (hip to foot), m
-  double k1 = 0.28;                  ///< hip to torso centre of mass, m
-  double k2 = 0.46, k3 = 0.46;       ///< hip to leg centre of mass, m
-  double I1 = 3.25, I2 = 1.4, I3 = 1.4;  ///< inertias about the centres of mass, kg m^2
+  double r = 3.0;                          ///< distance of the spin axis, m
+  double l2 = 1.0, l3 = 1.0;               ///< leg lengths (hip to foot), m
+  double k1 = 0.28;                        ///< hip to torso centre of mass, m
+  double k2 = 0.46, k3 = 0.46;             ///< hip to leg centre of mass, m
+  double I1 = 3.25, I2 = 1.4, I3 = 1.4;    ///< inertias about the centres of mass, kg m^2
   double m1 = 50.0, m2 = 12.0, m3 = 12.0;  ///< masses, kg
-  double g = 10.0;                   ///< m/s^2
+  double g = 10.0;                         ///< m/s^2
   /// Add stance-ankle actuators ankle2, ankle3 (torque of the platform on the leg) after the three
   /// hip actuators u12, u13, u23.
   bool ankle_actuators = false;
@@ -47,7 +47,8 @@ std::vector<ContactSpec> paper_single_support();
 
 /// Full coordinates (dim 6, beta = 0) of the biped standing with the hip above the platform
 /// origin offset, feet at +-half_stance: th2 = pi - asin(half_stance / l2), th3 = pi + asin(...).
-Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p, double half_stance,
+Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p,
+                                          double half_stance,
                                           double th1 = 0.0);
 
 }  // namespace sepdyn

@@ -33,7 +33,7 @@ struct IntegratorOptions {
   double absolute_tolerance = 1e-10;  ///< adaptive methods
   double max_step = 0.0;              ///< adaptive methods; 0: no limit, s
   double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
-  long max_steps = 1000000;           ///< adaptive methods: steps allowed between two outputs
+  long max_steps = 100000;            ///< adaptive methods: steps allowed between two outputs
 };
 
 /// Counters since reset().

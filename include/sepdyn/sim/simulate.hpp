@@ -12,9 +12,9 @@ namespace sepdyn {
 
 /// Settings of a run.
 struct SimulationOptions {
-  double start_time = 0.0;       ///< s
-  double end_time = 10.0;        ///< s
-  double output_interval = 0.01; ///< s between recorded samples
+  double start_time = 0.0;        ///< s
+  double end_time = 10.0;         ///< s
+  double output_interval = 0.01;  ///< s between recorded samples
   IntegratorOptions integrator;
 };
 
@@ -40,7 +40,10 @@ Trajectory make_trajectory(const System& system);
 
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
 /// SimulationError if the state is not finite or the evaluation fails.
-void record_sample(const System& system, double t, const Eigen::VectorXd& x, Workspace& ws,
+void record_sample(const System& system,
+                   double t,
+                   const Eigen::VectorXd& x,
+                   Workspace& ws,
                    Trajectory& trajectory);
 
 /// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad

@@ -22,7 +22,9 @@ class Trajectory {
   /// Index of a column; throws InputError if unknown.
   std::size_t column(const std::string& name) const;
   bool has_column(const std::string& name) const;
-  double at(std::size_t row, std::size_t column) const { return values_[row * num_columns() + column]; }
+  double at(std::size_t row, std::size_t column) const {
+    return values_[row * num_columns() + column];
+  }
   double at(std::size_t row, const std::string& name) const { return at(row, column(name)); }
   /// A whole column as a vector.
   std::vector<double> series(const std::string& name) const;

@@ -1,0 +1,110 @@
+// The Eq. 8 solve: the equations of motion and the twice-differentiated constraints hold, the
+// base receives the opposite force, and prescribed coordinates enter as kinematics.
+
+#include "sepdyn/contact/constrained_dynamics.hpp"
+
+#include "support/test_models.hpp"
+#include <gtest/gtest.h>
+
+#include "sepdyn/dynamics/dynamics.hpp"
+
+namespace sepdyn {
+namespace {
+
+using test::MatrixNear;
+
+std::vector<ContactSpec> tip_contact() {
+  ContactSpec a;
+  a.name = "tip";
+  a.point = "tip";
+  a.base_point = {0.1, 0.0};
+  return {a};
+}
+
+TEST(ConstrainedDynamics, EquationsOfMotionAndConstraintsHold) {
+  const Model model = test::feature_model();
+  const auto contacts = compile_contacts(model, tip_contact());
+  const int n = model.num_coordinates();
+  Data data(model);
+  ConstrainedData out(model, contacts.size());
+  const Eigen::VectorXd q = test::random_vector(n, 31, 1.0);
+  const Eigen::VectorXd qd = test::random_vector(n, 32, 1.0);
+  forward_kinematics(model, data, q, qd);
+  VectorN tau = test::random_vector(n, 33, 5.0);
+  VectorN qdd_p = VectorN::Zero(n);
+  const double alpha = 3.0;
+  ASSERT_EQ(
+      constrained_dynamics(model, data, contacts, {ContactMode::Stuck}, tau, qdd_p, alpha, out),
+      SolveStatus::Ok);
+  const Eigen::MatrixXd M = data.mass_matrix;
+  const Eigen::VectorXd h = data.bias;
+  const ContactKinematics& k = out.contacts[0];
+  const Eigen::MatrixXd J = k.jacobian;
+  const Eigen::VectorXd lambda = out.contact_force[0];
+  const Eigen::VectorXd qdd = out.qdd;
+  // M qdd + h = tau + J^T lambda
+  EXPECT_TRUE(MatrixNear(M * qdd + h, tau + J.transpose() * lambda, 1e-10));
+  // J qdd + Jdot qd = -2 alpha gdot - alpha^2 g
+  EXPECT_TRUE(
+      MatrixNear(J * qdd + k.bias, -2.0 * alpha * k.gap_rate - alpha * alpha * k.gap, 1e-10));
+  ASSERT_GT(lambda.norm(), 1e-3);
+}
+
+TEST(ConstrainedDynamics, TheBaseFeelsTheOppositeForce) {
+  // Gamma_1 = -Gamma_2: the generalized contact force J^T lambda is the force f on the body at P
+  // plus -f on the base at the base point under P, each through its own point Jacobian
+  const Model model = test::feature_model();
+  const auto contacts = compile_contacts(model, tip_contact());
+  const int n = model.num_coordinates();
+  Data data(model);
+  ConstrainedData out(model, contacts.size());
+  const Eigen::VectorXd q = test::random_vector(n, 41, 1.0);
+  forward_kinematics(model, data, q, test::random_vector(n, 42, 1.0));
+  ASSERT_EQ(constrained_dynamics(model, data, contacts, {ContactMode::Stuck}, VectorN::Zero(n),
+                                 VectorN::Zero(n), 0.0, out),
+            SolveStatus::Ok);
+  const Eigen::VectorXd generalized = out.contacts[0].jacobian.transpose() * out.contact_force[0];
+  const Contact& c = contacts[0];
+  const BodyKinematics& base = data.bodies[0];
+  const Vector2 f_S = out.contact_force[0][0] * base.rotate(c.tangent) +
+                      out.contact_force[0][1] * base.rotate(c.normal);
+  PointKinematics on_body, on_base;
+  point_kinematics(model, data, c.body, c.local, on_body);
+  const Vector2 under_p = base_rotation(data).transpose() * (on_body.position - base.origin);
+  point_kinematics(model, data, 0, under_p, on_base);
+  const Eigen::VectorXd expected =
+      on_body.jacobian.transpose() * f_S - on_base.jacobian.transpose() * f_S;
+  ASSERT_GT(f_S.norm(), 1e-3);
+  EXPECT_TRUE(MatrixNear(generalized, expected, 1e-10));
+  // the body's root coordinates (in the base frame) carry f expressed in the base frame
+  const Vector2 f_B = base_rotation(data).transpose() * f_S;
+  EXPECT_NEAR(generalized[model.coordinate_index("x")], f_B.x(), 1e-10);
+  EXPECT_NEAR(generalized[model.coordinate_index("y")], f_B.y(), 1e-10);
+}
+
+TEST(ConstrainedDynamics, SingularConstraintsAreReported) {
+  // two stuck contacts on one point duplicate their rows: J M^-1 J^T is singular
+  const Model model = test::feature_model();
+  auto specs = tip_contact();
+  ContactSpec dup = specs[0];
+  dup.name = "again";
+  specs.push_back(dup);
+  const auto contacts = compile_contacts(model, specs);
+  const int n = model.num_coordinates();
+  Data data(model);
+  ConstrainedData out(model, contacts.size());
+  forward_kinematics(model, data, test::random_vector(n, 51), test::random_vector(n, 52));
+  EXPECT_EQ(constrained_dynamics(model, data, contacts, {ContactMode::Stuck, ContactMode::Stuck},
+                                 VectorN::Zero(n), VectorN::Zero(n), 0.0, out),
+            SolveStatus::ConstraintsSingular);
+  // a separated contact adds no rows
+  EXPECT_EQ(
+      constrained_dynamics(model, data, contacts, {ContactMode::Stuck, ContactMode::Separated},
+                           VectorN::Zero(n), VectorN::Zero(n), 0.0, out),
+      SolveStatus::Ok);
+  EXPECT_EQ(out.num_rows, 2);
+  EXPECT_EQ(out.contact_force[1], Vector2::Zero());
+}
+
+}  // namespace
+}  // namespace sepdyn

@@ -1,0 +1,124 @@
+// Contact gap kinematics against finite differences, on a base that translates and tilts.
+
+#include "sepdyn/contact/contact.hpp"
+
+#include "support/finite_difference.hpp"
+#include "support/test_models.hpp"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+namespace {
+
+using test::derivative;
+using test::MatrixNear;
+
+ContactSpec tip_contact() {
+  ContactSpec s;
+  s.name = "tip";
+  s.point = "tip";
+  s.base_point = {0.3, -0.2};
+  s.normal = {0.2, 1.0};  // a sloped surface
+  return s;
+}
+
+void gap(const Model& model,
+         const Contact& c,
+         const Eigen::VectorXd& q,
+         const Eigen::VectorXd& qd,
+         ContactKinematics& out) {
+  Data data(model);
+  forward_kinematics(model, data, q, qd);
+  out.jacobian = Matrix2N::Zero(2, q.size());
+  contact_kinematics(model, data, c, out);
+}
+
+TEST(ContactKinematics, GapDerivativesMatchFiniteDifferences) {
+  const Model model = test::feature_model();
+  const Contact c = compile_contacts(model, {tip_contact()}).front();
+  const int n = model.num_coordinates();
+  const Eigen::VectorXd q = test::random_vector(n, 5, 1.0);
+  const Eigen::VectorXd qd = test::random_vector(n, 6, 1.5);
+  ContactKinematics k;
+  gap(model, c, q, qd, k);
+  Eigen::MatrixXd J_fd(2, n);
+  for (int j = 0; j < n; ++j) {
+    J_fd.col(j) = derivative(
+        [&](double s) {
+          ContactKinematics ks;
+          Eigen::VectorXd qs = q;
+          qs[j] += s;
+          gap(model, c, qs, qd, ks);
+          return Vector2(ks.gap);
+        },
+        1e-3);
+  }
+  const Vector2 bias_fd = derivative(
+      [&](double s) {
+        ContactKinematics ks;
+        gap(model, c, q + s * qd, qd, ks);
+        return Vector2(ks.jacobian * qd);
+      },
+      1e-3);
+  ASSERT_GT(k.jacobian.norm(), 1.0);
+  ASSERT_GT(k.bias.norm(), 0.1);
+  EXPECT_TRUE(MatrixNear(k.jacobian, J_fd, 1e-8));
+  EXPECT_TRUE(MatrixNear(k.bias, bias_fd, 1e-8));
+  EXPECT_TRUE(MatrixNear(k.gap_rate, k.jacobian * qd, 1e-12));
+}
+
+TEST(ContactKinematics, GapIsMeasuredInTheContactFrame) {
+  // a unit normal (0, 1) gives tangent (1, 0): the gap is the point's base-frame offset from Q
+  const Model model = test::feature_model();
+  ContactSpec s = tip_contact();
+  s.normal = {0.0, 2.0};
+  const Contact c = compile_contacts(model, {s}).front();
+  EXPECT_NEAR((c.normal - Vector2(0.0, 1.0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((c.tangent - Vector2(1.0, 0.0)).norm(), 0.0, 1e-15);
+  const int n = model.num_coordinates();
+  const Eigen::VectorXd q = test::random_vector(n, 9, 1.0);
+  Data data(model);
+  forward_kinematics(model, data, q, Eigen::VectorXd::Zero(n));
+  ContactKinematics k;
+  contact_kinematics(model, data, c, k);
+  const Matrix2 R = base_rotation(data);
+  const Vector2 expected =
+      R.transpose() * (k.point.position - data.bodies[0].origin) - s.base_point;
+  EXPECT_NEAR((k.gap - expected).norm(), 0.0, 1e-14);
+}
+
+TEST(ContactSpecs, InvalidSpecsAreRejectedWithTheField) {
+  const Model model = test::feature_model();
+  ContactSpec s = tip_contact();
+  s.point = "nose";
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "contacts.tip.point = 'nose': unknown point of model 'feature-model'")));
+  s = tip_contact();
+  s.normal = {0.0, 0.0};
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("contacts.tip.normal")));
+  s = tip_contact();
+  s.friction_kinetic = 2.0;
+  s.friction_static = 1.0;
+  EXPECT_THAT(
+      [&] { compile_contacts(model, {s}); },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+          "contacts.tip.friction_kinetic = 2: must be finite, >= 0 and <= friction_static")));
+  s = tip_contact();
+  s.point = "mark";
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("must be a point of a body, not of the base")));
+  EXPECT_THAT(
+      [&] {
+        compile_contacts(model, {tip_contact(), tip_contact()});
+      },
+      ::testing::ThrowsMessage<InputError>(
+          ::testing::HasSubstr("contacts[1].name = 'tip': is used by another contact")));
+}
+
+}  // namespace
+}  // namespace sepdyn

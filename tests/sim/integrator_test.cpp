@@ -1,0 +1,94 @@
+// Integrators: agreement with a tight reference, RK4's fourth-order convergence, and a failed
+// run that keeps what it recorded.
+
+#include "sepdyn/sim/integrator.hpp"
+
+#include <cmath>
+
+#include "support/test_models.hpp"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/sim/paper_cases.hpp"
+
+namespace sepdyn {
+namespace {
+
+double final_th1(IntegratorKind kind, double rtol, double step = 1e-3) {
+  Scenario s = paper_double_support_case(2);
+  s.simulation.end_time = 2.0;
+  s.simulation.output_interval = 0.05;
+  s.simulation.integrator.kind = kind;
+  s.simulation.integrator.relative_tolerance = rtol;
+  s.simulation.integrator.absolute_tolerance = rtol * 1e-2;
+  s.simulation.integrator.fixed_step = step;
+  const SimulationResult r = run(s);
+  EXPECT_TRUE(r.completed) << r.error;
+  return r.trajectory.at(r.trajectory.num_rows() - 1, "th1");
+}
+
+TEST(Integrators, AllMethodsAgreeWithATightReference) {
+  const double reference = final_th1(IntegratorKind::ArkodeErk, 1e-13);
+  EXPECT_NEAR(final_th1(IntegratorKind::CvodeBdf, 1e-10), reference, 1e-7);
+  EXPECT_NEAR(final_th1(IntegratorKind::CvodeAdams, 1e-10), reference, 1e-7);
+  EXPECT_NEAR(final_th1(IntegratorKind::ArkodeErk, 1e-10), reference, 1e-7);
+  EXPECT_NEAR(final_th1(IntegratorKind::Rk4, 0.0 + 1e-8, 1e-3), reference, 1e-7);
+}
+
+TEST(Integrators, Rk4ConvergesAtFourthOrder) {
+  const double reference = final_th1(IntegratorKind::ArkodeErk, 1e-13);
+  // steps that divide the output interval (0.05 s), so they are not shortened
+  const double e1 = std::abs(final_th1(IntegratorKind::Rk4, 1e-8, 0.025) - reference);
+  const double e2 = std::abs(final_th1(IntegratorKind::Rk4, 1e-8, 0.0125) - reference);
+  ASSERT_GT(e2, 0.0);
+  const double order = std::log2(e1 / e2);
+  EXPECT_NEAR(order, 4.0, 0.5);
+}
+
+TEST(Integrators, OptionsAreValidated) {
+  Scenario s = paper_double_support_case(1);
+  IntegratorOptions o;
+  o.relative_tolerance = -1.0;
+  EXPECT_THAT([&] { make_integrator(*s.system, o); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("simulation.rtol = -1: must be finite and > 0")));
+  EXPECT_THAT([] { integrator_from_string("euler", "simulation.integrator"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "simulation.integrator = 'euler': expected one of cvode-bdf, cvode-adams")));
+}
+
+// a controller that breaks at t = 0.5 s
+class BreaksAtHalfASecond final : public Controller {
+ public:
+  void compute(const ControlInput& in, VectorU& u) const override {
+    u.setZero(in.model.num_actuators());
+    if (in.time > 0.5) u[0] = std::numeric_limits<double>::quiet_NaN();
+  }
+  std::string describe() const override { return "broken"; }
+};
+
+TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
+  for (IntegratorKind kind :
+       {IntegratorKind::CvodeBdf, IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+    const PaperBipedParameters p;
+    Model model = paper_biped(p);
+    System system(std::move(model), paper_double_support(0.7),
+                  std::make_unique<BreaksAtHalfASecond>());
+    SimulationOptions o;
+    o.end_time = 2.0;
+    o.output_interval = 0.1;
+    o.integrator.kind = kind;
+    const SimulationResult r = simulate(
+        system, system.make_state(paper_double_support_pose(p, 0.7), Eigen::VectorXd::Zero(6)), o);
+    EXPECT_FALSE(r.completed) << to_string(kind);
+    // t = 0 .. 0.4 at least (a method that steps past 0.5 to interpolate fails before 0.5)
+    EXPECT_GE(r.trajectory.num_rows(), 5u) << to_string(kind);
+    EXPECT_LE(r.trajectory.num_rows(), 7u) << to_string(kind);
+    EXPECT_NEAR(r.failed_at, 0.5, 0.1) << to_string(kind);
+    EXPECT_THAT(r.error, ::testing::HasSubstr("non-finite")) << to_string(kind);
+  }
+}
+
+}  // namespace
+}  // namespace sepdyn
