@@ -5,15 +5,27 @@ namespace sepdyn {
 const MatrixN& mass_matrix(const Model& model, Data& data) {
   MatrixN& M = data.mass_matrix;
   M.setZero();
+  const int n = model.num_coordinates();
   const auto& bodies = model.bodies();
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const Matrix2N& J = data.bodies[b].com_jacobian;
-    // M += m J^T J + I a a^T
-    M.noalias() += body.mass * J.transpose() * J;
-    for (const auto& [i, ci] : body.angle_terms) {
-      for (const auto& [j, cj] : body.angle_terms) M(i, j) += body.inertia * ci * cj;
+    // upper triangle of M += m J^T J (plain loops: J is 2 x n and mostly zero columns, where a
+    // general product would pack and dispatch)
+    for (int i = 0; i < n; ++i) {
+      const double a0 = body.mass * J(0, i), a1 = body.mass * J(1, i);
+      if (a0 == 0.0 && a1 == 0.0) continue;
+      for (int j = i; j < n; ++j) M(i, j) += a0 * J(0, j) + a1 * J(1, j);
     }
+    // + I a a^T
+    for (const auto& [i, ci] : body.angle_terms) {
+      for (const auto& [j, cj] : body.angle_terms) {
+        if (j >= i) M(i, j) += body.inertia * ci * cj;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) M(i, j) = M(j, i);
   }
   for (const BaseCoordinate& c : model.base_coordinates()) M(c.index, c.index) += c.spec.inertia;
   if (model.has_spin()) {
