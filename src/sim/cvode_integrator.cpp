@@ -2,8 +2,6 @@
 
 #include "integrators.hpp"
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -13,13 +11,10 @@
 namespace sepdyn::detail {
 namespace {
 
-class CvodeIntegrator final : public Integrator {
+class CvodeIntegrator final : public SundialsIntegrator {
  public:
   CvodeIntegrator(const System& system, const IntegratorOptions& options)
-      : context_(system), options_(options), n_(system.state_size()) {
-    SEPDYN_DEMAND(SUNContext_Create(nullptr, &sun_) == 0);
-    y_ = N_VNew_Serial(n_, sun_);
-    N_VConst(0.0, y_);
+      : SundialsIntegrator(system, options) {
     const bool bdf = options.kind == IntegratorKind::CvodeBdf;
     mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, sun_);
     SEPDYN_DEMAND(mem_ != nullptr);
@@ -44,27 +39,16 @@ class CvodeIntegrator final : public Integrator {
     if (linear_) SUNLinSolFree(linear_);
     if (matrix_) SUNMatDestroy(matrix_);
     if (nonlinear_) SUNNonlinSolFree(nonlinear_);
-    N_VDestroy(y_);
-    SUNContext_Free(&sun_);
   }
 
   void reset(double t0, const Eigen::VectorXd& x0) override {
-    SEPDYN_DEMAND(x0.size() == n_);
-    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y_), n_) = x0;
+    load(t0, x0);
     SEPDYN_DEMAND(CVodeReInit(mem_, t0, y_) == CV_SUCCESS);
-    t_ = t0;
-    context_.message.clear();
   }
 
   void advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
-    const int flag = CVode(mem_, t, y_, &t_, CV_NORMAL);
-    if (flag < 0) {
-      throw SimulationError("CVODE failed (flag " + std::to_string(flag) + ") " +
-                                (context_.message.empty() ? "" : context_.message),
-                            t_);
-    }
-    x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y_), n_);
+    finish(CVode(mem_, t, y_, &t_, CV_NORMAL), "CVODE", x);
   }
 
   IntegratorStats stats() const override {
@@ -76,24 +60,10 @@ class CvodeIntegrator final : public Integrator {
   }
 
  private:
-  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
-    return evaluate_rhs(*static_cast<RhsContext*>(user), t, N_VGetArrayPointer(y),
-                        N_VGetArrayPointer(ydot));
-  }
-  static void error_handler(int, const char* module, const char* function, char* msg, void* user) {
-    record_solver_message(*static_cast<RhsContext*>(user), module, function, msg);
-  }
-
-  RhsContext context_;
-  IntegratorOptions options_;
-  sunindextype n_;
-  SUNContext sun_ = nullptr;
-  N_Vector y_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver linear_ = nullptr;
   SUNNonlinearSolver nonlinear_ = nullptr;
   void* mem_ = nullptr;
-  double t_ = 0.0;
 };
 
 }  // namespace

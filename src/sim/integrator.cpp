@@ -98,5 +98,44 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   return retry ? 1 : -1;
 }
 
+SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOptions& options)
+    : context_(system), options_(options), n_(system.state_size()) {
+  SEPDYN_DEMAND(SUNContext_Create(nullptr, &sun_) == 0);
+  y_ = N_VNew_Serial(n_, sun_);
+  N_VConst(0.0, y_);
+}
+
+SundialsIntegrator::~SundialsIntegrator() {
+  N_VDestroy(y_);
+  SUNContext_Free(&sun_);
+}
+
+void SundialsIntegrator::load(double t0, const Eigen::VectorXd& x0) {
+  SEPDYN_DEMAND(x0.size() == n_);
+  Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y_), n_) = x0;
+  t_ = t0;
+  context_.message.clear();
+  context_.failures = 0;
+}
+
+void SundialsIntegrator::finish(int flag, const char* solver, Eigen::VectorXd& x) const {
+  if (flag < 0) {
+    throw SimulationError(
+        std::string(solver) + " failed (flag " + std::to_string(flag) + ") " + context_.message,
+        t_);
+  }
+  x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y_), n_);
+}
+
+int SundialsIntegrator::rhs(double t, N_Vector y, N_Vector ydot, void* user) {
+  return evaluate_rhs(*static_cast<RhsContext*>(user), t, N_VGetArrayPointer(y),
+                      N_VGetArrayPointer(ydot));
+}
+
+void SundialsIntegrator::error_handler(
+    int, const char* module, const char* function, char* msg, void* user) {
+  record_solver_message(*static_cast<RhsContext*>(user), module, function, msg);
+}
+
 }  // namespace detail
 }  // namespace sepdyn

@@ -3,6 +3,9 @@
 
 #include <string>
 
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
 #include "sepdyn/sim/integrator.hpp"
 
 namespace sepdyn::detail {
@@ -30,6 +33,27 @@ void record_solver_message(RhsContext& context,
 /// smaller step), -1 unrecoverable (a singular solve, or non-finite values that keep coming
 /// back within one output interval: the model's fault, not the step's).
 int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot);
+
+/// What the SUNDIALS integrators share: the context, the state vector, the callbacks, and turning
+/// a solver flag into a SimulationError.
+class SundialsIntegrator : public Integrator {
+ protected:
+  SundialsIntegrator(const System& system, const IntegratorOptions& options);
+  ~SundialsIntegrator() override;
+  /// Copies x0 into the solver's vector and clears the last error.
+  void load(double t0, const Eigen::VectorXd& x0);
+  /// Throws SimulationError naming `solver` if `flag` < 0, else copies the state out.
+  void finish(int flag, const char* solver, Eigen::VectorXd& x) const;
+  static int rhs(double t, N_Vector y, N_Vector ydot, void* user);
+  static void error_handler(int, const char* module, const char* function, char* msg, void* user);
+
+  RhsContext context_;
+  IntegratorOptions options_;
+  sunindextype n_;
+  SUNContext sun_ = nullptr;
+  N_Vector y_ = nullptr;
+  double t_ = 0.0;
+};
 
 std::unique_ptr<Integrator> make_cvode(const System& system, const IntegratorOptions& options);
 std::unique_ptr<Integrator> make_arkode(const System& system, const IntegratorOptions& options);
