@@ -8,6 +8,7 @@ add_library(sepdyn
   dynamics/dynamics.cpp
   contact/contact.cpp
   contact/constrained_dynamics.cpp
+  contact/schur_solve.cpp
   control/controller.cpp
   sim/system.cpp
   sim/integrator.cpp

@@ -1,5 +1,7 @@
 #include "sepdyn/contact/constrained_dynamics.hpp"
 
+#include "schur_solve.hpp"
+
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
 
@@ -50,9 +52,6 @@ SolveStatus constrained_dynamics(const Model& model,
     out.free_force[i] = f;
     for (int j = 0; j < nd; ++j) out.mass_dd(i, j) = M(d[i], d[j]);
   }
-  out.mass_llt.compute(out.mass_dd);
-  if (out.mass_llt.info() != Eigen::Success) return SolveStatus::MassMatrixNotPositiveDefinite;
-  out.free_acceleration = out.mass_llt.solve(out.free_force);
 
   // active constraint rows
   int rows = 0;
@@ -78,25 +77,15 @@ SolveStatus constrained_dynamics(const Model& model,
     }
   }
 
-  out.qdd = qdd_prescribed;
-  if (rows > 0) {
-    // Schur complement A = J M^-1 J^T, lambda = -A^-1 (J M^-1 f + rhs)
-    out.minv_jt = out.mass_llt.solve(out.jacobian.transpose());
-    out.schur.noalias() = out.jacobian * out.minv_jt;
-    out.schur_llt.compute(out.schur);
-    if (out.schur_llt.info() != Eigen::Success) return SolveStatus::ConstraintsSingular;
-    out.rhs.noalias() += out.jacobian * out.free_acceleration;
-    out.lambda = -out.schur_llt.solve(out.rhs);
-    out.free_acceleration.noalias() += out.minv_jt * out.lambda;
-    r = 0;
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
-      if (modes[c] == ContactMode::Separated) continue;
-      out.contact_force[c] = Vector2(out.lambda[r], out.lambda[r + 1]);
-      r += 2;
-    }
-  } else {
-    out.lambda.resize(0);
+  const SolveStatus status = schur_solve(out);
+  if (status != SolveStatus::Ok) return status;
+  r = 0;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    if (modes[c] == ContactMode::Separated) continue;
+    out.contact_force[c] = Vector2(out.lambda[r], out.lambda[r + 1]);
+    r += 2;
   }
+  out.qdd = qdd_prescribed;
   for (int i = 0; i < nd; ++i) out.qdd[d[i]] = out.free_acceleration[i];
   return SolveStatus::Ok;
 }

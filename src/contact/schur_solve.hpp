@@ -1,0 +1,15 @@
+#pragma once
+// Private: the linear algebra of Eq. 8 on assembled M_dd, f_d, J_d and the constraint rhs.
+
+#include "sepdyn/contact/constrained_dynamics.hpp"
+
+namespace sepdyn {
+
+/// From out.mass_dd, out.free_force, out.jacobian, out.rhs (num_rows rows), computes
+/// out.free_acceleration (the dynamic accelerations) and out.lambda:
+///   M a0 = f,  (J M^-1 J^T) lambda = -(J a0 + rhs),  a = a0 + M^-1 J^T lambda.
+/// Small sizes run on fixed-size Eigen types (unrolled at compile time), the rest on the
+/// fixed-capacity dynamic types.
+SolveStatus schur_solve(ConstrainedData& out);
+
+}  // namespace sepdyn
