@@ -1,3 +1,27 @@
+# the report's charting library comes from the npm registry (web/package.json, pinned in
+# web/package-lock.json) and is bundled into the binary
+set(SEPDYN_WEB ${PROJECT_SOURCE_DIR}/web)
+set(UPLOT_DIST ${SEPDYN_WEB}/node_modules/uplot/dist)
+if(NOT EXISTS ${UPLOT_DIST}/uPlot.iife.min.js)
+  find_program(NPM npm)
+  if(NOT NPM)
+    message(FATAL_ERROR "npm is needed once to fetch uPlot for report.html (apt-get install npm)")
+  endif()
+  execute_process(COMMAND ${NPM} ci --no-audit --no-fund WORKING_DIRECTORY ${SEPDYN_WEB}
+                  RESULT_VARIABLE npm_result)
+  if(NOT npm_result EQUAL 0)
+    message(FATAL_ERROR "npm ci in ${SEPDYN_WEB} failed (${npm_result})")
+  endif()
+endif()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DTEMPLATE=${SEPDYN_WEB}/report.html
+          -DUPLOT_JS=${UPLOT_DIST}/uPlot.iife.min.js -DUPLOT_CSS=${UPLOT_DIST}/uPlot.min.css
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${SEPDYN_WEB}/report.html ${UPLOT_DIST}/uPlot.iife.min.js ${UPLOT_DIST}/uPlot.min.css
+          ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  COMMENT "Embedding the report template and uPlot")
+
 add_library(sepdyn
   common/error.cpp
   model/motion_profile.cpp
@@ -10,6 +34,7 @@ add_library(sepdyn
   contact/constrained_dynamics.cpp
   contact/schur_solve.cpp
   control/controller.cpp
+  control/ankle.cpp
   sim/system.cpp
   sim/integrator.cpp
   sim/cvode_integrator.cpp
@@ -18,11 +43,18 @@ add_library(sepdyn
   sim/trajectory.cpp
   sim/simulate.cpp
   sim/paper_cases.cpp
+  sim/initial_state.cpp
   io/csv.cpp
+  io/yaml_reader.cpp
+  io/scenario_file.cpp
+  io/summary.cpp
+  io/report.cpp
+  io/run_outputs.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
-target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(sepdyn
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE sepdyn_options SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared)
+          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER)

@@ -1,3 +1,11 @@
-add_executable(sepdyn_cli main.cpp)
+file(GLOB_RECURSE SEPDYN_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
+  DEPENDS ${SEPDYN_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
+  COMMENT "Embedding the example scenarios")
+add_executable(sepdyn_cli main.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 set_target_properties(sepdyn_cli PROPERTIES OUTPUT_NAME sepdyn)
+target_include_directories(sepdyn_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sepdyn_cli PRIVATE sepdyn sepdyn_options CLI11::CLI11)

@@ -1,14 +1,14 @@
-// The sepdyn command.
+// The sepdyn command: run, check and list scenarios.
 
+#include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
+#include "builtin_scenarios.hpp"
 #include <CLI/CLI.hpp>
 
 #include "sepdyn/common/error.hpp"
-#include "sepdyn/io/csv.hpp"
-#include "sepdyn/sim/paper_cases.hpp"
+#include "sepdyn/io/run_outputs.hpp"
 
 namespace {
 
@@ -16,53 +16,100 @@ namespace {
 constexpr int kOk = 0;
 constexpr int kInputError = 2;
 constexpr int kSimulationFailed = 3;
+constexpr int kInternalError = 4;
 
-struct BuiltIn {
-  const char* name;
-  const char* description;
-  int paper_case;
-};
-constexpr BuiltIn kBuiltIns[] = {
-    {"paper-case1", "paper case 1: double support, platform spinning at betad = 1 rad/s, 10 s", 1},
-    {"paper-case2", "paper case 2: double support, betad = sin(pi t), 10 s", 2},
-};
-
-sepdyn::Scenario builtin(const std::string& name) {
-  for (const auto& b : kBuiltIns) {
-    if (name == b.name) return sepdyn::paper_double_support_case(b.paper_case);
+sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides) {
+  if (file.empty()) {
+    const auto& d = sepdyn::builtin::scenarios().front();
+    return sepdyn::parse_scenario(d.text, d.path, overrides);
   }
-  std::string known;
-  for (const auto& b : kBuiltIns) known += std::string(known.empty() ? "" : ", ") + b.name;
-  throw sepdyn::InputError("--builtin = '" + name + "': unknown scenario (known: " + known + ")");
+  return sepdyn::load_scenario(file, overrides);
 }
 
-int run(const std::string& name, const std::string& out_dir, bool quiet) {
-  sepdyn::Scenario scenario = builtin(name);
-  if (!quiet) std::cerr << "sepdyn: running " << scenario.description << "\n";
-  const sepdyn::SimulationResult result = sepdyn::run(scenario);
-  std::filesystem::create_directories(out_dir);
-  const std::string csv = (std::filesystem::path(out_dir) / "timeseries.csv").string();
-  sepdyn::write_csv(result.trajectory, csv);
+// prints progress on stderr once a run has taken more than a second
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+  void operator()(double t, double end) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250))
+      return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\rsepdyn: t = %.2f / %.2f s (%3.0f %%)", t, end, 100.0 * t / end);
+  }
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool quiet_, shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+int run(const std::string& file,
+        const std::string& out_dir,
+        const std::vector<std::string>& sets,
+        bool quiet) {
+  const sepdyn::ScenarioFile scenario = load(file, sets);
+  if (!quiet)
+    std::cerr << "sepdyn: running " << scenario.source << ": " << scenario.scenario.description
+              << "\n";
+  sepdyn::SimulationResult result;
+  {
+    Progress progress(quiet);
+    result = sepdyn::run(scenario.scenario, std::ref(progress));
+  }
+  const auto written = sepdyn::write_outputs(scenario, result, out_dir);
   const auto& tr = result.trajectory;
   if (tr.num_rows() > 0) {
     const std::size_t last = tr.num_rows() - 1;
-    std::printf("t = %.3f s  th1 = %.6f rad\n", tr.at(last, "time"), tr.at(last, "th1"));
-    for (const auto& c : scenario.system->contacts()) {
+    const auto& model = scenario.scenario.system->model();
+    std::printf("t = %.3f s", tr.at(last, "time"));
+    for (int k = 0; k < model.num_body_coordinates(); ++k) {
+      const auto& c = model.coordinates()[k];
+      if (c.is_angle) std::printf("  %s = %.6f rad", c.name.c_str(), tr.at(last, c.name));
+    }
+    std::printf("\n");
+    for (const auto& c : scenario.scenario.system->contacts()) {
       const std::string& n = c.spec.name;
       std::printf("%s: shear = %.3f N  normal = %.3f N\n", n.c_str(), tr.at(last, n + ".shear"),
                   tr.at(last, n + ".normal"));
     }
   }
   if (!quiet) {
-    std::cerr << "sepdyn: " << tr.num_rows() << " samples written to " << csv << " ("
-              << result.stats.steps << " steps, " << result.stats.rhs_evaluations
-              << " right-hand sides, " << result.wall_time * 1e3 << " ms)\n";
+    std::cerr << "sepdyn: " << tr.num_rows() << " samples (" << result.stats.steps << " steps, "
+              << result.stats.rhs_evaluations << " right-hand sides, " << result.wall_time * 1e3
+              << " ms); wrote";
+    for (const auto& w : written) std::cerr << " " << w;
+    std::cerr << "\n";
   }
   if (!result.completed) {
     std::cerr << "sepdyn: simulation failed " << result.error
-              << "; the samples recorded before the failure are kept in " << csv << "\n";
+              << "; the samples recorded before the failure are kept in " << out_dir << "\n";
     return kSimulationFailed;
   }
+  return kOk;
+}
+
+int check(const std::string& file, const std::vector<std::string>& sets) {
+  const sepdyn::ScenarioFile s = load(file, sets);
+  const auto& model = s.scenario.system->model();
+  std::printf("%s: valid\n  model %s: %d coordinates (", s.source.c_str(), model.name().c_str(),
+              model.num_coordinates());
+  for (int k = 0; k < model.num_coordinates(); ++k) {
+    std::printf("%s%s", k ? ", " : "", model.coordinates()[k].name.c_str());
+  }
+  std::printf("), %d integrated\n",
+              static_cast<int>(s.scenario.system->dynamic_coordinates().size()));
+  std::printf("  contacts:");
+  for (const auto& c : s.scenario.system->contacts())
+    std::printf(" %s (%s)", c.spec.name.c_str(), to_string(c.spec.mode));
+  std::printf("\n  controller: %s\n  simulation: %g s, %s, output every %g s\n",
+              s.scenario.system->controller().describe().c_str(), s.scenario.simulation.end_time,
+              to_string(s.scenario.simulation.integrator.kind),
+              s.scenario.simulation.output_interval);
   return kOk;
 }
 
@@ -71,29 +118,46 @@ int run(const std::string& name, const std::string& out_dir, bool quiet) {
 int main(int argc, char** argv) {
   CLI::App app{"sepdyn: dynamics of separable coupled rigid-body systems"};
   app.require_subcommand(1);
-  std::string name = "paper-case1", out_dir = "out";
+  app.footer(
+      "Examples:\n"
+      "  sepdyn run                                   paper case 1 (built in) into out/\n"
+      "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
+      "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
+      "  sepdyn check examples/paper/case2.yaml\n"
+      "  sepdyn list\n"
+      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
+      "error");
+  std::string file, out_dir = "out";
+  std::vector<std::string> sets;
   bool quiet = false;
-  auto* run_cmd = app.add_subcommand("run", "run a scenario and write its time series");
-  run_cmd->add_option("--builtin", name, "built-in scenario to run (see `sepdyn list`)")
-      ->capture_default_str();
+  auto* run_cmd =
+      app.add_subcommand("run", "run a scenario; write timeseries.csv, summary.json, report.html");
+  run_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
   run_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  run_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   run_cmd->add_flag("-q,--quiet", quiet, "print only the final values");
-  run_cmd->footer(
-      "Example:\n  sepdyn run                      # paper case 1 into out/\n"
-      "  sepdyn run --builtin paper-case2 -o out/case2");
-  auto* list_cmd = app.add_subcommand("list", "list the built-in scenarios");
+  auto* check_cmd = app.add_subcommand("check", "validate a scenario file without running it");
+  check_cmd->add_option("file", file, "scenario file")->required();
+  check_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
+  auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*list_cmd) {
-      for (const auto& b : kBuiltIns) std::printf("%-14s %s\n", b.name, b.description);
+      std::printf(
+          "built-in models:\n  paper-biped    the paper's three-link biped on a rotating "
+          "platform\n");
+      std::printf("example scenarios (built in; files under examples/):\n");
+      for (const auto& s : sepdyn::builtin::scenarios())
+        std::printf("  %-28s %s\n", s.path, s.description);
       return kOk;
     }
-    return run(name, out_dir, quiet);
+    if (*check_cmd) return check(file, sets);
+    return run(file, out_dir, sets, quiet);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";
     return kInputError;
   } catch (const std::exception& e) {
-    std::cerr << "sepdyn: error: " << e.what() << "\n";
-    return kSimulationFailed;
+    std::cerr << "sepdyn: internal error: " << e.what() << "\n";
+    return kInternalError;
   }
 }

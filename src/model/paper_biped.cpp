@@ -23,7 +23,7 @@ BaseCoordinateSpec paper_spin_sine_rate() {
   return s;
 }
 
-Model paper_biped(const PaperBipedParameters& p, const BaseCoordinateSpec& spin) {
+ModelBuilder paper_biped_builder(const PaperBipedParameters& p) {
   ModelBuilder b("paper-biped", "platform");
   b.set_gravity(p.g).set_spin_radius(p.r);
   b.add_body({.name = "torso", .mass = p.m1, .inertia = p.I1, .com = {0.0, 0.0}});
@@ -48,10 +48,13 @@ Model paper_biped(const PaperBipedParameters& p, const BaseCoordinateSpec& spin)
     b.add_actuator({"ankle2", "leg2", "platform", AngleSense::Clockwise});
     b.add_actuator({"ankle3", "leg3", "platform", AngleSense::Clockwise});
   }
+  return b;
+}
+
+Model paper_biped(const PaperBipedParameters& p, const BaseCoordinateSpec& spin) {
   BaseCoordinateSpec s = spin;
   s.axis = BaseAxis::Spin;
-  b.add_base_coordinate(s);
-  return b.build();
+  return paper_biped_builder(p).add_base_coordinate(s).build();
 }
 
 std::vector<ContactSpec> paper_double_support(double half_stance) {

@@ -34,6 +34,10 @@ BaseCoordinateSpec paper_spin_constant_rate(double rate = 1.0);
 /// The platform's spin as in case 2: prescribed, betad = sin(pi t), beta(0) = 0.
 BaseCoordinateSpec paper_spin_sine_rate();
 
+/// The biped's bodies, joints, points and actuators, with the spin radius r set and no base
+/// coordinate yet: add them, then build().
+ModelBuilder paper_biped_builder(const PaperBipedParameters& p = {});
+
 /// The biped with the given spin coordinate. Actuators u12, u13, u23 are the paper's internal
 /// hip torques with generalized force E U, E = [[1,-1,0],[-1,0,1],[0,1,-1]] on (th1, th2, th3).
 /// Points: hip, foot2, foot3, head (top of the torso, 2 k1 above its centre of mass).

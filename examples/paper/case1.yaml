@@ -1,0 +1,26 @@
+# Paper case 1 (shared/reference/paper-biped.md): double support on a platform spinning at
+# betad = 1 rad/s; hip PD u12 = -(400 th1 + 40 th1d), u13 = +(400 th1 + 40 th1d), u23 = 0.
+name: paper-case1
+description: "Paper case 1: double support, platform spinning at betad = 1 rad/s"
+model:
+  builtin: paper-biped          # r = 3, l = 1, k1 = 0.28, k = 0.46, I = 3.25/1.4/1.4, m = 50/12/12, g = 10
+base:
+  spin:
+    mode: prescribed
+    profile: {type: constant_rate, rate: 1.0}
+contacts:
+  - {name: foot2, point: foot2, at: [sin(pi/4), 0]}
+  - {name: foot3, point: foot3, at: [-sin(pi/4), 0]}
+controller:
+  type: hip-pd
+  kp: 400
+  kd: 40
+initial:
+  # torso centre of mass above the hip at (0, cos(pi/4)), all at rest
+  q: {x: 0, y: cos(pi/4) + 0.28, th1: 0, th2: 3*pi/4, th3: 5*pi/4}
+simulation:
+  end_time: 10
+  output_interval: 0.01
+  integrator: cvode-bdf
+  rtol: 1e-9
+  atol: 1e-11

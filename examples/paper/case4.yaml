@@ -1,0 +1,38 @@
+# Paper case 4 (shared/reference/paper-biped.md): as case 3 with betad = sin(pi t): single
+# support on the right (outer) foot, left leg free. The paper's co-activation law U = -K E'(Theta - Theta*) - L E'
+# Thetad cannot stabilise this stance on its own (docs/paper-cases.md); the reference adds a
+# stance-ankle PD referenced to the gravito-inertial vertical at the centre of mass.
+name: paper-case4
+description: "Paper case 4: single support on the right foot, betad = sin(pi t), co-activation + ankle PD"
+model:
+  builtin: paper-biped
+  parameters: {ankle_actuators: true}
+base:
+  spin:
+    mode: prescribed
+    profile: {type: sine, of: rate, amplitude: 1, angular_frequency: pi}   # betad = sin(pi t)
+contacts:
+  - {name: foot2, point: foot2, at: [0, 0]}
+controller:
+  - type: coactivation
+    actuators: [u12, u13, u23]
+    coordinates: [th1, th2, th3]
+    K: [300, 300, 200]
+    L: [50, 50, 50]
+    reference: {th1: 0, th2: pi, th3: pi}
+  - type: ankle-pd
+    actuator: ankle2
+    coordinate: th2
+    kp: 1500
+    kd: 300
+    upright: pi
+    reference: gravito-inertial
+initial:
+  # standing straight on the right foot at the platform origin: hip at (0, 1)
+  q: {x: 0, y: 1.28, th1: 0, th2: pi, th3: pi}
+simulation:
+  end_time: 10
+  output_interval: 0.01
+  integrator: cvode-bdf
+  rtol: 1e-9
+  atol: 1e-11

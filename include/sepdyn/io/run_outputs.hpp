@@ -1,0 +1,17 @@
+#pragma once
+/// \file
+/// Writing a run's folder: timeseries.csv, summary.json, report.html.
+
+#include <string>
+
+#include "sepdyn/io/scenario_file.hpp"
+
+namespace sepdyn {
+
+/// Writes the outputs the scenario asks for into `directory` (created if missing) and returns
+/// the paths written. A failed run is written all the same: what was recorded is kept.
+std::vector<std::string> write_outputs(const ScenarioFile& file,
+                                       const SimulationResult& result,
+                                       const std::string& directory);
+
+}  // namespace sepdyn

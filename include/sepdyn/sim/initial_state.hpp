@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Consistent initial states: the contacts active at the start must hold (gap and gap rate zero).
+
+#include <string>
+
+#include "sepdyn/sim/system.hpp"
+
+namespace sepdyn {
+
+/// Largest violation of the active contacts at (q, qd): position (m) and velocity (m/s), with a
+/// readable account per contact.
+struct ConstraintResidual {
+  double position = 0.0;
+  double velocity = 0.0;
+  std::string detail;  ///< e.g. "foot2: gap [0.01, -0.002] m, rate [0, 0] m/s"
+};
+
+/// Residual of the active contacts at (q, qd); q and qd are full coordinate vectors.
+ConstraintResidual constraint_residual(const System& system,
+                                       const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& qd);
+
+/// Moves the dynamic coordinates of (q, qd) onto the active constraints by Gauss-Newton with the
+/// least change (minimum norm) of q and then of qd. Throws InputError if it does not converge.
+void project_onto_constraints(const System& system, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+/// Sets every base coordinate of (q, qd) from its profile at time t (a dynamic base coordinate
+/// starts on its servo's target).
+void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
+
+}  // namespace sepdyn

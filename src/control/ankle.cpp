@@ -1,0 +1,60 @@
+#include "sepdyn/control/ankle.hpp"
+
+#include <cmath>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
+
+namespace sepdyn {
+
+GravitoInertialAnklePd::GravitoInertialAnklePd(const Model& model,
+                                               const std::string& actuator,
+                                               const std::string& coordinate,
+                                               double kp,
+                                               double kd,
+                                               double upright,
+                                               bool gravito_inertial)
+    : actuator_(model.actuator_index(actuator, "controller.actuator")),
+      coordinate_(model.coordinate_index(coordinate, "controller.coordinate")),
+      kp_(kp),
+      kd_(kd),
+      upright_(upright),
+      gravito_inertial_(gravito_inertial) {
+  check_input(std::isfinite(kp) && kp >= 0.0, "controller.kp", kp, "must be finite and >= 0");
+  check_input(std::isfinite(kd) && kd >= 0.0, "controller.kd", kd, "must be finite and >= 0");
+  check_input(std::isfinite(upright), "controller.upright", upright, "must be finite (rad)");
+}
+
+double GravitoInertialAnklePd::gravito_inertial_tilt(const Model& model, const Data& data) {
+  if (!model.has_spin()) return 0.0;
+  const double betad = data.qd[model.spin_index()];
+  const Vector2 com = centre_of_mass(model, data);
+  return std::atan2(betad * betad * (model.spin_radius() + com.x()), model.gravity());
+}
+
+void GravitoInertialAnklePd::compute(const ControlInput& in, VectorU& u) const {
+  u.setZero(in.model.num_actuators());
+  const double phi = gravito_inertial_ ? gravito_inertial_tilt(in.model, in.data) : 0.0;
+  const double error = in.data.q[coordinate_] - (upright_ - phi);
+  u[actuator_] = -kp_ * error - kd_ * in.data.qd[coordinate_];
+}
+
+SumController::SumController(std::vector<std::unique_ptr<Controller>> parts)
+    : parts_(std::move(parts)) {}
+
+void SumController::compute(const ControlInput& in, VectorU& u) const {
+  u.setZero(in.model.num_actuators());
+  VectorU part(in.model.num_actuators());
+  for (const auto& c : parts_) {
+    c->compute(in, part);
+    u += part;
+  }
+}
+
+std::string SumController::describe() const {
+  std::string d;
+  for (const auto& c : parts_) d += (d.empty() ? "" : " + ") + c->describe();
+  return d.empty() ? "none" : d;
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,179 @@
+#include "sepdyn/io/report.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "report_assets.hpp"
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/contact/contact.hpp"
+#include "sepdyn/dynamics/kinematics.hpp"
+
+namespace sepdyn {
+namespace {
+
+constexpr std::size_t kMaxFrames = 400;
+
+nlohmann::json point(const Vector2& p) {
+  return {p.x(), p.y()};
+}
+
+void replace(std::string& text, const std::string& marker, const std::string& with) {
+  const auto at = text.find(marker);
+  SEPDYN_DEMAND(at != std::string::npos);
+  text.replace(at, marker.size(), with);
+}
+
+std::string format(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+}  // namespace
+
+nlohmann::json make_report_data(const ScenarioFile& file,
+                                const SimulationResult& result,
+                                const nlohmann::json& summary) {
+  const Trajectory& tr = result.trajectory;
+  const System& system = *file.scenario.system;
+  const Model& model = system.model();
+  nlohmann::json d;
+  d["name"] = file.scenario.name;
+  d["description"] = file.scenario.description;
+  d["samples"] = tr.num_rows();
+  d["completed"] = result.completed;
+  d["error"] = result.error;
+  d["events"] = nlohmann::json::array();
+  nlohmann::json columns;
+  for (const auto& name : tr.names()) {
+    nlohmann::json values = nlohmann::json::array();
+    for (double v : tr.series(name))
+      values.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+    columns[name] = values;
+  }
+  d["columns"] = columns;
+  nlohmann::json angles = nlohmann::json::array(), forces = nlohmann::json::array(),
+                 torques = nlohmann::json::array();
+  for (int k = 0; k < model.num_body_coordinates(); ++k) {
+    if (model.coordinates()[k].is_angle) angles.push_back(model.coordinates()[k].name);
+  }
+  for (const Contact& c : system.contacts()) {
+    forces.push_back(c.spec.name + ".shear");
+    forces.push_back(c.spec.name + ".normal");
+  }
+  for (const auto& a : model.actuators()) torques.push_back(a.name);
+  d["angles"] = angles;
+  d["forces"] = forces;
+  d["torques"] = torques;
+
+  // summary table
+  nlohmann::json table;
+  if (summary.contains("final")) {
+    for (const auto& name : angles)
+      table["final " + name.get<std::string>() + " [rad]"] =
+          format(summary["final"][name.get<std::string>()].is_number()
+                     ? summary["final"][name.get<std::string>()].get<double>()
+                     : NAN);
+    for (const auto& [name, v] : summary["settle_time_s"].items()) {
+      if (name != "definition")
+        table["settle time " + name + " [s]"] = v.is_number() ? format(v.get<double>()) : "-";
+    }
+    for (const auto& [name, v] : summary["contacts"].items()) {
+      table[name + " min normal [N]"] =
+          v["min_normal_N"].is_number() ? format(v["min_normal_N"].get<double>()) : "-";
+      table[name + " friction needed"] =
+          v["friction_needed"].is_number() ? format(v["friction_needed"].get<double>()) : "-";
+    }
+  }
+  table["wall time [s]"] = format(result.wall_time);
+  d["table"] = table;
+
+  // animation frames, in the base frame
+  nlohmann::json times = nlohmann::json::array(), segments = nlohmann::json::array(),
+                 arrows = nlohmann::json::array();
+  const std::size_t rows = tr.num_rows();
+  const std::size_t stride = std::max<std::size_t>(1, (rows + kMaxFrames - 1) / kMaxFrames);
+  Data data(model);
+  ContactKinematics ck;
+  double xmin = INFINITY, xmax = -INFINITY, ymax = 0.0, fmax = 0.0;
+  const int n = model.num_coordinates();
+  Eigen::VectorXd q(n), qd = Eigen::VectorXd::Zero(n);
+  for (std::size_t r = 0; r < rows; r += stride) {
+    for (int k = 0; k < n; ++k) q[k] = tr.at(r, 1 + static_cast<std::size_t>(k));
+    forward_kinematics(model, data, q, qd);
+    const Matrix2 R = base_rotation(data);
+    const Vector2 o = data.bodies[0].origin;
+    auto in_base = [&](const Vector2& p) { return Vector2(R.transpose() * (p - o)); };
+    nlohmann::json frame = nlohmann::json::array();
+    for (std::size_t b = 1; b < model.bodies().size(); ++b) {
+      const Vector2 origin = in_base(data.bodies[b].origin);
+      bool any = false;
+      for (const Point& p : model.points()) {
+        if (p.body != static_cast<int>(b)) continue;
+        const Vector2 end = in_base(point_position(data, p.body, p.local));
+        frame.push_back({point(origin), point(end)});
+        any = true;
+        xmin = std::min({xmin, origin.x(), end.x()});
+        xmax = std::max({xmax, origin.x(), end.x()});
+        ymax = std::max({ymax, origin.y(), end.y()});
+      }
+      if (!any) frame.push_back({point(origin), point(in_base(data.bodies[b].com))});
+    }
+    nlohmann::json frame_forces = nlohmann::json::array();
+    for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+      const Contact& contact = system.contacts()[c];
+      contact_kinematics(model, data, contact, ck);
+      const double shear = tr.at(r, contact.spec.name + ".shear");
+      const double normal = tr.at(r, contact.spec.name + ".normal");
+      const Vector2 at =
+          contact.spec.base_point + ck.gap[0] * contact.tangent + ck.gap[1] * contact.normal;
+      const Vector2 f = shear * contact.tangent + normal * contact.normal;
+      fmax = std::max(fmax, f.norm());
+      frame_forces.push_back({point(at), point(f)});
+    }
+    times.push_back(tr.at(r, 0));
+    segments.push_back(frame);
+    arrows.push_back(frame_forces);
+  }
+  const double width = std::max(1.0, xmax - xmin), height = std::max(1.0, ymax);
+  nlohmann::json animation;
+  animation["time"] = times;
+  animation["segments"] = segments;
+  animation["forces"] = arrows;
+  animation["centre"] = {std::isfinite(xmin) ? 0.5 * (xmin + xmax) : 0.0, 0.0};
+  animation["scale"] = std::min(500.0 / (width + 1.0), 300.0 / (height + 0.3));
+  animation["force_scale"] =
+      fmax > 0.0 ? 0.5 * height / fmax : 0.0;  // the largest force: half the height
+  animation["frame_interval"] = times.size() > 1
+                                    ? (times.back().get<double>() - times.front().get<double>()) /
+                                          static_cast<double>(times.size() - 1)
+                                    : 0.05;
+  d["animation"] = animation;
+  return d;
+}
+
+std::string render_report(const nlohmann::json& data, const std::string& title) {
+  std::string page = report_assets::kTemplate;
+  replace(page, "/*UPLOT_CSS*/", report_assets::kUplotCss);
+  replace(page, "/*UPLOT_JS*/", report_assets::kUplotJs);
+  replace(page, "@TITLE@", title);
+  // keep "</script>" inside strings from closing the script element
+  std::string json = data.dump();
+  for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
+    json.replace(at, 2, "<\\/");
+  replace(page, "/*SEPDYN_DATA*/", json);
+  return page;
+}
+
+void write_report(const ScenarioFile& file,
+                  const SimulationResult& result,
+                  const nlohmann::json& summary,
+                  const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
+  out << render_report(make_report_data(file, result, summary), file.scenario.name);
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,489 @@
+#include "sepdyn/io/scenario_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "yaml_reader.hpp"
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/control/ankle.hpp"
+#include "sepdyn/model/paper_biped.hpp"
+#include "sepdyn/sim/initial_state.hpp"
+#include "sepdyn/sim/paper_cases.hpp"
+
+namespace sepdyn {
+namespace {
+
+using io::Reader;
+
+auto positive = [](double v) { return v > 0.0; };
+auto non_negative = [](double v) { return v >= 0.0; };
+
+struct Context {
+  std::string directory;  // for relative table files
+  double disturbance_period = 0.0;
+};
+
+// ---- motion profiles -------------------------------------------------------------------------
+
+MotionProfile parse_profile(const Reader& r, Context& ctx) {
+  r.expect_keys({"type", "of", "initial", "value", "rate", "amplitude", "angular_frequency",
+                 "frequency", "phase", "offset", "from", "to", "start", "duration", "file", "time",
+                 "values", "terms"});
+  const std::string type =
+      r.choice("type", {"constant", "constant_rate", "sine", "smooth_ramp", "table", "sum"});
+  const std::string of = r.choice("of", {"value", "rate"}, "value");
+  MotionProfile p;
+  if (type == "constant") {
+    p = MotionProfile::constant(r.number("value", 0.0));
+  } else if (type == "constant_rate") {
+    p = MotionProfile::constant_rate(r.number("value", 0.0), r.number("rate"));
+  } else if (type == "sine") {
+    double w = 0.0;
+    if (r.has("frequency")) {
+      w = 2.0 * std::numbers::pi *
+          r.number("frequency", std::nullopt, non_negative, "must be >= 0 (Hz)");
+    } else {
+      w = r.number("angular_frequency", std::nullopt, non_negative, "must be >= 0 (rad/s)");
+    }
+    p = MotionProfile::sine(r.number("amplitude"), w, r.number("phase", 0.0),
+                            r.number("offset", 0.0));
+    if (w > 0.0)
+      ctx.disturbance_period = std::max(ctx.disturbance_period, 2.0 * std::numbers::pi / w);
+  } else if (type == "smooth_ramp") {
+    p = MotionProfile::smooth_ramp(r.number("from"), r.number("to"),
+                                   r.number("start", 0.0, non_negative, "must be >= 0 (s)"),
+                                   r.number("duration", std::nullopt, positive, "must be > 0 (s)"));
+  } else if (type == "table") {
+    try {
+      if (r.has("file")) {
+        std::filesystem::path file = r.text("file");
+        if (file.is_relative()) file = std::filesystem::path(ctx.directory) / file;
+        p = MotionProfile::table_from_csv(file.string());
+      } else {
+        p = MotionProfile::table(r.numbers("time"), r.numbers("values"), r.path());
+      }
+    } catch (const InputError& e) {
+      throw InputError(r.where() + ": " + r.path() + ": " + e.what());
+    }
+  } else {  // sum
+    const auto terms = r.list("terms", true);
+    if (terms.empty()) r.fail("terms", "[]", "a sum needs at least one term");
+    p = parse_profile(terms[0], ctx);
+    for (std::size_t i = 1; i < terms.size(); ++i) {
+      MotionProfile t = parse_profile(terms[i], ctx);
+      if (t.is_rate() != p.is_rate()) {
+        terms[i].fail("of", t.is_rate() ? "'rate'" : "'value'",
+                      "every term of a sum must be given on the same level");
+      }
+      p.add(t);
+    }
+  }
+  if (of == "rate") p = p.of_rate(r.number("initial", 0.0));
+  return p;
+}
+
+// ---- model and base ----------------------------------------------------------------------------
+
+BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context& ctx) {
+  r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
+  BaseCoordinateSpec c;
+  c.axis = axis;
+  const std::string mode = r.choice("mode", {"prescribed", "dynamic"}, "prescribed");
+  c.mode = mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed;
+  c.profile =
+      r.has("profile") ? parse_profile(r.child("profile"), ctx) : MotionProfile::constant(0.0);
+  if (c.mode == BaseMode::Dynamic) {
+    c.inertia = r.number("inertia", std::nullopt, positive,
+                         "a dynamic base coordinate needs an inertia > 0");
+    c.damping = r.number("damping", 0.0, non_negative, "must be >= 0");
+    c.stiffness = r.number("stiffness", 0.0, non_negative, "must be >= 0");
+    if (auto s = r.optional_child("servo")) {
+      s->expect_keys({"gain", "kp", "ki", "kd"});
+      c.servo.gain = s->number("gain", std::nullopt, non_negative, "must be >= 0");
+      c.servo.kp = s->number("kp", 1.0, non_negative, "must be >= 0");
+      c.servo.ki = s->number("ki", 0.0, non_negative, "must be >= 0");
+      c.servo.kd = s->number("kd", 0.0, non_negative, "must be >= 0");
+    }
+  } else {
+    for (const char* key : {"inertia", "damping", "stiffness", "servo"}) {
+      if (r.has(key))
+        r.fail(key, "given", "only a dynamic base coordinate takes this (set mode: dynamic)");
+    }
+  }
+  return c;
+}
+
+void add_base(ModelBuilder& b, const std::optional<Reader>& base, Context& ctx) {
+  if (!base) return;
+  base->expect_keys({"x", "y", "tilt", "spin", "spin_radius"});
+  const std::pair<const char*, BaseAxis> axes[] = {
+      {"x", BaseAxis::X}, {"y", BaseAxis::Y}, {"tilt", BaseAxis::Tilt}, {"spin", BaseAxis::Spin}};
+  for (const auto& [key, axis] : axes) {
+    if (auto c = base->optional_child(key))
+      b.add_base_coordinate(parse_base_coordinate(*c, axis, ctx));
+  }
+}
+
+AngleOptions parse_angle(const Reader& r) {
+  AngleOptions a;
+  a.reference = r.choice("reference", {"absolute", "relative"}, "absolute") == "relative"
+                    ? AngleReference::Relative
+                    : AngleReference::Absolute;
+  a.sense = r.choice("sense", {"ccw", "cw"}, "ccw") == "cw" ? AngleSense::Clockwise
+                                                            : AngleSense::CounterClockwise;
+  a.offset = r.number("offset", 0.0);
+  return a;
+}
+
+Model parse_model(const Reader& root, Context& ctx) {
+  const Reader m = root.child("model");
+  const auto base = root.optional_child("base");
+  if (m.has("builtin")) {
+    m.expect_keys({"builtin", "parameters"});
+    m.choice("builtin", {"paper-biped"});
+    PaperBipedParameters p;
+    if (auto q = m.optional_child("parameters")) {
+      q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
+                      "ankle_actuators"});
+      auto len = [&](const char* k, double d) {
+        return q->number(k, d, positive, "must be > 0 (m)");
+      };
+      auto mass = [&](const char* k, double d) {
+        return q->number(k, d, positive, "must be > 0 (kg)");
+      };
+      auto inertia = [&](const char* k, double d) {
+        return q->number(k, d, non_negative, "must be >= 0 (kg m^2)");
+      };
+      p.r = q->number("r", p.r);
+      p.l2 = len("l2", p.l2);
+      p.l3 = len("l3", p.l3);
+      p.k1 = len("k1", p.k1);
+      p.k2 = len("k2", p.k2);
+      p.k3 = len("k3", p.k3);
+      p.I1 = inertia("I1", p.I1);
+      p.I2 = inertia("I2", p.I2);
+      p.I3 = inertia("I3", p.I3);
+      p.m1 = mass("m1", p.m1);
+      p.m2 = mass("m2", p.m2);
+      p.m3 = mass("m3", p.m3);
+      p.g = q->number("g", p.g, non_negative, "must be >= 0 (m/s^2)");
+      p.ankle_actuators = q->flag("ankle_actuators", false);
+    }
+    if (base && base->has("spin_radius")) {
+      base->fail("spin_radius", "given",
+                 "the paper biped takes its axis distance from model.parameters.r");
+    }
+    ModelBuilder b = paper_biped_builder(p);
+    add_base(b, base, ctx);
+    return b.build();
+  }
+  m.expect_keys({"name", "base_name", "gravity", "bodies", "joints", "points", "actuators"});
+  ModelBuilder b(m.text("name", "model"), m.text("base_name", "platform"));
+  b.set_gravity(m.number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
+  if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
+  for (const Reader& body : m.list("bodies", true)) {
+    body.expect_keys({"name", "mass", "inertia", "inertia_vertical", "com"});
+    BodySpec s;
+    s.name = body.text("name");
+    s.mass = body.number("mass", std::nullopt, non_negative, "must be >= 0 (kg)");
+    s.inertia = body.number("inertia", 0.0, non_negative, "must be >= 0 (kg m^2)");
+    if (body.has("inertia_vertical")) {
+      s.inertia_vertical =
+          body.number("inertia_vertical", std::nullopt, non_negative, "must be >= 0");
+    }
+    s.com = body.vector2("com", Vector2::Zero());
+    b.add_body(s);
+  }
+  for (const Reader& j : m.list("joints", true)) {
+    j.expect_keys({"type", "parent", "child", "parent_point", "child_point", "coordinate",
+                   "coordinates", "reference", "sense", "offset"});
+    const std::string type = j.choice("type", {"revolute", "floating"});
+    const AngleOptions angle = parse_angle(j);
+    if (type == "floating") {
+      const auto names = j.texts("coordinates");
+      if (names.size() != 3)
+        j.fail("coordinates", std::to_string(names.size()) + " names", "expected [x, y, angle]");
+      b.add_floating(j.text("child"), names[0], names[1], names[2],
+                     j.vector2("child_point", Vector2::Zero()), angle);
+    } else {
+      b.add_revolute(j.text("parent"), j.text("child"), j.vector2("parent_point", Vector2::Zero()),
+                     j.vector2("child_point", Vector2::Zero()), j.text("coordinate"), angle);
+    }
+  }
+  for (const Reader& pt : m.list("points")) {
+    pt.expect_keys({"name", "body", "at"});
+    b.add_point(pt.text("name"), pt.text("body"), pt.vector2("at"));
+  }
+  for (const Reader& a : m.list("actuators")) {
+    a.expect_keys({"name", "body", "reaction", "sense"});
+    b.add_actuator({a.text("name"), a.text("body"), a.text("reaction", ""),
+                    a.choice("sense", {"ccw", "cw"}, "ccw") == "cw"
+                        ? AngleSense::Clockwise
+                        : AngleSense::CounterClockwise});
+  }
+  add_base(b, base, ctx);
+  try {
+    return b.build();
+  } catch (const InputError& e) {
+    throw InputError(m.where() + ": " + e.what());
+  }
+}
+
+// ---- contacts ----------------------------------------------------------------------------------
+
+std::vector<ContactSpec> parse_contacts(const Reader& root) {
+  std::vector<ContactSpec> out;
+  for (const Reader& c : root.list("contacts")) {
+    c.expect_keys({"name", "point", "at", "normal", "friction_static", "friction_kinetic", "mode"});
+    ContactSpec s;
+    s.name = c.text("name");
+    s.point = c.text("point", s.name);
+    s.base_point = c.vector2("at");
+    s.normal = c.vector2("normal", Vector2::UnitY());
+    s.friction_static = c.number("friction_static", 1.0, non_negative, "must be >= 0");
+    s.friction_kinetic =
+        c.number("friction_kinetic", s.friction_static, non_negative, "must be >= 0");
+    const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
+    s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
+    out.push_back(s);
+  }
+  return out;
+}
+
+// ---- controllers -------------------------------------------------------------------------------
+
+// wraps a lookup so that its InputError carries the file and line
+template <typename F>
+auto located(const Reader& r, const std::string& key, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(r.where(key) + ": " + e.what());
+  }
+}
+
+std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& model) {
+  const std::string type =
+      r.choice("type", {"none", "hip-pd", "coactivation", "linear", "ankle-pd"});
+  const int n = model.num_coordinates(), nu = model.num_actuators();
+  if (type == "none") {
+    r.expect_keys({"type"});
+    return std::make_unique<ZeroController>();
+  }
+  if (type == "hip-pd") {
+    r.expect_keys({"type", "kp", "kd"});
+    const double kp = r.number("kp", 400.0), kd = r.number("kd", 40.0);
+    return located(r, "type", [&] { return paper_hip_pd(model, kp, kd); });
+  }
+  if (type == "ankle-pd") {
+    r.expect_keys({"type", "actuator", "coordinate", "kp", "kd", "upright", "reference"});
+    const std::string actuator = r.text("actuator", "ankle2"),
+                      coordinate = r.text("coordinate", "th2");
+    const double kp = r.number("kp", std::nullopt, non_negative, "must be >= 0 (N m/rad)");
+    const double kd = r.number("kd", 0.0, non_negative, "must be >= 0 (N m s/rad)");
+    const double upright = r.number("upright", std::numbers::pi);
+    const bool gi = r.choice("reference", {"gravito-inertial", "vertical"}, "gravito-inertial") ==
+                    "gravito-inertial";
+    return located(r, "actuator", [&] {
+      return std::make_unique<GravitoInertialAnklePd>(model, actuator, coordinate, kp, kd, upright,
+                                                      gi);
+    });
+  }
+  Eigen::MatrixXd Kp = Eigen::MatrixXd::Zero(nu, n), Kd = Eigen::MatrixXd::Zero(nu, n);
+  Eigen::VectorXd reference = Eigen::VectorXd::Zero(n), offset = Eigen::VectorXd::Zero(nu);
+  if (auto ref = r.optional_child("reference")) {
+    for (const auto& [name, value] : ref->entries()) {
+      const int k = located(*ref, name,
+                            [&] { return model.coordinate_index(name, ref->path() + "." + name); });
+      reference[k] = value.as_number();
+    }
+  }
+  if (type == "coactivation") {
+    // U = -K E'(Theta - Theta*) - L E' Thetad, E the actuator map on the listed coordinates
+    r.expect_keys({"type", "actuators", "coordinates", "K", "L", "reference"});
+    const auto actuators =
+        r.has("actuators") ? r.texts("actuators") : std::vector<std::string>{"u12", "u13", "u23"};
+    const auto coordinates = r.has("coordinates") ? r.texts("coordinates")
+                                                  : std::vector<std::string>{"th1", "th2", "th3"};
+    const auto K = r.numbers("K"), L = r.numbers("L");
+    if (K.size() != actuators.size())
+      r.fail("K", std::to_string(K.size()) + " entries",
+             "expected one per actuator (" + std::to_string(actuators.size()) + ")");
+    if (L.size() != actuators.size())
+      r.fail("L", std::to_string(L.size()) + " entries",
+             "expected one per actuator (" + std::to_string(actuators.size()) + ")");
+    for (std::size_t a = 0; a < actuators.size(); ++a) {
+      const int ia = located(r, "actuators", [&] {
+        return model.actuator_index(actuators[a], r.path() + ".actuators");
+      });
+      for (const auto& c : coordinates) {
+        const int k = located(r, "coordinates",
+                              [&] { return model.coordinate_index(c, r.path() + ".coordinates"); });
+        const double E = model.actuator_map()(k, ia);
+        Kp(ia, k) = K[a] * E;
+        Kd(ia, k) = L[a] * E;
+      }
+    }
+  } else {  // linear
+    r.expect_keys({"type", "gains", "reference", "offset"});
+    for (const Reader& g : r.list("gains", true)) {
+      g.expect_keys({"actuator", "coordinate", "kp", "kd"});
+      const std::string an = g.text("actuator"), cn = g.text("coordinate");
+      const int ia =
+          located(g, "actuator", [&] { return model.actuator_index(an, g.path() + ".actuator"); });
+      const int k = located(g, "coordinate",
+                            [&] { return model.coordinate_index(cn, g.path() + ".coordinate"); });
+      Kp(ia, k) += g.number("kp", 0.0);
+      Kd(ia, k) += g.number("kd", 0.0);
+    }
+    if (auto off = r.optional_child("offset")) {
+      for (const auto& [name, value] : off->entries()) {
+        const int ia = located(
+            *off, name, [&] { return model.actuator_index(name, off->path() + "." + name); });
+        offset[ia] = value.as_number();
+      }
+    }
+  }
+  return std::make_unique<LinearFeedback>(model, Kp, Kd, reference, offset);
+}
+
+std::unique_ptr<Controller> parse_controller(const Reader& root, const Model& model) {
+  if (!root.has("controller")) return std::make_unique<ZeroController>();
+  if (root.node()["controller"].IsSequence()) {
+    std::vector<std::unique_ptr<Controller>> parts;
+    for (const Reader& c : root.list("controller")) parts.push_back(parse_one_controller(c, model));
+    return std::make_unique<SumController>(std::move(parts));
+  }
+  return parse_one_controller(root.child("controller"), model);
+}
+
+// ---- simulation --------------------------------------------------------------------------------
+
+SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
+  SimulationOptions o;
+  const auto s = root.optional_child("simulation");
+  if (!s) return o;
+  s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
+                  "max_step", "step", "max_steps", "baumgarte"});
+  o.start_time = s->number("start_time", 0.0);
+  o.end_time = s->number(
+      "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
+  o.output_interval = s->number("output_interval", 0.01, positive, "must be > 0 (s)");
+  o.integrator.kind = integrator_from_string(
+      s->choice("integrator", {"cvode-bdf", "cvode-adams", "arkode-erk", "rk4"}, "cvode-bdf"), "");
+  o.integrator.relative_tolerance = s->number("rtol", 1e-8, positive, "must be > 0");
+  o.integrator.absolute_tolerance = s->number("atol", 1e-10, positive, "must be > 0");
+  o.integrator.max_step = s->number("max_step", 0.0, non_negative, "must be >= 0 (0: no limit)");
+  o.integrator.fixed_step = s->number("step", 1e-3, positive, "must be > 0 (s)");
+  o.integrator.max_steps = static_cast<long>(s->number(
+      "max_steps", 1e5, [](double v) { return v >= 1; }, "must be >= 1"));
+  system.baumgarte = s->number("baumgarte", 10.0, non_negative, "must be >= 0 (1/s)");
+  return o;
+}
+
+}  // namespace
+
+ScenarioFile parse_scenario(const std::string& text,
+                            const std::string& source,
+                            const std::vector<std::string>& overrides) {
+  YAML::Node root_node;
+  try {
+    root_node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root_node.IsMap())
+    throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
+  for (const auto& o : overrides) io::apply_override(root_node, o);
+
+  ScenarioFile out;
+  out.source = source;
+  Context ctx;
+  ctx.directory = std::filesystem::path(source).parent_path().string();
+  const Reader root(root_node, "", source, &out.resolved);
+  root.expect_keys({"name", "description", "model", "base", "contacts", "controller", "initial",
+                    "simulation", "outputs"});
+  Scenario& s = out.scenario;
+  s.name = root.text("name", std::filesystem::path(source).stem().string());
+  s.description = root.text("description", "");
+
+  Model model = parse_model(root, ctx);
+  const auto contacts = parse_contacts(root);
+  auto controller = parse_controller(root, model);
+  SystemOptions system_options;
+  s.simulation = parse_simulation(root, system_options);
+
+  // initial state: base coordinates from their profiles, body coordinates from the file
+  const int n = model.num_coordinates();
+  s.q0 = Eigen::VectorXd::Zero(n);
+  s.qd0 = Eigen::VectorXd::Zero(n);
+  apply_base_profiles(model, s.simulation.start_time, s.q0, s.qd0);
+  bool project = false;
+  double tolerance = 1e-9;
+  if (auto init = root.optional_child("initial")) {
+    init->expect_keys({"q", "qd", "project", "tolerance"});
+    for (const char* key : {"q", "qd"}) {
+      const auto values = init->optional_child(key);
+      if (!values) continue;
+      for (const auto& [name, value] : values->entries()) {
+        const int k = located(*values, name, [&] {
+          return model.coordinate_index(name, values->path() + "." + name);
+        });
+        const Coordinate& c = model.coordinates()[k];
+        if (c.is_base) {
+          values->fail(name, "given",
+                       "a base coordinate starts on its profile; change base." +
+                           std::string(c.name == "beta" ? "spin" : c.name) + ".profile instead");
+        }
+        (std::string(key) == "q" ? s.q0 : s.qd0)[k] = value.as_number();
+      }
+    }
+    project = init->flag("project", false);
+    tolerance = init->number("tolerance", 1e-9, positive, "must be > 0 (m, m/s)");
+  }
+  try {
+    s.system =
+        std::make_unique<System>(std::move(model), contacts, std::move(controller), system_options);
+  } catch (const InputError& e) {
+    throw InputError(root.where("contacts") + ": " + e.what());
+  }
+  if (project) {
+    project_onto_constraints(*s.system, s.q0, s.qd0);
+  } else {
+    const ConstraintResidual r = constraint_residual(*s.system, s.q0, s.qd0);
+    if (r.position > tolerance || r.velocity > tolerance) {
+      std::ostringstream msg;
+      msg << root.where("initial") << ": initial = the state given: violates the contacts by "
+          << r.position << " m / " << r.velocity << " m/s (tolerance " << tolerance << "; "
+          << r.detail << "); correct initial.q and initial.qd, or set initial.project: true";
+      throw InputError(msg.str());
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    out.resolved["initial"]["q"][s.system->model().coordinates()[k].name] = s.q0[k];
+    out.resolved["initial"]["qd"][s.system->model().coordinates()[k].name] = s.qd0[k];
+  }
+
+  if (auto o = root.optional_child("outputs")) {
+    o->expect_keys({"csv", "summary", "report"});
+    out.outputs.csv = o->flag("csv", true);
+    out.outputs.summary = o->flag("summary", true);
+    out.outputs.report = o->flag("report", true);
+  }
+  out.disturbance_period = ctx.disturbance_period;
+  return out;
+}
+
+ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError("scenario file '" + path + "': cannot be opened");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path, overrides);
+}
+
+}  // namespace sepdyn

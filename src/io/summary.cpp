@@ -1,0 +1,141 @@
+#include "sepdyn/io/summary.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+namespace {
+
+constexpr double kSettleBand = 0.02;
+constexpr double kStill = 1e-9;
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+}  // namespace
+
+double settle_time(const std::vector<double>& time, const std::vector<double>& x, double period) {
+  const std::size_t n = x.size();
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> error(n);
+  double band = 0.0;
+  if (period <= 0.0) {
+    band = kSettleBand * std::abs(x[n - 1] - x[0]);
+    if (band < kSettleBand * kStill) return std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < n; ++i) error[i] = std::abs(x[i] - x[n - 1]);
+  } else {
+    const double dt = (time[n - 1] - time[0]) / static_cast<double>(n - 1);
+    const auto per = static_cast<std::size_t>(std::llround(period / dt));
+    if (per < 2 || per >= n) return std::numeric_limits<double>::quiet_NaN();
+    const std::size_t last_start = n - 1 - per;
+    double lo = x[last_start], hi = x[last_start];
+    for (std::size_t i = last_start; i < n; ++i) {
+      lo = std::min(lo, x[i]);
+      hi = std::max(hi, x[i]);
+    }
+    band = kSettleBand * (hi - lo);
+    if (band < kSettleBand * kStill) return std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < n; ++i) {
+      // the sample a whole number of periods later, inside the last period
+      std::size_t j = i;
+      while (j + per < n) j += per;
+      error[i] = std::abs(x[i] - x[j]);
+    }
+  }
+  // first time after which the error stays inside the band
+  std::size_t first = n;
+  for (std::size_t i = n; i-- > 0;) {
+    if (error[i] > band) break;
+    first = i;
+  }
+  if (first >= n) return std::numeric_limits<double>::quiet_NaN();
+  return time[first] - time[0];
+}
+
+nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& result) {
+  const Trajectory& tr = result.trajectory;
+  const System& system = *file.scenario.system;
+  const Model& model = system.model();
+  nlohmann::json s;
+  s["scenario"] = file.resolved;
+  s["source"] = file.source;
+  s["completed"] = result.completed;
+  if (!result.completed) {
+    s["error"] = result.error;
+    s["failed_at"] = result.failed_at;
+  }
+  s["samples"] = tr.num_rows();
+  nlohmann::json columns = nlohmann::json::array();
+  for (std::size_t c = 0; c < tr.num_columns(); ++c) {
+    columns.push_back({{"name", tr.names()[c]}, {"unit", tr.units()[c]}});
+  }
+  s["columns"] = columns;
+  s["solver"] = {{"integrator", to_string(file.scenario.simulation.integrator.kind)},
+                 {"steps", result.stats.steps},
+                 {"rhs_evaluations", result.stats.rhs_evaluations},
+                 {"error_test_failures", result.stats.error_test_failures},
+                 {"wall_time_s", result.wall_time}};
+  if (tr.num_rows() == 0) return s;
+  const std::size_t last = tr.num_rows() - 1;
+  const std::vector<double> time = tr.series("time");
+  nlohmann::json final_values, ranges;
+  for (std::size_t c = 0; c < tr.num_columns(); ++c) {
+    const std::string& name = tr.names()[c];
+    final_values[name] = number_or_null(tr.at(last, c));
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t r = 0; r < tr.num_rows(); ++r) {
+      const double v = tr.at(r, c);
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    if (name != "time") ranges[name] = {number_or_null(lo), number_or_null(hi)};
+  }
+  s["final"] = final_values;
+  s["ranges"] = ranges;
+  // settle times of the body's angles
+  nlohmann::json settle;
+  settle["definition"] =
+      file.disturbance_period > 0.0
+          ? "first time after which the angle stays within 2 % of its steady peak-to-peak of the "
+            "periodic response (each sample against the sample whole periods later in the last "
+            "period; period " +
+                std::to_string(file.disturbance_period) + " s)"
+          : "first time after which the angle stays within 2 % of its total change of its final "
+            "value";
+  for (int k = 0; k < model.num_body_coordinates(); ++k) {
+    const Coordinate& c = model.coordinates()[k];
+    if (!c.is_angle) continue;
+    settle[c.name] = number_or_null(settle_time(time, tr.series(c.name), file.disturbance_period));
+  }
+  s["settle_time_s"] = settle;
+  // contact loading
+  nlohmann::json contacts;
+  for (const Contact& c : system.contacts()) {
+    const auto shear = tr.series(c.spec.name + ".shear");
+    const auto normal = tr.series(c.spec.name + ".normal");
+    double min_normal = INFINITY, mu = 0.0;
+    for (std::size_t r = 0; r < normal.size(); ++r) {
+      min_normal = std::min(min_normal, normal[r]);
+      if (normal[r] > 0.0) mu = std::max(mu, std::abs(shear[r]) / normal[r]);
+    }
+    contacts[c.spec.name] = {
+        {"min_normal_N", number_or_null(min_normal)},
+        {"friction_needed", min_normal > 0.0 ? nlohmann::json(mu) : nlohmann::json()},
+        {"loses_contact", min_normal <= 0.0}};
+  }
+  s["contacts"] = contacts;
+  return s;
+}
+
+void write_summary(const nlohmann::json& summary, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
+  out << summary.dump(2) << '\n';
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,300 @@
+#include "yaml_reader.hpp"
+
+#include <muParser.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn::io {
+namespace {
+
+std::string scalar_text(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "null";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  return "a map";
+}
+
+}  // namespace
+
+double evaluate_expression(const std::string& text, const std::string& field) {
+  // plain numbers first: the common case, and exact
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() && *end == '\0') return value;
+  try {
+    mu::Parser p;
+    p.DefineConst("pi", M_PI);
+    p.DefineConst("e", M_E);
+    p.DefineFun("atan2", static_cast<double (*)(double, double)>(std::atan2));
+    p.SetExpr(text);
+    return p.Eval();
+  } catch (const mu::Parser::exception_type& e) {
+    throw InputError(detail::field_message(
+        field, "'" + text + "'",
+        "expected a number or an expression such as 3*pi/4 (" + e.GetMsg() + ")"));
+  }
+}
+
+Reader::Reader(YAML::Node node, std::string path, std::string file, nlohmann::json* resolved)
+    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), resolved_(resolved) {}
+
+std::string Reader::field(const std::string& key) const {
+  if (key.empty()) return path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string Reader::where(const std::string& key) const {
+  YAML::Node n = key.empty() ? node_ : at(key);
+  if (!n.IsDefined()) n = node_;
+  const YAML::Mark m = n.Mark();
+  std::ostringstream out;
+  out << file_;
+  if (m.line >= 0) out << ":" << m.line + 1;
+  return out.str();
+}
+
+void Reader::fail(const std::string& key, const std::string& value, const std::string& rule) const {
+  throw InputError(where(key) + ": " + field(key) + " = " + value + ": " + rule);
+}
+
+YAML::Node Reader::at(const std::string& key) const {
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (it->first.as<std::string>() == key) return it->second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool Reader::has(const std::string& key) const {
+  const YAML::Node n = at(key);
+  return n.IsDefined() && !n.IsNull();
+}
+
+nlohmann::json& Reader::record(const std::string& key) const {
+  nlohmann::json* j = resolved_;
+  std::string part;
+  std::istringstream path(field(key));
+  while (std::getline(path, part, '.')) j = &(*j)[part];
+  return *j;
+}
+
+void Reader::expect_keys(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == key;
+    if (!known) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(key, scalar_text(it->second), "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+Reader Reader::child(const std::string& key) const {
+  const YAML::Node n = at(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a map is required here");
+  if (!n.IsMap()) fail(key, scalar_text(n), "expected a map");
+  return Reader(n, field(key), file_, resolved_);
+}
+
+std::optional<Reader> Reader::optional_child(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+std::vector<Reader> Reader::list(const std::string& key, bool required) const {
+  const YAML::Node n = at(key);
+  std::vector<Reader> out;
+  if (!n.IsDefined() || n.IsNull()) {
+    if (required) fail(key, "missing", "a list is required here");
+    return out;
+  }
+  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.emplace_back(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, Reader>> Reader::entries() const {
+  std::vector<std::pair<std::string, Reader>> out;
+  if (!node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    out.emplace_back(key, Reader(it->second, field(key), file_, resolved_));
+  }
+  return out;
+}
+
+double Reader::as_number() const {
+  if (!node_.IsScalar()) {
+    throw InputError(where() + ": " + path_ + " = " + scalar_text(node_) + ": expected a number");
+  }
+  try {
+    return evaluate_expression(node_.Scalar(), path_);
+  } catch (const InputError& e) {
+    throw InputError(where() + ": " + e.what());
+  }
+}
+
+double Reader::number(const std::string& key, std::optional<double> fallback) const {
+  const YAML::Node n = at(key);
+  double v = 0.0;
+  if (!n.IsDefined() || n.IsNull()) {
+    if (!fallback) fail(key, "missing", "a number is required here");
+    v = *fallback;
+  } else {
+    v = Reader(n, field(key), file_, resolved_).as_number();
+    if (!std::isfinite(v)) fail(key, scalar_text(n), "must be finite");
+  }
+  record(key) = v;
+  return v;
+}
+
+double Reader::number(const std::string& key,
+                      std::optional<double> fallback,
+                      const std::function<bool(double)>& rule,
+                      const std::string& expected) const {
+  const double v = number(key, fallback);
+  if (!rule(v)) {
+    std::ostringstream value;
+    value.precision(15);
+    value << v;
+    fail(key, value.str(), expected);
+  }
+  return v;
+}
+
+std::string Reader::text(const std::string& key, std::optional<std::string> fallback) const {
+  const YAML::Node n = at(key);
+  std::string v;
+  if (!n.IsDefined() || n.IsNull()) {
+    if (!fallback) fail(key, "missing", "a text value is required here");
+    v = *fallback;
+  } else {
+    if (!n.IsScalar()) fail(key, scalar_text(n), "expected a text value");
+    v = n.Scalar();
+  }
+  record(key) = v;
+  return v;
+}
+
+std::string Reader::choice(const std::string& key,
+                           const std::vector<std::string>& options,
+                           std::optional<std::string> fallback) const {
+  const std::string v = text(key, std::move(fallback));
+  for (const auto& o : options) {
+    if (o == v) return v;
+  }
+  std::string list;
+  for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
+  fail(key, "'" + v + "'", "expected one of: " + list);
+}
+
+bool Reader::flag(const std::string& key, bool fallback) const {
+  const YAML::Node n = at(key);
+  bool v = fallback;
+  if (n.IsDefined() && !n.IsNull()) {
+    if (!n.IsScalar()) fail(key, scalar_text(n), "expected true or false");
+    try {
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, scalar_text(n), "expected true or false");
+    }
+  }
+  record(key) = v;
+  return v;
+}
+
+Vector2 Reader::vector2(const std::string& key, std::optional<Vector2> fallback) const {
+  const YAML::Node n = at(key);
+  Vector2 v;
+  if (!n.IsDefined() || n.IsNull()) {
+    if (!fallback) fail(key, "missing", "a pair [x, y] is required here");
+    v = *fallback;
+  } else {
+    if (!n.IsSequence() || n.size() != 2) fail(key, scalar_text(n), "expected a pair [x, y]");
+    for (int i = 0; i < 2; ++i) {
+      v[i] = Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_).as_number();
+    }
+  }
+  record(key) = {v.x(), v.y()};
+  return v;
+}
+
+std::vector<double> Reader::numbers(const std::string& key) const {
+  const YAML::Node n = at(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a list of numbers is required here");
+  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list of numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    v.push_back(
+        Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_).as_number());
+  }
+  record(key) = v;
+  return v;
+}
+
+std::vector<std::string> Reader::texts(const std::string& key) const {
+  const YAML::Node n = at(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a list of names is required here");
+  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list of names");
+  std::vector<std::string> v;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) fail(key, scalar_text(n[i]), "expected a list of names");
+    v.push_back(n[i].Scalar());
+  }
+  record(key) = v;
+  return v;
+}
+
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set '" + assignment + "': expected key=value, e.g. controller.kp=600");
+  }
+  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  // split a.b[2].c into keys and indices
+  std::vector<std::string> parts;
+  std::string part;
+  for (char ch : path) {
+    if (ch == '.' || ch == '[') {
+      if (!part.empty()) parts.push_back(part);
+      part.clear();
+      if (ch == '[') part = "[";
+    } else if (ch != ']') {
+      part += ch;
+    }
+  }
+  if (!part.empty()) parts.push_back(part);
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    YAML::Node current = chain.back();
+    const bool last = i + 1 == parts.size();
+    YAML::Node next;
+    if (parts[i][0] == '[') {
+      const std::size_t index = std::stoul(parts[i].substr(1));
+      if (!current.IsSequence() || index >= current.size()) {
+        throw InputError("--set '" + assignment + "': " + path + " has no element " +
+                         parts[i].substr(1) + "]");
+      }
+      next = current[index];
+    } else {
+      if (current.IsDefined() && !current.IsNull() && !current.IsMap()) {
+        throw InputError("--set '" + assignment + "': " + parts[i] + " is not inside a map");
+      }
+      next = current[parts[i]];
+    }
+    if (last) {
+      next = YAML::Load(value);
+    }
+    chain.push_back(next);
+  }
+}
+
+}  // namespace sepdyn::io
