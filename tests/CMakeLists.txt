@@ -19,11 +19,14 @@ set(SEPDYN_TESTS
   reference/conservation_test.cpp
   reference/double_support_test.cpp
   reference/reduction_test.cpp
+  reference/paper_cases_test.cpp
+  io/scenario_file_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE sepdyn_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # count heap allocations made anywhere in the binary (see support/alloc_counter.hpp)
   target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -31,5 +34,26 @@ endforeach()
 
 add_test(NAME cli_run_default COMMAND sepdyn_cli run -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_run_default PROPERTIES PASS_REGULAR_EXPRESSION "foot3: shear")
-add_test(NAME cli_rejects_unknown_builtin COMMAND sepdyn_cli run --builtin nope)
-set_tests_properties(cli_rejects_unknown_builtin PROPERTIES WILL_FAIL TRUE)
+
+# the command
+add_test(NAME cli_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli.sh
+         $<TARGET_FILE:sepdyn_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_contract)
+set_tests_properties(cli_contract PROPERTIES PASS_REGULAR_EXPRESSION "cli OK")
+
+# every example scenario runs
+file(GLOB_RECURSE SEPDYN_EXAMPLE_FILES ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+foreach(example ${SEPDYN_EXAMPLE_FILES})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/examples ${example})
+  string(REGEX REPLACE "[/.]" "_" name ${rel})
+  add_test(NAME example_${name} COMMAND sepdyn_cli run ${example} -q -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${name})
+endforeach()
+
+# the report in a real browser (Chromium headless), when one is installed
+find_program(SEPDYN_CHROMIUM NAMES chromium chromium-browser)
+if(SEPDYN_CHROMIUM)
+  add_test(NAME report_in_chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.sh
+           $<TARGET_FILE:sepdyn_cli> ${SEPDYN_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/report_check)
+  set_tests_properties(report_in_chromium PROPERTIES PASS_REGULAR_EXPRESSION "report OK" TIMEOUT 180)
+else()
+  message(STATUS "chromium not found: the report_in_chromium test is not registered (apt-get install chromium)")
+endif()

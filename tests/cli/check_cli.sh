@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The command's contract: overrides reach the run, exit codes mean what --help says, a failed
+# input names the field, and the outputs appear.
+#   check_cli.sh SEPDYN SOURCE_DIR WORKDIR
+set -uo pipefail
+sepdyn=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "FAIL: $1"; exit 1; }
+
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/kp" --set controller.kp=600 --set simulation.end_time=1 > "$work/out.txt" || fail "run with --set"
+grep -q '"kp": 600' "$work/kp/summary.json" || fail "--set controller.kp=600 not in summary.json"
+grep -q '"end_time": 1' "$work/kp/summary.json" || fail "--set simulation.end_time=1 not in summary.json"
+for f in timeseries.csv summary.json report.html; do [ -s "$work/kp/$f" ] || fail "$f missing"; done
+head -1 "$work/kp/timeseries.csv" | grep -q 'time,x,y,th1,th2,th3,beta,xd,yd,th1d' || fail "csv header"
+head -1 "$work/kp/timeseries.csv" | grep -q 'foot2.shear,foot2.normal,foot3.shear,foot3.normal' || fail "force columns"
+
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad" --set simulation.end_time=-1 2> "$work/err.txt"
+[ $? -eq 2 ] || fail "invalid input must exit 2"
+grep -q 'case1.yaml:[0-9]*: simulation.end_time = -1: must be > start_time' "$work/err.txt" || fail "message: $(cat "$work/err.txt")"
+
+"$sepdyn" run "$work/nonexistent.yaml" -q 2> "$work/err2.txt"
+[ $? -eq 2 ] || fail "missing file must exit 2"
+
+"$sepdyn" check "$src/examples/paper/case3.yaml" | grep -q 'valid' || fail "check"
+"$sepdyn" list | grep -q 'examples/paper/case4.yaml' || fail "list"
+"$sepdyn" run --help | grep -q -- '--set' || fail "help"
+echo "cli OK"

@@ -1,0 +1,152 @@
+// Scenario files: what they build, and one error message per rule, each naming the file, the
+// line, the field, the value and what was expected.
+
+#include "sepdyn/io/scenario_file.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "support/test_models.hpp"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+constexpr char kCase1[] = R"(name: t
+description: "test"
+model:
+  builtin: paper-biped
+base:
+  spin:
+    profile: {type: constant_rate, rate: 1.0}
+contacts:
+  - {name: foot2, point: foot2, at: [sin(pi/4), 0]}
+  - {name: foot3, point: foot3, at: [-sin(pi/4), 0]}
+controller: {type: hip-pd, kp: 400, kd: 40}
+initial:
+  q: {x: 0, y: cos(pi/4) + 0.28, th1: 0, th2: 3*pi/4, th3: 5*pi/4}
+simulation: {end_time: 1, output_interval: 0.1}
+)";
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string text = kCase1;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  return text;
+}
+
+void expect_error(const std::string& text,
+                  const std::string& message,
+                  const std::vector<std::string>& overrides = {}) {
+  EXPECT_THAT([&] { parse_scenario(text, "case.yaml", overrides); },
+              ThrowsMessage<InputError>(HasSubstr(message)));
+}
+
+TEST(ScenarioFile, BuildsThePaperCase) {
+  const ScenarioFile f = parse_scenario(kCase1, "case.yaml");
+  const Model& m = f.scenario.system->model();
+  EXPECT_EQ(m.num_coordinates(), 6);
+  EXPECT_EQ(f.scenario.system->contacts().size(), 2u);
+  EXPECT_NEAR(f.scenario.q0[3], 3 * std::numbers::pi / 4, 1e-15);
+  EXPECT_NEAR(f.scenario.qd0[5], 1.0, 1e-15);  // betad from the profile
+  EXPECT_DOUBLE_EQ(f.scenario.simulation.end_time, 1.0);
+  // the resolved scenario records the defaults it used
+  EXPECT_EQ(f.resolved["simulation"]["integrator"], "cvode-bdf");
+  EXPECT_DOUBLE_EQ(f.resolved["simulation"]["rtol"].get<double>(), 1e-8);
+  EXPECT_DOUBLE_EQ(f.resolved["controller"]["kp"].get<double>(), 400.0);
+}
+
+TEST(ScenarioFile, OverridesChangeFields) {
+  const ScenarioFile f =
+      parse_scenario(kCase1, "case.yaml", {"controller.kp=600", "simulation.end_time=2"});
+  EXPECT_DOUBLE_EQ(f.resolved["controller"]["kp"].get<double>(), 600.0);
+  EXPECT_DOUBLE_EQ(f.scenario.simulation.end_time, 2.0);
+  const ScenarioFile g = parse_scenario(kCase1, "case.yaml", {"contacts[0].friction_static=0.5"});
+  EXPECT_DOUBLE_EQ(g.scenario.system->contacts()[0].spec.friction_static, 0.5);
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"controller.kp"}); },
+              ThrowsMessage<InputError>(HasSubstr("--set 'controller.kp': expected key=value")));
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"contacts[5].at=[0,0]"}); },
+              ThrowsMessage<InputError>(HasSubstr("has no element 5")));
+  // an override with a misspelt key is caught like any unknown key
+  expect_error(kCase1, "controller.kpp = '600': unknown key (expected one of: type, kp, kd)",
+               {"controller.kpp=600"});
+}
+
+TEST(ScenarioFileErrors, UnknownKey) {
+  expect_error(
+      with("simulation: {end_time: 1", "simulation: {end_tme: 1"),
+      "case.yaml:14: simulation.end_tme = '1': unknown key (expected one of: start_time, end_time");
+  expect_error(with("name: t", "nmae: t"), "case.yaml:1: nmae = 't': unknown key");
+}
+
+TEST(ScenarioFileErrors, WrongType) {
+  expect_error(with("end_time: 1", "end_time: soon"),
+               "case.yaml:14: simulation.end_time = 'soon': expected a number or an expression");
+  expect_error(with("at: [sin(pi/4), 0]", "at: 0.7"),
+               "contacts[0].at = '0.7': expected a pair [x, y]");
+  expect_error(with("controller: {type: hip-pd, kp: 400, kd: 40}", "controller: 5"),
+               "case.yaml:11: controller = '5': expected a map");
+}
+
+TEST(ScenarioFileErrors, MissingField) {
+  expect_error(with("model:\n  builtin: paper-biped\n", ""),
+               "model = missing: a map is required here");
+  expect_error(with(", at: [sin(pi/4), 0]}", "}"),
+               "case.yaml:9: contacts[0].at = missing: a pair [x, y] is required here");
+  expect_error(with("profile: {type: constant_rate, rate: 1.0}", "profile: {type: constant_rate}"),
+               "case.yaml:7: base.spin.profile.rate = missing: a number is required here");
+}
+
+TEST(ScenarioFileErrors, NonPhysicalValues) {
+  expect_error(with("builtin: paper-biped", "builtin: paper-biped\n  parameters: {m1: -50}"),
+               "case.yaml:5: model.parameters.m1 = -50: must be > 0 (kg)");
+  expect_error(with("output_interval: 0.1", "output_interval: 0"),
+               "simulation.output_interval = 0: must be > 0 (s)");
+  expect_error(with("end_time: 1", "end_time: -1"),
+               "simulation.end_time = -1: must be > start_time (s)");
+  expect_error(with("spin:\n", "spin:\n    mode: dynamic\n"),
+               "base.spin.inertia = missing: a number is required here");
+}
+
+TEST(ScenarioFileErrors, UnknownNames) {
+  expect_error(
+      with("type: hip-pd", "type: pid"),
+      "case.yaml:11: controller.type = 'pid': expected one of: none, hip-pd, coactivation");
+  expect_error(with("th1: 0, th2", "phi: 0, th2"),
+               "initial.q.phi = 'phi': unknown coordinate of model 'paper-biped' (known: x, y, "
+               "th1, th2, th3, beta)");
+  expect_error(with("point: foot2", "point: toe"), "contacts.foot2.point = 'toe': unknown point");
+  expect_error(with("builtin: paper-biped", "builtin: quadruped"),
+               "model.builtin = 'quadruped': expected one of: paper-biped");
+}
+
+TEST(ScenarioFileErrors, BadExpressionAndYaml) {
+  expect_error(with("th2: 3*pi/4", "th2: 3*pie/4"),
+               "initial.q.th2 = '3*pie/4': expected a number or an expression");
+  expect_error("name: [unclosed\n", "case.yaml:2: not valid YAML");
+}
+
+TEST(ScenarioFile, InitialStateMustSatisfyTheContacts) {
+  const std::string off = with("th2: 3*pi/4", "th2: 3*pi/4 + 0.01");
+  expect_error(off, "case.yaml:13: initial = the state given: violates the contacts by 0.0071");
+  expect_error(off, "foot2: gap [");
+  expect_error(off, "or set initial.project: true");
+}
+
+TEST(ScenarioFile, ProjectionMovesTheStateOntoTheContacts) {
+  const std::string off = with("th2: 3*pi/4", "th2: 3*pi/4 + 0.01");
+  const ScenarioFile f = parse_scenario(off, "case.yaml", {"initial.project=true"});
+  // both feet back on their pins: the legs return to the symmetric stance
+  EXPECT_NEAR(f.scenario.q0[3] + f.scenario.q0[4], 2 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(std::sin(f.scenario.q0[3]), std::sin(std::numbers::pi / 4), 1e-9);
+}
+
+}  // namespace
+}  // namespace sepdyn

@@ -1,0 +1,188 @@
+// The paper's four cases, run from their example files, against expectations derived by hand:
+// Newton's law for the whole body in every sample, the static balance of case 1, the torso's
+// settle time from its linearised one-degree-of-freedom dynamics, and the single-support lean.
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/summary.hpp"
+#include "sepdyn/model/paper_biped.hpp"
+
+namespace sepdyn {
+namespace {
+
+const PaperBipedParameters kP;
+const double kWeight = (kP.m1 + kP.m2 + kP.m3) * kP.g;
+
+struct CaseRun {
+  ScenarioFile file;
+  SimulationResult result;
+  const Trajectory& tr() const { return result.trajectory; }
+};
+
+CaseRun run_example(int number, const std::vector<std::string>& overrides = {}) {
+  CaseRun r{load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case" +
+                              std::to_string(number) + ".yaml",
+                          overrides),
+            {}};
+  r.result = run(r.file.scenario);
+  EXPECT_TRUE(r.result.completed) << r.result.error;
+  return r;
+}
+
+// centres of mass of torso, leg 2, leg 3 from a sample, by the reference's geometry
+std::array<Vector2, 3> centres(const Trajectory& tr, std::size_t i) {
+  const double x = tr.at(i, "x"), y = tr.at(i, "y"), th1 = tr.at(i, "th1"), th2 = tr.at(i, "th2"),
+               th3 = tr.at(i, "th3");
+  const Vector2 hip(x - kP.k1 * std::sin(th1), y - kP.k1 * std::cos(th1));
+  return {Vector2(x, y), hip + kP.k2 * Vector2(std::sin(th2), std::cos(th2)),
+          hip + kP.k3 * Vector2(std::sin(th3), std::cos(th3))};
+}
+
+// Newton for the whole body in the spinning frame, in every interior sample:
+//   sum of foot forces = sum m a - weight - centrifugal (a by central differences of the samples)
+void expect_newton_in_every_sample(const Trajectory& tr,
+                                   const std::vector<std::string>& feet,
+                                   double tolerance,
+                                   std::size_t first = 1) {
+  const double m[3] = {kP.m1, kP.m2, kP.m3};
+  const double dt = tr.at(1, "time") - tr.at(0, "time");
+  for (std::size_t i = first; i + 1 < tr.num_rows(); ++i) {
+    const auto prev = centres(tr, i - 1), now = centres(tr, i), next = centres(tr, i + 1);
+    const double w = tr.at(i, "betad");
+    Vector2 expected = Vector2::Zero();
+    for (int b = 0; b < 3; ++b) {
+      const Vector2 a = (next[b] - 2.0 * now[b] + prev[b]) / (dt * dt);
+      expected += m[b] * a - m[b] * Vector2(w * w * (kP.r + now[b].x()), -kP.g);
+    }
+    Vector2 sum = Vector2::Zero();
+    for (const auto& f : feet) sum += Vector2(tr.at(i, f + ".shear"), tr.at(i, f + ".normal"));
+    ASSERT_NEAR(sum.x(), expected.x(), tolerance) << "t = " << tr.at(i, "time");
+    ASSERT_NEAR(sum.y(), expected.y(), tolerance) << "t = " << tr.at(i, "time");
+  }
+}
+
+TEST(PaperCase1, SettlesAtTheStaticBalanceWithTheOuterFootLoaded) {
+  const CaseRun r = run_example(1);
+  const Trajectory& tr = r.tr();
+  expect_newton_in_every_sample(tr, {"foot2", "foot3"}, 0.5);
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    ASSERT_GT(tr.at(i, "foot2.normal"), tr.at(i, "foot3.normal")) << "t = " << tr.at(i, "time");
+    ASSERT_LT(tr.at(i, "foot2.shear") + tr.at(i, "foot3.shear"), 0.0) << "t = " << tr.at(i, "time");
+  }
+  // final: no acceleration, so the feet carry exactly the weight and the centrifugal force
+  const std::size_t last = tr.num_rows() - 1;
+  const auto c = centres(tr, last);
+  double centrifugal = 0.0;
+  const double m[3] = {kP.m1, kP.m2, kP.m3};
+  for (int b = 0; b < 3; ++b) centrifugal += m[b] * (kP.r + c[b].x());
+  EXPECT_NEAR(tr.at(last, "foot2.normal") + tr.at(last, "foot3.normal"), kWeight, 1e-6 * kWeight);
+  EXPECT_NEAR(tr.at(last, "foot2.shear") + tr.at(last, "foot3.shear"), -centrifugal,
+              1e-6 * kWeight);
+}
+
+TEST(PaperCase1, TorsoSettlesAsItsLinearisedDynamicsPredict) {
+  const CaseRun r = run_example(1);
+  const Trajectory& tr = r.tr();
+  // the hip is fixed in double support: I_h th'' = -800 th - 80 th' + m1 g k1 sin th
+  //                                              + m1 w^2 (r + k1 sin th) k1 cos th
+  const double Ih = kP.I1 + kP.m1 * kP.k1 * kP.k1, w = 1.0;
+  double th = 0.0;  // equilibrium by Newton
+  for (int i = 0; i < 50; ++i) {
+    const double f = -800 * th + kP.m1 * kP.g * kP.k1 * std::sin(th) +
+                     kP.m1 * w * w * (kP.r + kP.k1 * std::sin(th)) * kP.k1 * std::cos(th);
+    const double df = -800 + kP.m1 * kP.g * kP.k1 * std::cos(th) +
+                      kP.m1 * w * w * kP.k1 * (kP.k1 * std::cos(2 * th) - kP.r * std::sin(th));
+    th -= f / df;
+  }
+  const double k = -(-800 + kP.m1 * kP.g * kP.k1 * std::cos(th) +
+                     kP.m1 * w * w * kP.k1 * (kP.k1 * std::cos(2 * th) - kP.r * std::sin(th)));
+  const double sigma = 80.0 / (2 * Ih), wd = std::sqrt(k / Ih - sigma * sigma);
+  // 2 % settle time of the linear step response th*(1 - e^(-s t)(cos wd t + s/wd sin wd t))
+  double predicted = 0.0;
+  for (double t = 0.0; t < 5.0; t += 1e-4) {
+    const double e =
+        std::exp(-sigma * t) * std::abs(std::cos(wd * t) + sigma / wd * std::sin(wd * t));
+    if (e > 0.02) predicted = t;
+  }
+  const double simulated = settle_time(tr.series("time"), tr.series("th1"), 0.0);
+  EXPECT_NEAR(tr.at(tr.num_rows() - 1, "th1"), th, 1e-7);
+  EXPECT_NEAR(simulated, predicted, 0.03);  // sampling 0.01 s, and a 0.064 rad nonlinearity
+  EXPECT_LT(simulated, 0.7);                // the paper: within 0.6 s
+}
+
+TEST(PaperCase2, ForcesFollowTheDisturbanceAndTheShearStaysInward) {
+  const CaseRun r = run_example(2);
+  const Trajectory& tr = r.tr();
+  expect_newton_in_every_sample(tr, {"foot2", "foot3"}, 0.5);
+  // the total shear points inward (negative) except for a brief, small outward excursion each
+  // time betad passes through zero and the centrifugal load vanishes (the paper says "stays
+  // negative"; see docs/paper-cases.md)
+  double most_inward = 0.0;
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    const double shear = tr.at(i, "foot2.shear") + tr.at(i, "foot3.shear");
+    most_inward = std::min(most_inward, shear);
+    if (shear > 0.0) {
+      ASSERT_LT(std::abs(tr.at(i, "betad")), 0.3) << "t = " << tr.at(i, "time");
+    }
+    ASSERT_LT(shear, 20.0) << "t = " << tr.at(i, "time");  // against about -430 N at peak
+  }
+  EXPECT_LT(most_inward, -200.0);
+  // the outer foot's normal force swings with betad^2 between about the static weight share and
+  // more (paper: 380 to 540 N)
+  const auto g2 = tr.series("foot2.normal");
+  const double lo = *std::min_element(g2.begin() + 100, g2.end());
+  const double hi = *std::max_element(g2.begin() + 100, g2.end());
+  EXPECT_GT(hi - lo, 100.0);
+  EXPECT_GT(lo, 300.0);
+  EXPECT_LT(hi, 560.0);
+}
+
+TEST(PaperCase3, LeansInwardOnTheStanceFoot) {
+  const CaseRun r = run_example(3);
+  const Trajectory& tr = r.tr();
+  // skip the first 0.1 s: the ankle PD's opening jerk is too fast for differences at 0.01 s
+  expect_newton_in_every_sample(tr, {"foot2"}, 0.5, 10);
+  const std::size_t last = tr.num_rows() - 1;
+  EXPECT_LT(tr.at(last, "th1"), 0.0);
+  EXPECT_LT(tr.at(last, "th2"), std::numbers::pi);
+  EXPECT_LT(tr.at(last, "th3"), std::numbers::pi);
+  // at rest, F2 balances the centrifugal force and G2 the weight
+  const auto c = centres(tr, last);
+  double centrifugal = 0.0;
+  const double m[3] = {kP.m1, kP.m2, kP.m3};
+  for (int b = 0; b < 3; ++b) centrifugal += m[b] * (kP.r + c[b].x());
+  EXPECT_NEAR(tr.at(last, "foot2.shear"), -centrifugal, 1e-6 * kWeight);
+  EXPECT_NEAR(tr.at(last, "foot2.normal"), kWeight, 1e-6 * kWeight);
+  // moments about the foot at rest: gravity and centrifugal force at the centres of mass against
+  // the ankle torque (clockwise-positive on the leg): sum m (g x + w^2 rho y) = -ankle2
+  double moment = 0.0;
+  for (int b = 0; b < 3; ++b) moment += m[b] * (kP.g * c[b].x() + (kP.r + c[b].x()) * c[b].y());
+  EXPECT_NEAR(moment, -tr.at(last, "ankle2"), 1e-6 * kWeight);
+}
+
+TEST(PaperCase3, CoActivationAloneCannotHoldTheStance) {
+  // without the ankle PD the hip co-activation of the paper lets the body fall
+  const CaseRun r = run_example(3, {"controller[1].kp=0", "controller[1].kd=0"});
+  const Trajectory& tr = r.tr();
+  double largest = 0.0;
+  for (double v : tr.series("th2")) largest = std::max(largest, std::abs(v - std::numbers::pi));
+  EXPECT_GT(largest, 1.0);  // the stance leg tips over by more than a radian
+}
+
+TEST(PaperCase4, FollowsTheDisturbanceOnOneFoot) {
+  const CaseRun r = run_example(4);
+  const Trajectory& tr = r.tr();
+  expect_newton_in_every_sample(tr, {"foot2"}, 0.5, 10);
+  const auto th1 = tr.series("th1");
+  // periodic after the transient: the last two periods (2 s each) repeat
+  const std::size_t n = th1.size();
+  for (std::size_t i = n - 200; i < n; ++i) ASSERT_NEAR(th1[i], th1[i - 200], 1e-3);
+  for (double g : tr.series("foot2.normal")) ASSERT_GT(g, 0.0);  // never unloads
+}
+
+}  // namespace
+}  // namespace sepdyn
