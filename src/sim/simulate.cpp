@@ -80,6 +80,13 @@ void record_sample(const System& system,
   row.push_back(com.x());
   row.push_back(com.y());
   if (!system.contacts().empty()) {
+    // a torque of the base on the body (an ankle) moves the centre of pressure: the support's
+    // moment sum N_i s_i + tau_ccw equals N_total cop
+    const std::string& base = m.bodies()[0].name;
+    for (int a = 0; a < m.num_actuators(); ++a) {
+      const ActuatorSpec& spec = m.actuators()[a];
+      if (spec.reaction_body == base) normal_moment += static_cast<int>(spec.sense) * ws.u[a];
+    }
     row.push_back(normal_sum != 0.0 ? normal_moment / normal_sum
                                     : std::numeric_limits<double>::quiet_NaN());
   }

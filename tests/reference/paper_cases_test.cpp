@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "sepdyn/io/scenario_file.hpp"
@@ -162,6 +164,11 @@ TEST(PaperCase3, LeansInwardOnTheStanceFoot) {
   double moment = 0.0;
   for (int b = 0; b < 3; ++b) moment += m[b] * (kP.g * c[b].x() + (kP.r + c[b].x()) * c[b].y());
   EXPECT_NEAR(moment, -tr.at(last, "ankle2"), 1e-6 * kWeight);
+  // a point foot cannot exert the ankle torque: the centre of pressure it implies sits at
+  // -tau_a / G2 from the foot (tau_a clockwise-positive on the leg)
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    ASSERT_NEAR(tr.at(i, "cop_x"), -tr.at(i, "ankle2") / tr.at(i, "foot2.normal"), 1e-9);
+  }
 }
 
 TEST(PaperCase3, CoActivationAloneCannotHoldTheStance) {
@@ -171,6 +178,68 @@ TEST(PaperCase3, CoActivationAloneCannotHoldTheStance) {
   double largest = 0.0;
   for (double v : tr.series("th2")) largest = std::max(largest, std::abs(v - std::numbers::pi));
   EXPECT_GT(largest, 1.0);  // the stance leg tips over by more than a radian
+}
+
+// accelerations of (th1, th2, th3) of the single-support biped at (th, thd), the foot pinned at
+// the origin: x, y follow from the foot constraint
+Eigen::Vector3d single_support_accelerations(const System& system,
+                                             const Eigen::Vector3d& th,
+                                             const Eigen::Vector3d& thd) {
+  Eigen::VectorXd q(6), qd(6);
+  const double hx = -kP.l2 * std::sin(th[1]), hy = -kP.l2 * std::cos(th[1]);
+  q << hx + kP.k1 * std::sin(th[0]), hy + kP.k1 * std::cos(th[0]), th[0], th[1], th[2], 0.0;
+  const double hxd = -kP.l2 * std::cos(th[1]) * thd[1], hyd = kP.l2 * std::sin(th[1]) * thd[1];
+  qd << hxd + kP.k1 * std::cos(th[0]) * thd[0], hyd - kP.k1 * std::sin(th[0]) * thd[0], thd[0],
+      thd[1], thd[2], 1.0;
+  Workspace ws(system.model(), system.contacts().size());
+  const Eigen::VectorXd x = system.make_state(q, qd);
+  Eigen::VectorXd xdot(x.size());
+  EXPECT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));
+  return xdot.segment<3>(5 + 2);
+}
+
+TEST(PaperCase3, CoActivationAloneMakesTheStanceASaddle) {
+  // the paper's co-activation law alone (no ankle torque): find the equilibrium, linearise in the
+  // minimal coordinates (th, thd) by differences of sepdyn's own dynamics, and look for an
+  // eigenvalue with a positive real part
+  const ScenarioFile f =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case3.yaml",
+                    {"controller[1].kp=0", "controller[1].kd=0"});
+  const System& system = *f.scenario.system;
+  Eigen::Vector3d th(0.0, std::numbers::pi, std::numbers::pi);
+  const Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector3d a = single_support_accelerations(system, th, rest);
+    Eigen::Matrix3d J;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = 1e-6 * Eigen::Vector3d::Unit(k);
+      J.col(k) = (single_support_accelerations(system, th + e, rest) -
+                  single_support_accelerations(system, th - e, rest)) /
+                 2e-6;
+    }
+    th -= J.lu().solve(a);
+  }
+  ASSERT_LT(single_support_accelerations(system, th, rest).norm(), 1e-9);
+  EXPECT_LT(th[0], 0.0);  // the equilibrium leans inward
+  EXPECT_LT(th[1], std::numbers::pi);
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A.topRightCorner<3, 3>().setIdentity();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d e = 1e-6 * Eigen::Vector3d::Unit(k);
+    A.block<3, 1>(3, k) = (single_support_accelerations(system, th + e, rest) -
+                           single_support_accelerations(system, th - e, rest)) /
+                          2e-6;
+    A.block<3, 1>(3, 3 + k) = (single_support_accelerations(system, th, e) -
+                               single_support_accelerations(system, th, -e)) /
+                              2e-6;
+  }
+  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>>(A).eigenvalues();
+  double largest = -INFINITY;
+  for (int i = 0; i < 6; ++i) largest = std::max(largest, eig[i].real());
+  RecordProperty("largest_real_eigenvalue", std::to_string(largest));
+  RecordProperty("equilibrium",
+                 std::to_string(th[0]) + " " + std::to_string(th[1]) + " " + std::to_string(th[2]));
+  EXPECT_GT(largest, 0.5);  // an unstable mode: the stance is a saddle, not a minimum
 }
 
 TEST(PaperCase4, FollowsTheDisturbanceOnOneFoot) {

@@ -33,7 +33,8 @@ using ProgressFn = std::function<void(double, double)>;
 
 /// Columns recorded for a system: time; every coordinate (its name) and rate (name + "d");
 /// every actuator input; `<contact>.shear`, `<contact>.normal` (force of the base on the body
-/// in the contact frame, N); com_x, com_y; cop_x (centre of pressure along the base surface);
+/// in the contact frame, N); com_x, com_y; cop_x (centre of pressure along the base surface,
+/// including the shift by any torque of the base on the body: cop = (sum N_i s_i + tau_ccw) / N);
 /// energy (kinetic + potential, inertial frame); spin_momentum (if the base spins);
 /// drift_position, drift_velocity (largest constraint violation of the active contacts).
 Trajectory make_trajectory(const System& system);
