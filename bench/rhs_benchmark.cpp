@@ -16,7 +16,7 @@ namespace {
 }
 
 void run_rhs(benchmark::State& state, const System& system, const Eigen::VectorXd& q) {
-  Workspace ws(system.model(), system.contacts().size());
+  Workspace ws = system.make_workspace();
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size());
   qd[2] = 0.3;
   qd[5] = 1.0;

@@ -44,6 +44,7 @@ add_library(sepdyn
   sim/simulate.cpp
   sim/paper_cases.cpp
   sim/initial_state.cpp
+  sim/mode_switching.cpp
   io/csv.cpp
   io/yaml_reader.cpp
   io/scenario_file.cpp

@@ -32,7 +32,7 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
 SolveStatus constrained_dynamics(const Model& model,
                                  Data& data,
                                  const std::vector<Contact>& contacts,
-                                 const std::vector<ContactMode>& modes,
+                                 const ModeSet& modes,
                                  const VectorN& tau,
                                  const VectorN& qdd_prescribed,
                                  double baumgarte,
@@ -53,24 +53,34 @@ SolveStatus constrained_dynamics(const Model& model,
     for (int j = 0; j < nd; ++j) out.mass_dd(i, j) = M(d[i], d[j]);
   }
 
-  // active constraint rows
+  // active constraint rows: stuck (tangent, normal), sliding (normal, force along J_n - mu s J_t)
   int rows = 0;
+  out.symmetric = true;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     out.contact_force[c].setZero();
     contact_kinematics(model, data, contacts[c], out.contacts[c]);
-    if (modes[c] != ContactMode::Separated) rows += modes[c] == ContactMode::Stuck ? 2 : 1;
+    const ContactMode m = modes.mode[c];
+    if (m != ContactMode::Separated) rows += m == ContactMode::Stuck ? 2 : 1;
+    if (m == ContactMode::Sliding) out.symmetric = false;
   }
   out.num_rows = rows;
   out.jacobian.resize(rows, nd);
+  out.force_directions.resize(rows, nd);
   out.rhs.resize(rows);
   const double a = baumgarte;
   int r = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    if (modes[c] == ContactMode::Separated) continue;
-    SEPDYN_DEMAND(modes[c] == ContactMode::Stuck);  // sliding arrives with unilateral contacts
+    const ContactMode m = modes.mode[c];
+    if (m == ContactMode::Separated) continue;
     const ContactKinematics& ck = out.contacts[c];
-    for (int axis = 0; axis < 2; ++axis, ++r) {
-      for (int i = 0; i < nd; ++i) out.jacobian(r, i) = ck.jacobian(axis, d[i]);
+    const double mu_slip = contacts[c].spec.friction_kinetic * modes.slip[c];
+    for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis, ++r) {
+      for (int i = 0; i < nd; ++i) {
+        out.jacobian(r, i) = ck.jacobian(axis, d[i]);
+        out.force_directions(r, i) = m == ContactMode::Sliding
+                                         ? ck.jacobian(1, d[i]) - mu_slip * ck.jacobian(0, d[i])
+                                         : ck.jacobian(axis, d[i]);
+      }
       double rhs = ck.bias[axis] + 2.0 * a * ck.gap_rate[axis] + a * a * ck.gap[axis];
       for (int k : p) rhs += ck.jacobian(axis, k) * qdd_prescribed[k];
       out.rhs[r] = rhs;
@@ -81,9 +91,15 @@ SolveStatus constrained_dynamics(const Model& model,
   if (status != SolveStatus::Ok) return status;
   r = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    if (modes[c] == ContactMode::Separated) continue;
-    out.contact_force[c] = Vector2(out.lambda[r], out.lambda[r + 1]);
-    r += 2;
+    const ContactMode m = modes.mode[c];
+    if (m == ContactMode::Stuck) {
+      out.contact_force[c] = Vector2(out.lambda[r], out.lambda[r + 1]);
+      r += 2;
+    } else if (m == ContactMode::Sliding) {
+      const double normal = out.lambda[r++];
+      out.contact_force[c] =
+          Vector2(-contacts[c].spec.friction_kinetic * modes.slip[c] * normal, normal);
+    }
   }
   out.qdd = qdd_prescribed;
   for (int i = 0; i < nd; ++i) out.qdd[d[i]] = out.free_acceleration[i];

@@ -76,12 +76,20 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
     out.lambda.resize(0);
     return SolveStatus::Ok;
   }
-  out.minv_jt = out.mass_llt.solve(out.jacobian.transpose());
+  // minv_jt holds M^-1 W^T (= M^-1 J^T when no contact slides)
+  out.minv_jt = out.mass_llt.solve(out.force_directions.transpose());
   out.schur.noalias() = out.jacobian * out.minv_jt;
-  out.schur_llt.compute(out.schur);
-  if (out.schur_llt.info() != Eigen::Success) return SolveStatus::ConstraintsSingular;
   out.rhs.noalias() += out.jacobian * out.free_acceleration;
-  out.lambda = -out.schur_llt.solve(out.rhs);
+  if (out.symmetric) {
+    out.schur_llt.compute(out.schur);
+    if (out.schur_llt.info() != Eigen::Success) return SolveStatus::ConstraintsSingular;
+    out.lambda = -out.schur_llt.solve(out.rhs);
+  } else {
+    out.schur_lu.compute(out.schur);
+    // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it
+    if (!(std::abs(out.schur_lu.determinant()) > 1e-300)) return SolveStatus::ConstraintsSingular;
+    out.lambda = -out.schur_lu.solve(out.rhs);
+  }
   out.free_acceleration.noalias() += out.minv_jt * out.lambda;
   return SolveStatus::Ok;
 }
@@ -107,7 +115,7 @@ constexpr auto kKernels = kernel_table(std::make_integer_sequence<int, kFixedN>(
 SolveStatus schur_solve(ConstrainedData& out) {
   const auto n = out.mass_dd.rows();
   const int rows = out.num_rows;
-  if (n >= 1 && n <= kFixedN && rows <= kFixedR && rows % 2 == 0) {
+  if (out.symmetric && n >= 1 && n <= kFixedN && rows <= kFixedR && rows % 2 == 0) {
     return kKernels[n - 1][rows / 2](out);
   }
   return solve_dynamic(out);

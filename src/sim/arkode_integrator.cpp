@@ -20,30 +20,45 @@ class ArkodeIntegrator final : public SundialsIntegrator {
     ERKStepSetTableNum(mem_, ARKODE_VERNER_8_5_6);
     ERKStepSetMaxNumSteps(mem_, options.max_steps);
     if (options.max_step > 0.0) ERKStepSetMaxStep(mem_, options.max_step);
+    if (const int ne = system.num_events(); ne > 0) {
+      SEPDYN_DEMAND(ERKStepRootInit(mem_, ne, roots) == ARK_SUCCESS);
+      std::vector<int> falling(static_cast<std::size_t>(ne), -1);  // events cross from above
+      ERKStepSetRootDirection(mem_, falling.data());
+      ERKStepSetNoInactiveRootWarn(mem_);
+    }
   }
 
   ~ArkodeIntegrator() override { ERKStepFree(&mem_); }
 
   void reset(double t0, const Eigen::VectorXd& x0) override {
+    done_ = stats();  // re-initialising clears the solver's own counters
     load(t0, x0);
     SEPDYN_DEMAND(ERKStepReInit(mem_, rhs, t0, y_) == ARK_SUCCESS);
   }
 
-  void advance(double t, Eigen::VectorXd& x) override {
+  AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
-    finish(ERKStepEvolve(mem_, t, y_, &t_, ARK_NORMAL), "ARKODE", x);
+    const int flag = ERKStepEvolve(mem_, t, y_, &t_, ARK_NORMAL);
+    finish(flag, "ARKODE", x);
+    if (flag == ARK_ROOT_RETURN) ERKStepGetRootInfo(mem_, context_.events.data());
+    return {t_, flag == ARK_ROOT_RETURN};
   }
 
   IntegratorStats stats() const override {
     IntegratorStats s;
-    ERKStepGetNumSteps(mem_, &s.steps);
-    ERKStepGetNumRhsEvals(mem_, &s.rhs_evaluations);
-    ERKStepGetNumErrTestFails(mem_, &s.error_test_failures);
+    long steps = 0, rhs = 0, fails = 0;
+    ERKStepGetNumSteps(mem_, &steps);
+    ERKStepGetNumRhsEvals(mem_, &rhs);
+    ERKStepGetNumErrTestFails(mem_, &fails);
+    s.steps = done_.steps + steps;
+    s.rhs_evaluations = done_.rhs_evaluations + rhs;
+    s.error_test_failures = done_.error_test_failures + fails;
     return s;
   }
 
  private:
   void* mem_ = nullptr;
+  IntegratorStats done_;  // counters of the segments before the last reset
 };
 
 }  // namespace

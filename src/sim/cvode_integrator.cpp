@@ -24,6 +24,12 @@ class CvodeIntegrator final : public SundialsIntegrator {
     CVodeSStolerances(mem_, options.relative_tolerance, options.absolute_tolerance);
     CVodeSetMaxNumSteps(mem_, options.max_steps);
     if (options.max_step > 0.0) CVodeSetMaxStep(mem_, options.max_step);
+    if (const int ne = system.num_events(); ne > 0) {
+      SEPDYN_DEMAND(CVodeRootInit(mem_, ne, roots) == CV_SUCCESS);
+      std::vector<int> falling(static_cast<std::size_t>(ne), -1);  // events cross from above
+      CVodeSetRootDirection(mem_, falling.data());
+      CVodeSetNoInactiveRootWarn(mem_);
+    }
     if (bdf) {
       matrix_ = SUNDenseMatrix(n_, n_, sun_);
       linear_ = SUNLinSol_Dense(y_, matrix_, sun_);
@@ -42,20 +48,28 @@ class CvodeIntegrator final : public SundialsIntegrator {
   }
 
   void reset(double t0, const Eigen::VectorXd& x0) override {
+    done_ = stats();  // re-initialising clears the solver's own counters
     load(t0, x0);
     SEPDYN_DEMAND(CVodeReInit(mem_, t0, y_) == CV_SUCCESS);
   }
 
-  void advance(double t, Eigen::VectorXd& x) override {
+  AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
-    finish(CVode(mem_, t, y_, &t_, CV_NORMAL), "CVODE", x);
+    const int flag = CVode(mem_, t, y_, &t_, CV_NORMAL);
+    finish(flag, "CVODE", x);
+    if (flag == CV_ROOT_RETURN) CVodeGetRootInfo(mem_, context_.events.data());
+    return {t_, flag == CV_ROOT_RETURN};
   }
 
   IntegratorStats stats() const override {
     IntegratorStats s;
-    CVodeGetNumSteps(mem_, &s.steps);
-    CVodeGetNumRhsEvals(mem_, &s.rhs_evaluations);
-    CVodeGetNumErrTestFails(mem_, &s.error_test_failures);
+    long steps = 0, rhs = 0, fails = 0;
+    CVodeGetNumSteps(mem_, &steps);
+    CVodeGetNumRhsEvals(mem_, &rhs);
+    CVodeGetNumErrTestFails(mem_, &fails);
+    s.steps = done_.steps + steps;
+    s.rhs_evaluations = done_.rhs_evaluations + rhs;
+    s.error_test_failures = done_.error_test_failures + fails;
     return s;
   }
 
@@ -64,6 +78,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
   SUNLinearSolver linear_ = nullptr;
   SUNNonlinearSolver nonlinear_ = nullptr;
   void* mem_ = nullptr;
+  IntegratorStats done_;  // counters of the segments before the last reset
 };
 
 }  // namespace

@@ -25,7 +25,7 @@ void active_rows(const System& system,
   std::vector<Eigen::RowVectorXd> rows;
   ContactKinematics k;
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const ContactMode mode = system.modes()[c];
+    const ContactMode mode = system.initial_modes().mode[c];
     if (mode == ContactMode::Separated) continue;
     contact_kinematics(model, data, system.contacts()[c], k);
     for (int axis = mode == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis) {
@@ -61,7 +61,7 @@ ConstraintResidual constraint_residual(const System& system,
   detail.precision(6);
   ContactKinematics k;
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const ContactMode mode = system.modes()[c];
+    const ContactMode mode = system.initial_modes().mode[c];
     if (mode == ContactMode::Separated) continue;
     contact_kinematics(model, data, system.contacts()[c], k);
     const int first = mode == ContactMode::Stuck ? 0 : 1;

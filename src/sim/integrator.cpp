@@ -78,6 +78,15 @@ std::string describe_failure(const RhsContext& context, double t) {
   return out.str();
 }
 
+int evaluate_events(RhsContext& context, double t, const double* x, double* g) {
+  if (!context.system.derivative(t, x, context.scratch.data(), context.workspace)) {
+    context.message = describe_failure(context, t);
+    return -1;
+  }
+  context.system.events(context.workspace, g);
+  return 0;
+}
+
 void record_solver_message(RhsContext& context,
                            const char* module,
                            const char* function,
@@ -125,6 +134,10 @@ void SundialsIntegrator::finish(int flag, const char* solver, Eigen::VectorXd& x
         t_);
   }
   x = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(y_), n_);
+}
+
+int SundialsIntegrator::roots(double t, N_Vector y, double* g, void* user) {
+  return evaluate_events(*static_cast<RhsContext*>(user), t, N_VGetArrayPointer(y), g);
 }
 
 int SundialsIntegrator::rhs(double t, N_Vector y, N_Vector ydot, void* user) {

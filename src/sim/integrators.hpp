@@ -12,9 +12,15 @@ namespace sepdyn::detail {
 
 /// The system and its scratch space, shared by the SUNDIALS callbacks.
 struct RhsContext {
-  RhsContext(const System& s) : system(s), workspace(s.model(), s.contacts().size()) {}
+  RhsContext(const System& s)
+      : system(s),
+        workspace(s.make_workspace()),
+        scratch(s.state_size()),
+        events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
   Workspace workspace;
+  Eigen::VectorXd scratch;  // xdot of event-function evaluations
+  std::vector<int> events;  // roots found at the last event
   double failed_at = 0.0;
   int failures = 0;     // non-finite evaluations since the last output (reset by advance())
   std::string message;  // last solver or evaluation error
@@ -28,6 +34,9 @@ void record_solver_message(RhsContext& context,
                            const char* module,
                            const char* function,
                            const char* message);
+
+/// Event functions at (t, x) into g (dim system.num_events()); -1 if they cannot be evaluated.
+int evaluate_events(RhsContext& context, double t, const double* x, double* g);
 
 /// SUNDIALS right-hand side: 0 ok, 1 recoverable (a non-finite value: the solver retries with a
 /// smaller step), -1 unrecoverable (a singular solve, or non-finite values that keep coming
@@ -45,6 +54,9 @@ class SundialsIntegrator : public Integrator {
   /// Throws SimulationError naming `solver` if `flag` < 0, else copies the state out.
   void finish(int flag, const char* solver, Eigen::VectorXd& x) const;
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user);
+  static int roots(double t, N_Vector y, double* g, void* user);
+  const std::vector<int>& events_found() const override { return context_.events; }
+  Workspace& workspace() override { return context_.workspace; }
   static void error_handler(int, const char* module, const char* function, char* msg, void* user);
 
   RhsContext context_;

@@ -26,6 +26,10 @@ Trajectory make_trajectory(const System& system) {
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
   t.add_column("drift_position", "m");
   t.add_column("drift_velocity", "m/s");
+  for (const auto& c : system.contacts()) {
+    t.add_column(c.spec.name + ".mode", "0 stuck, 1 sliding, 2 separated");
+    t.add_column(c.spec.name + ".gap", "m");
+  }
   return t;
 }
 
@@ -61,7 +65,7 @@ void record_sample(const System& system,
     const Vector2 f = cd.contact_force[c];
     row.push_back(f[0]);
     row.push_back(f[1]);
-    const ContactMode mode = system.modes()[c];
+    const ContactMode mode = ws.modes.mode[c];
     if (mode != ContactMode::Separated) {
       const ContactKinematics& k = cd.contacts[c];
       drift_p = std::max(drift_p, std::abs(k.gap[1]));
@@ -94,6 +98,10 @@ void record_sample(const System& system,
   if (m.has_spin()) row.push_back(spin_angular_momentum(m, ws.data));
   row.push_back(drift_p);
   row.push_back(drift_v);
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    row.push_back(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
+    row.push_back(cd.contacts[c].gap[1]);
+  }
   trajectory.add_row(row);
 }
 
@@ -112,7 +120,7 @@ SimulationResult simulate(const System& system,
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
   result.trajectory = make_trajectory(system);
-  Workspace ws(system.model(), system.contacts().size());
+  Workspace ws = system.make_workspace();
   auto integrator = make_integrator(system, options.integrator);
   Eigen::VectorXd x = x0;
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
@@ -121,12 +129,34 @@ SimulationResult simulate(const System& system,
   try {
     integrator->reset(t0, x);
     record_sample(system, t0, x, ws, result.trajectory);
+    // a run of switches without time advancing is a chattering loop, not physics
+    constexpr int kMaxSwitchesAtOneInstant = 20;
+    int switches_here = 0;
+    double last_event = -INFINITY;
     for (long i = 1; i <= samples + 1; ++i) {
       // the last sample lands on end_time even when it is not a multiple of the interval
       const double next = i <= samples ? t0 + static_cast<double>(i) * dt : t1;
-      if (next <= t + 1e-12 * std::max(1.0, std::abs(t))) continue;
-      integrator->advance(next, x);
+      const double eps = 1e-12 * std::max(1.0, std::abs(next));
+      if (next <= t + eps) continue;
+      while (true) {
+        const AdvanceResult a = integrator->advance(next, x);
+        if (!a.event) break;
+        Workspace& iws = integrator->workspace();
+        const auto records = switch_modes(system, iws, a.time, x, integrator->events_found());
+        result.events.insert(result.events.end(), records.begin(), records.end());
+        switches_here = std::abs(a.time - last_event) < 1e-10 ? switches_here + 1 : 1;
+        last_event = a.time;
+        if (switches_here > kMaxSwitchesAtOneInstant) {
+          throw SimulationError(
+              "at t = " + std::to_string(a.time) + " s: the contact modes chatter (" +
+                  std::to_string(switches_here) + " switches without time advancing)",
+              a.time);
+        }
+        integrator->reset(a.time, x);
+        if (next - a.time <= eps) break;  // the event fell on the output time itself
+      }
       t = next;
+      ws.modes = integrator->workspace().modes;
       record_sample(system, t, x, ws, result.trajectory);
       if (progress) progress(t, t1);
     }

@@ -15,6 +15,76 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   qdd_prescribed = VectorN::Zero(n);
   tau = VectorN::Zero(n);
   u = VectorU::Zero(model.num_actuators());
+  modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
+}
+
+const char* to_string(EventKind kind) {
+  switch (kind) {
+    case EventKind::None:
+      return "none";
+    case EventKind::LiftOff:
+      return "lift-off";
+    case EventKind::SlipOnset:
+      return "slip";
+    case EventKind::Stick:
+      return "stick";
+    case EventKind::Touchdown:
+      return "touchdown";
+  }
+  return "?";
+}
+
+Workspace System::make_workspace() const {
+  Workspace ws(model_, contacts_.size());
+  ws.modes = initial_modes_;
+  return ws;
+}
+
+int System::num_events() const {
+  for (const auto& c : contacts_) {
+    if (c.spec.unilateral) return kEventsPerContact * static_cast<int>(contacts_.size());
+  }
+  return 0;
+}
+
+EventKind System::event_kind(const ModeSet& modes, int i) const {
+  const std::size_t c = static_cast<std::size_t>(i / kEventsPerContact);
+  const int slot = i % kEventsPerContact;
+  if (!contacts_[c].spec.unilateral) return EventKind::None;
+  switch (modes.mode[c]) {
+    case ContactMode::Stuck:
+      return slot == 0 ? EventKind::LiftOff : EventKind::SlipOnset;
+    case ContactMode::Sliding:
+      return slot == 0 ? EventKind::LiftOff : slot == 1 ? EventKind::Stick : EventKind::None;
+    case ContactMode::Separated:
+      return slot == 0 ? EventKind::Touchdown : EventKind::None;
+  }
+  return EventKind::None;
+}
+
+void System::events(const Workspace& ws, double* g) const {
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    double* gc = g + kEventsPerContact * c;
+    gc[0] = gc[1] = gc[2] = 1.0;  // unused slots never cross zero
+    if (!contacts_[c].spec.unilateral) continue;
+    const Vector2 f = ws.constrained.contact_force[c];
+    const ContactKinematics& k = ws.constrained.contacts[c];
+    const double mu = contacts_[c].spec.friction_static;
+    switch (ws.modes.mode[c]) {
+      case ContactMode::Stuck:
+        gc[0] = f[1];              // lift-off: lambda_n -> 0
+        gc[1] = mu * f[1] - f[0];  // slip towards -t: lambda_t -> +mu lambda_n
+        gc[2] = mu * f[1] + f[0];  // slip towards +t: lambda_t -> -mu lambda_n
+        break;
+      case ContactMode::Sliding:
+        gc[0] = f[1];
+        gc[1] = ws.modes.slip[c] * k.gap_rate[0];  // stick: the slip speed reaches 0
+        break;
+      case ContactMode::Separated:
+        gc[0] = k.gap[1];  // touchdown: the normal gap closes
+        break;
+    }
+  }
 }
 
 System::System(Model model,
@@ -28,7 +98,9 @@ System::System(Model model,
   check_input(2 * contacts_.size() <= static_cast<std::size_t>(kMaxConstraints), "contacts",
               contacts_.size(),
               "at most " + std::to_string(kMaxConstraints / 2) + " contacts are supported");
-  for (const auto& c : contacts_) modes_.push_back(c.spec.mode);
+  std::vector<ContactMode> modes;
+  for (const auto& c : contacts_) modes.push_back(c.spec.mode);
+  initial_modes_ = ModeSet(modes);
   check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,
               "simulation.baumgarte", options_.baumgarte, "must be finite and >= 0 (1/s)");
   for (int k = 0; k < model_.num_coordinates(); ++k) {
@@ -98,7 +170,7 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     ws.tau[s.coordinate] += g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
     xdot[s.state] = e;
   }
-  ws.status = constrained_dynamics(model_, ws.data, contacts_, modes_, ws.tau, ws.qdd_prescribed,
+  ws.status = constrained_dynamics(model_, ws.data, contacts_, ws.modes, ws.tau, ws.qdd_prescribed,
                                    options_.baumgarte, ws.constrained);
   if (ws.status != SolveStatus::Ok) return false;
   bool ok = true;

@@ -95,8 +95,11 @@ System free_spin_system(double platform_inertia, std::unique_ptr<Controller> con
   spin.profile = MotionProfile::constant_rate(0.0, 1.0);
   Model model = paper_biped({}, spin);
   if (!controller) controller = std::make_unique<ZeroController>();
-  return System(std::move(model), paper_double_support(std::sin(std::numbers::pi / 4)),
-                std::move(controller));
+  // feet pinned (bilateral): the falling torso would otherwise lift a foot, and the impact at
+  // its touchdown takes energy away
+  auto feet = paper_double_support(std::sin(std::numbers::pi / 4));
+  for (auto& f : feet) f.unilateral = false;
+  return System(std::move(model), feet, std::move(controller));
 }
 
 TEST(Conservation, FreelySpinningPlatformConservesEnergyAndAngularMomentum) {

@@ -41,7 +41,7 @@ TEST(DoubleSupport, ForcesAtTheEquilibriumBalanceGravityAndCentrifugalForce) {
   const double w = 1.0, half = std::sin(std::numbers::pi / 4);
   const Equilibrium eq = case1_equilibrium(p, w, 400.0);
   Scenario s = paper_double_support_case(1, p);
-  Workspace ws(s.system->model(), 2);
+  Workspace ws = s.system->make_workspace();
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(6);
   qd[5] = w;
   const Eigen::VectorXd x = s.system->make_state(eq.q, qd);

@@ -25,13 +25,17 @@ struct CaseRun {
   const Trajectory& tr() const { return result.trajectory; }
 };
 
-CaseRun run_example(int number, const std::vector<std::string>& overrides = {}) {
+CaseRun run_example(int number,
+                    const std::vector<std::string>& overrides = {},
+                    bool must_complete = true) {
   CaseRun r{load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case" +
                               std::to_string(number) + ".yaml",
                           overrides),
             {}};
   r.result = run(r.file.scenario);
-  EXPECT_TRUE(r.result.completed) << r.result.error;
+  if (must_complete) {
+    EXPECT_TRUE(r.result.completed) << r.result.error;
+  }
   return r;
 }
 
@@ -172,8 +176,9 @@ TEST(PaperCase3, LeansInwardOnTheStanceFoot) {
 }
 
 TEST(PaperCase3, CoActivationAloneCannotHoldTheStance) {
-  // without the ankle PD the hip co-activation of the paper lets the body fall
-  const CaseRun r = run_example(3, {"controller[1].kp=0", "controller[1].kd=0"});
+  // without the ankle PD the hip co-activation of the paper lets the body fall (and, the model
+  // knowing no contact but the foot's, sink through the platform: the run may stop there)
+  const CaseRun r = run_example(3, {"controller[1].kp=0", "controller[1].kd=0"}, false);
   const Trajectory& tr = r.tr();
   double largest = 0.0;
   for (double v : tr.series("th2")) largest = std::max(largest, std::abs(v - std::numbers::pi));
@@ -191,7 +196,7 @@ Eigen::Vector3d single_support_accelerations(const System& system,
   const double hxd = -kP.l2 * std::cos(th[1]) * thd[1], hyd = kP.l2 * std::sin(th[1]) * thd[1];
   qd << hxd + kP.k1 * std::cos(th[0]) * thd[0], hyd - kP.k1 * std::sin(th[0]) * thd[0], thd[0],
       thd[1], thd[2], 1.0;
-  Workspace ws(system.model(), system.contacts().size());
+  Workspace ws = system.make_workspace();
   const Eigen::VectorXd x = system.make_state(q, qd);
   Eigen::VectorXd xdot(x.size());
   EXPECT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));

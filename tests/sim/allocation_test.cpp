@@ -13,7 +13,7 @@ namespace sepdyn {
 namespace {
 
 void expect_rhs_allocation_free(const System& system, const Eigen::VectorXd& q) {
-  Workspace ws(system.model(), system.contacts().size());
+  Workspace ws = system.make_workspace();
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size());
   qd[5] = 1.0;
   const Eigen::VectorXd x = system.make_state(q, qd);

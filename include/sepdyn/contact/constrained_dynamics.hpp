@@ -12,10 +12,15 @@
 ///     + 2\alpha\dot g + \alpha^2 g\big) \f]
 /// The last two terms are Baumgarte's drift stabilisation (alpha = 0 switches it off). The forces
 /// thus depend on beta, betad and betadd as well as on the state and the inputs: the reduction.
+///
+/// A stuck contact contributes its tangential and normal rows; a sliding one its normal row,
+/// with the force acting along W = J_n - mu_k s J_t (Coulomb friction against the slip direction
+/// s), so J M^-1 W^T is no longer symmetric and is solved by LU; a separated one nothing.
 
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "sepdyn/contact/contact.hpp"
 
@@ -38,13 +43,17 @@ struct ConstrainedData {
   MatrixN mass_dd;
   Eigen::LLT<MatrixN> mass_llt;
   MatrixCN jacobian;  ///< active constraint rows x dynamic coordinates
+  MatrixCN
+      force_directions;   ///< W: rows along which the multipliers act (= jacobian unless sliding)
+  bool symmetric = true;  ///< W == J (no sliding contact)
   VectorC rhs;
   MatrixNC minv_jt;  ///< M_dd^-1 J_d^T
   MatrixC schur;     ///< J_d M_dd^-1 J_d^T
   Eigen::LLT<MatrixC> schur_llt;
-  VectorN free_force;         ///< f_d
-  VectorN free_acceleration;  ///< M_dd^-1 f_d
-  VectorC lambda;             ///< multipliers of the active rows
+  Eigen::PartialPivLU<MatrixC> schur_lu;  ///< used when a contact slides
+  VectorN free_force;                     ///< f_d
+  VectorN free_acceleration;              ///< M_dd^-1 f_d
+  VectorC lambda;                         ///< multipliers of the active rows
   int num_rows = 0;
 
   /// Results.
@@ -56,13 +65,13 @@ struct ConstrainedData {
 /// \param[in] tau   generalized forces of the actuators and servos (dim n)
 /// \param[in] qdd_prescribed accelerations of the prescribed coordinates, stored at their indices
 ///                  in a vector of dim n (other entries ignored)
-/// \param[in] modes mode of each contact (Separated ones add no rows)
+/// \param[in] modes mode and slip direction of each contact (Separated ones add no rows)
 /// \param[in] baumgarte alpha of the drift stabilisation, 1/s (>= 0)
 /// Needs forward_kinematics on `data`; computes mass_matrix and bias_forces itself.
 SolveStatus constrained_dynamics(const Model& model,
                                  Data& data,
                                  const std::vector<Contact>& contacts,
-                                 const std::vector<ContactMode>& modes,
+                                 const ModeSet& modes,
                                  const VectorN& tau,
                                  const VectorN& qdd_prescribed,
                                  double baumgarte,

@@ -10,6 +10,7 @@
 /// construction. lambda = [shear, normal] is the force of the base on the body in the contact
 /// frame (N).
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,20 @@ struct ContactSpec {
   double friction_static = 1.0;           ///< mu_s >= 0
   double friction_kinetic = 1.0;          ///< mu_k >= 0, <= mu_s
   ContactMode mode = ContactMode::Stuck;  ///< initial mode
+  /// Unilateral (the default): the contact lifts off when its normal force reaches 0, slips when
+  /// the friction cone is left, and touches down again; bilateral: pinned whatever the force.
+  bool unilateral = true;
+};
+
+/// The mode of every contact, and the slip direction (+1 or -1 along the tangent, the
+/// direction the body point moves relative to the base) of each sliding one.
+struct ModeSet {
+  std::vector<ContactMode> mode;
+  std::vector<int> slip;
+  ModeSet() = default;
+  ModeSet(std::initializer_list<ContactMode> modes) : mode(modes), slip(modes.size(), 0) {}
+  explicit ModeSet(std::vector<ContactMode> modes) : mode(std::move(modes)), slip(mode.size(), 0) {}
+  bool operator==(const ModeSet&) const = default;
 };
 
 /// A compiled contact.

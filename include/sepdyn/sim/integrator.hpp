@@ -43,15 +43,30 @@ struct IntegratorStats {
   long error_test_failures = 0;
 };
 
+/// Where advance() stopped.
+struct AdvanceResult {
+  double time = 0.0;   ///< the time reached: the target, or the event's time
+  bool event = false;  ///< an event function crossed zero (see events_found())
+};
+
 /// An integrator bound to one System. Not thread-safe; make one per thread.
+///
+/// With unilateral contacts the system's event functions are located by root finding (CVODE
+/// and ARKODE's own; RK4 by bisection on re-taken steps), so an event's time does not depend on
+/// the output interval or the step size.
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  /// Starts (again) at (t0, x0).
+  /// Starts (again) at (t0, x0): at the start, and after every event.
   virtual void reset(double t0, const Eigen::VectorXd& x0) = 0;
-  /// Advances to `t` (> current time) and writes x(t); adaptive methods step past `t` and
-  /// interpolate. Throws SimulationError (with the time reached) on failure.
-  virtual void advance(double t, Eigen::VectorXd& x) = 0;
+  /// Advances to `t` (> current time) or to the first event before it, and writes x there;
+  /// adaptive methods step past `t` and interpolate. Throws SimulationError (with the time
+  /// reached) on failure.
+  virtual AdvanceResult advance(double t, Eigen::VectorXd& x) = 0;
+  /// For the last event: +-1 for each event function that crossed zero, else 0.
+  virtual const std::vector<int>& events_found() const = 0;
+  /// The workspace the integrator evaluates in; its `modes` are the contact modes integrated.
+  virtual Workspace& workspace() = 0;
   virtual IntegratorStats stats() const = 0;
 };
 

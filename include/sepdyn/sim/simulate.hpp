@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sepdyn/sim/integrator.hpp"
+#include "sepdyn/sim/mode_switching.hpp"
 #include "sepdyn/sim/trajectory.hpp"
 
 namespace sepdyn {
@@ -24,8 +25,9 @@ struct SimulationResult {
   IntegratorStats stats;
   double wall_time = 0.0;  ///< s
   bool completed = false;
-  std::string error;       ///< why the run stopped early (empty if completed)
-  double failed_at = 0.0;  ///< simulated time of the failure, s
+  std::string error;                 ///< why the run stopped early (empty if completed)
+  std::vector<ContactEvent> events;  ///< every contact event, in time order
+  double failed_at = 0.0;            ///< simulated time of the failure, s
 };
 
 /// Called after each sample with (t, end_time); may be empty.
@@ -36,7 +38,8 @@ using ProgressFn = std::function<void(double, double)>;
 /// in the contact frame, N); com_x, com_y; cop_x (centre of pressure along the base surface,
 /// including the shift by any torque of the base on the body: cop = (sum N_i s_i + tau_ccw) / N);
 /// energy (kinetic + potential, inertial frame); spin_momentum (if the base spins);
-/// drift_position, drift_velocity (largest constraint violation of the active contacts).
+/// drift_position, drift_velocity (largest constraint violation of the active contacts);
+/// `<contact>.mode` (0 stuck, 1 sliding, 2 separated) and `<contact>.gap` (normal gap, m).
 Trajectory make_trajectory(const System& system);
 
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws

@@ -29,8 +29,21 @@ struct Workspace {
   ConstrainedData constrained;
   VectorN q, qd, qdd_prescribed, tau;
   VectorU u;
+  ModeSet modes;  ///< the contacts' current modes (set by the simulation at events)
   SolveStatus status = SolveStatus::Ok;
 };
+
+/// What an event function watches. Each contact has kEventsPerContact functions; an event is a
+/// function crossing zero from above (CVODE/ARKODE root finding, direction -1).
+enum class EventKind {
+  None,
+  LiftOff,    ///< stuck or sliding: the normal force reaches 0
+  SlipOnset,  ///< stuck: the tangential force reaches the friction cone, mu_s lambda_n -+ lambda_t
+  Stick,      ///< sliding: the slip speed reaches 0
+  Touchdown,  ///< separated: the normal gap reaches 0
+};
+inline constexpr int kEventsPerContact = 3;
+const char* to_string(EventKind kind);
 
 class System {
  public:
@@ -42,7 +55,16 @@ class System {
 
   const Model& model() const { return model_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
-  const std::vector<ContactMode>& modes() const { return modes_; }
+  /// A workspace for this system, its contacts in their initial modes.
+  Workspace make_workspace() const;
+  /// The contacts' modes at the start (from their specs).
+  const ModeSet& initial_modes() const { return initial_modes_; }
+  /// Number of event functions (kEventsPerContact per contact; 0 without unilateral contacts).
+  int num_events() const;
+  /// What event function i watches for the given modes (None for an unused slot).
+  EventKind event_kind(const ModeSet& modes, int i) const;
+  /// The event functions after derivative() on `ws` (at ws.modes). Allocation-free.
+  void events(const Workspace& ws, double* g) const;
   const Controller& controller() const { return *controller_; }
   const SystemOptions& options() const { return options_; }
   /// Indices in q of the integrated (dynamic) coordinates.
@@ -69,7 +91,7 @@ class System {
   };
   Model model_;
   std::vector<Contact> contacts_;
-  std::vector<ContactMode> modes_;
+  ModeSet initial_modes_;
   std::unique_ptr<Controller> controller_;
   SystemOptions options_;
   std::vector<int> dynamic_;

@@ -1,0 +1,289 @@
+#include "sepdyn/sim/mode_switching.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
+
+namespace sepdyn {
+namespace {
+
+// tolerances of the complementarity checks, scaled to the system
+struct Tolerances {
+  double force, velocity, acceleration, gap;
+};
+
+Tolerances tolerances(const System& system) {
+  const double weight = system.model().body_mass() * std::max(1.0, system.model().gravity());
+  return {1e-8 * std::max(1.0, weight), 1e-8, 1e-7 * std::max(1.0, system.model().gravity()), 1e-9};
+}
+
+void evaluate(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
+  Eigen::VectorXd xdot(x.size());
+  if (!system.derivative(t, x.data(), xdot.data(), ws)) {
+    throw SimulationError("at t = " + std::to_string(t) +
+                              " s: the dynamics cannot be evaluated while choosing contact modes",
+                          t);
+  }
+}
+
+// acceleration of a contact's gap along axis (0 tangent, 1 normal) at ws's last evaluation
+double gap_acceleration(const Workspace& ws, std::size_t c, int axis) {
+  const ContactKinematics& k = ws.constrained.contacts[c];
+  return k.jacobian.row(axis).dot(ws.constrained.qdd) + k.bias[axis];
+}
+
+std::string describe(const System& system, const ModeSet& m) {
+  std::ostringstream out;
+  for (std::size_t c = 0; c < m.mode.size(); ++c) {
+    out << (c ? ", " : "") << system.contacts()[c].spec.name << " " << to_string(m.mode[c]);
+    if (m.mode[c] == ContactMode::Sliding) out << (m.slip[c] > 0 ? "+" : "-");
+  }
+  return out.str();
+}
+
+std::string describe_trigger(const System& system, const std::vector<EventKind>& trigger) {
+  std::string out;
+  for (std::size_t c = 0; c < trigger.size(); ++c) {
+    if (trigger[c] == EventKind::None) continue;
+    out += (out.empty() ? "" : ", ") + std::string(to_string(trigger[c])) + " of " +
+           system.contacts()[c].spec.name;
+  }
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+bool modes_consistent(
+    const System& system, Workspace& ws, double t, const Eigen::VectorXd& x, const ModeSet& modes) {
+  const Tolerances tol = tolerances(system);
+  ws.modes = modes;
+  Eigen::VectorXd xdot(x.size());
+  if (!system.derivative(t, x.data(), xdot.data(), ws)) return false;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const Contact& contact = system.contacts()[c];
+    if (!contact.spec.unilateral) continue;
+    const Vector2 f = ws.constrained.contact_force[c];
+    const ContactKinematics& k = ws.constrained.contacts[c];
+    switch (modes.mode[c]) {
+      case ContactMode::Stuck:
+        if (f[1] < -tol.force) return false;
+        if (std::abs(f[0]) > contact.spec.friction_static * f[1] + tol.force) return false;
+        break;
+      case ContactMode::Sliding:
+        if (f[1] < -tol.force) return false;
+        if (std::abs(k.gap_rate[0]) < tol.velocity &&
+            modes.slip[c] * gap_acceleration(ws, c, 0) < -tol.acceleration) {
+          return false;
+        }
+        break;
+      case ContactMode::Separated:
+        if (k.gap[1] > tol.gap || k.gap_rate[1] > tol.velocity) break;
+        if (k.gap_rate[1] < -tol.velocity || gap_acceleration(ws, c, 1) < -tol.acceleration)
+          return false;
+        break;
+    }
+  }
+  return true;
+}
+
+std::vector<Vector2> plastic_impact(
+    const System& system, Workspace& ws, double t, Eigen::VectorXd& x, const ModeSet& modes) {
+  ws.modes = modes;
+  evaluate(system, ws, t, x);  // fills the active rows J, W and M_dd at (t, x)
+  const ConstrainedData& cd = ws.constrained;
+  const auto nd = static_cast<Eigen::Index>(cd.dynamic.size());
+  const Eigen::MatrixXd M = cd.mass_dd.topLeftCorner(nd, nd);
+  const Eigen::MatrixXd J = cd.jacobian.topRows(cd.num_rows),
+                        W = cd.force_directions.topRows(cd.num_rows);
+  const Eigen::VectorXd v = x.segment(nd, nd);
+  // rows' velocities include the prescribed coordinates' part, which the impulse cannot change
+  Eigen::VectorXd row_velocity(cd.num_rows);
+  int r = 0;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const ContactMode m = modes.mode[c];
+    if (m == ContactMode::Separated) continue;
+    for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis) {
+      row_velocity[r++] = cd.contacts[c].gap_rate[axis];
+    }
+  }
+  const Eigen::MatrixXd minv_wt = M.llt().solve(W.transpose());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J * minv_wt);
+  if (!(std::abs(lu.determinant()) > 1e-300)) {
+    throw SimulationError("at t = " + std::to_string(t) + " s: the impact problem is singular", t);
+  }
+  const Eigen::VectorXd impulse = -lu.solve(row_velocity);
+  x.segment(nd, nd) = v + minv_wt * impulse;
+  std::vector<Vector2> per_contact(system.contacts().size(), Vector2::Zero());
+  r = 0;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const ContactMode m = modes.mode[c];
+    if (m == ContactMode::Stuck) {
+      per_contact[c] = Vector2(impulse[r], impulse[r + 1]);
+      r += 2;
+    } else if (m == ContactMode::Sliding) {
+      const double n = impulse[r++];
+      per_contact[c] = Vector2(-system.contacts()[c].spec.friction_kinetic * modes.slip[c] * n, n);
+    }
+  }
+  return per_contact;
+}
+
+std::vector<ContactEvent> switch_modes(const System& system,
+                                       Workspace& ws,
+                                       double t,
+                                       Eigen::VectorXd& x,
+                                       const std::vector<int>& found) {
+  const auto& contacts = system.contacts();
+  const std::size_t nc = contacts.size();
+  const ModeSet before = ws.modes;
+  evaluate(system, ws, t, x);
+  const std::vector<Vector2> force_before = ws.constrained.contact_force;
+  const double energy_before = kinetic_energy(system.model(), ws.data);
+  std::vector<EventKind> trigger(nc, EventKind::None);
+  ModeSet proposed = before;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (found[i] == 0) continue;
+    const std::size_t c = i / kEventsPerContact;
+    const EventKind kind = system.event_kind(before, static_cast<int>(i));
+    trigger[c] = kind;
+    switch (kind) {
+      case EventKind::LiftOff:
+        proposed.mode[c] = ContactMode::Separated;
+        proposed.slip[c] = 0;
+        break;
+      case EventKind::SlipOnset:
+        // the cone's edge reached: lambda_t = +mu lambda_n (slot 1) holds the body against
+        // sliding towards -t
+        proposed.mode[c] = ContactMode::Sliding;
+        proposed.slip[c] = (i % kEventsPerContact == 1) ? -1 : 1;
+        break;
+      case EventKind::Stick:
+        proposed.mode[c] = ContactMode::Stuck;
+        proposed.slip[c] = 0;
+        break;
+      case EventKind::Touchdown:
+        proposed.mode[c] = ContactMode::Stuck;
+        proposed.slip[c] = 0;
+        break;
+      case EventKind::None:
+        break;
+    }
+  }
+  // touchdown: plastic impact, stuck if the impulse lies in the friction cone, else sliding
+  std::vector<Vector2> impulse(nc, Vector2::Zero());
+  bool impact = false;
+  for (std::size_t c = 0; c < nc; ++c) impact = impact || trigger[c] == EventKind::Touchdown;
+  if (impact) {
+    // velocities the bodies arrive with
+    ws.modes = before;
+    evaluate(system, ws, t, x);
+    std::vector<double> arriving_slip(nc, 0.0);
+    for (std::size_t c = 0; c < nc; ++c) arriving_slip[c] = ws.constrained.contacts[c].gap_rate[0];
+    const Eigen::VectorXd x_before = x;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      x = x_before;
+      impulse = plastic_impact(system, ws, t, x, proposed);
+      bool inside = true;
+      for (std::size_t c = 0; c < nc; ++c) {
+        if (trigger[c] != EventKind::Touchdown || proposed.mode[c] != ContactMode::Stuck) continue;
+        if (std::abs(impulse[c][0]) > contacts[c].spec.friction_static * impulse[c][1]) {
+          proposed.mode[c] = ContactMode::Sliding;  // a sliding impact
+          proposed.slip[c] = arriving_slip[c] >= 0.0 ? 1 : -1;
+          inside = false;
+        }
+      }
+      if (inside) break;
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (trigger[c] == EventKind::Touchdown && impulse[c][1] < 0.0) {
+        throw SimulationError("at t = " + std::to_string(t) + " s: the touchdown of " +
+                                  contacts[c].spec.name + " needs a pulling impulse (" +
+                                  std::to_string(impulse[c][1]) + " N s): no consistent impact",
+                              t);
+      }
+    }
+  }
+  ModeSet chosen = proposed;
+  if (!modes_consistent(system, ws, t, x, proposed)) {
+    // every combination, fewest changes from the proposal first
+    std::vector<std::pair<int, ModeSet>> candidates;
+    const Tolerances tol = tolerances(system);
+    ws.modes = proposed;
+    evaluate(system, ws, t, x);
+    std::vector<std::vector<std::pair<ContactMode, int>>> options(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (!contacts[c].spec.unilateral) {
+        options[c] = {{proposed.mode[c], proposed.slip[c]}};
+        continue;
+      }
+      const ContactKinematics& k = ws.constrained.contacts[c];
+      if (k.gap[1] > tol.gap) {
+        options[c] = {{ContactMode::Separated, 0}};  // not touching: nothing else is possible
+      } else {
+        options[c] = {{ContactMode::Stuck, 0},
+                      {ContactMode::Sliding, 1},
+                      {ContactMode::Sliding, -1},
+                      {ContactMode::Separated, 0}};
+      }
+    }
+    std::vector<std::size_t> pick(nc, 0);
+    while (true) {
+      ModeSet m = proposed;
+      int changes = 0;
+      for (std::size_t c = 0; c < nc; ++c) {
+        m.mode[c] = options[c][pick[c]].first;
+        m.slip[c] = options[c][pick[c]].second;
+        changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c]) ? 1 : 0;
+      }
+      candidates.emplace_back(changes, m);
+      std::size_t c = 0;
+      while (c < nc && ++pick[c] == options[c].size()) pick[c++] = 0;
+      if (c == nc) break;
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    bool found_one = false;
+    for (const auto& [changes, m] : candidates) {
+      if (modes_consistent(system, ws, t, x, m)) {
+        chosen = m;
+        found_one = true;
+        break;
+      }
+    }
+    if (!found_one) {
+      throw SimulationError("at t = " + std::to_string(t) +
+                                " s: no contact mode is consistent (no combination of stuck, "
+                                "sliding and separated satisfies complementarity: Painleve's "
+                                "paradox?); the modes were " +
+                                describe(system, before) + " and the event " +
+                                describe_trigger(system, trigger),
+                            t);
+    }
+  }
+  ws.modes = chosen;
+  evaluate(system, ws, t, x);
+  const double energy_after = kinetic_energy(system.model(), ws.data);
+  std::vector<ContactEvent> records;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const bool changed = chosen.mode[c] != before.mode[c] || chosen.slip[c] != before.slip[c];
+    if (!changed && trigger[c] == EventKind::None) continue;
+    ContactEvent e;
+    e.time = t;
+    e.contact = contacts[c].spec.name;
+    e.kind = trigger[c];
+    e.from = before.mode[c];
+    e.to = chosen.mode[c];
+    e.force = force_before[c];
+    e.impulse = impulse[c];
+    e.energy_lost = trigger[c] == EventKind::Touchdown ? energy_before - energy_after : 0.0;
+    records.push_back(e);
+  }
+  return records;
+}
+
+}  // namespace sepdyn
