@@ -1,7 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(sepdyn_test_support STATIC support/test_models.cpp support/alloc_counter.cpp)
+add_library(sepdyn_test_support STATIC support/test_models.cpp)
+# the allocation counter replaces malloc for the whole binary: linked as an object into every
+# test (a static library would drop it from binaries that never name it)
+add_library(sepdyn_alloc_counter OBJECT support/alloc_counter.cpp)
+target_include_directories(sepdyn_alloc_counter PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sepdyn_alloc_counter PRIVATE sepdyn_options)
 target_include_directories(sepdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sepdyn_test_support PUBLIC sepdyn sepdyn_options GTest::gtest GTest::gmock)
 
@@ -24,7 +29,7 @@ set(SEPDYN_TESTS
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
+  add_executable(${name} ${source} $<TARGET_OBJECTS:sepdyn_alloc_counter>)
   target_link_libraries(${name} PRIVATE sepdyn_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # count heap allocations made anywhere in the binary (see support/alloc_counter.hpp)
