@@ -81,7 +81,9 @@ SolveStatus constrained_dynamics(const Model& model,
                                          ? ck.jacobian(1, d[i]) - mu_slip * ck.jacobian(0, d[i])
                                          : ck.jacobian(axis, d[i]);
       }
-      double rhs = ck.bias[axis] + 2.0 * a * ck.gap_rate[axis] + a * a * ck.gap[axis];
+      // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
+      const double gap = axis == 0 ? ck.gap[0] - modes.anchor[c] : ck.gap[axis];
+      double rhs = ck.bias[axis] + 2.0 * a * ck.gap_rate[axis] + a * a * gap;
       for (int k : p) rhs += ck.jacobian(axis, k) * qdd_prescribed[k];
       out.rhs[r] = rhs;
     }

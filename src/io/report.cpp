@@ -45,7 +45,11 @@ nlohmann::json make_report_data(const ScenarioFile& file,
   d["samples"] = tr.num_rows();
   d["completed"] = result.completed;
   d["error"] = result.error;
-  d["events"] = nlohmann::json::array();
+  nlohmann::json events = nlohmann::json::array();
+  for (const ContactEvent& e : result.events) {
+    events.push_back({{"time", e.time}, {"label", e.contact + " " + to_string(e.kind)}});
+  }
+  d["events"] = events;
   nlohmann::json columns;
   for (const auto& name : tr.names()) {
     nlohmann::json values = nlohmann::json::array();

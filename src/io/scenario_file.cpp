@@ -32,15 +32,17 @@ struct Context {
 MotionProfile parse_profile(const Reader& r, Context& ctx) {
   r.expect_keys({"type", "of", "initial", "value", "rate", "amplitude", "angular_frequency",
                  "frequency", "phase", "offset", "from", "to", "start", "duration", "file", "time",
-                 "values", "terms"});
-  const std::string type =
-      r.choice("type", {"constant", "constant_rate", "sine", "smooth_ramp", "table", "sum"});
+                 "values", "terms", "coefficients"});
+  const std::string type = r.choice(
+      "type", {"constant", "constant_rate", "polynomial", "sine", "smooth_ramp", "table", "sum"});
   const std::string of = r.choice("of", {"value", "rate"}, "value");
   MotionProfile p;
   if (type == "constant") {
     p = MotionProfile::constant(r.number("value", 0.0));
   } else if (type == "constant_rate") {
     p = MotionProfile::constant_rate(r.number("value", 0.0), r.number("rate"));
+  } else if (type == "polynomial") {
+    p = MotionProfile::polynomial(r.numbers("coefficients"));
   } else if (type == "sine") {
     double w = 0.0;
     if (r.has("frequency")) {
@@ -238,7 +240,8 @@ Model parse_model(const Reader& root, Context& ctx) {
 std::vector<ContactSpec> parse_contacts(const Reader& root) {
   std::vector<ContactSpec> out;
   for (const Reader& c : root.list("contacts")) {
-    c.expect_keys({"name", "point", "at", "normal", "friction_static", "friction_kinetic", "mode"});
+    c.expect_keys({"name", "point", "at", "normal", "friction_static", "friction_kinetic", "mode",
+                   "unilateral"});
     ContactSpec s;
     s.name = c.text("name");
     s.point = c.text("point", s.name);
@@ -249,6 +252,7 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
         c.number("friction_kinetic", s.friction_static, non_negative, "must be >= 0");
     const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
     s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
+    s.unilateral = c.flag("unilateral", true);
     out.push_back(s);
   }
   return out;

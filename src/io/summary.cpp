@@ -79,6 +79,18 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
                  {"rhs_evaluations", result.stats.rhs_evaluations},
                  {"error_test_failures", result.stats.error_test_failures},
                  {"wall_time_s", result.wall_time}};
+  nlohmann::json events = nlohmann::json::array();
+  for (const ContactEvent& e : result.events) {
+    events.push_back({{"time", e.time},
+                      {"contact", e.contact},
+                      {"kind", to_string(e.kind)},
+                      {"from", to_string(e.from)},
+                      {"to", to_string(e.to)},
+                      {"force_N", {e.force[0], e.force[1]}},
+                      {"impulse_Ns", {e.impulse[0], e.impulse[1]}},
+                      {"energy_lost_J", e.energy_lost}});
+  }
+  s["events"] = events;
   if (tr.num_rows() == 0) return s;
   const std::size_t last = tr.num_rows() - 1;
   const std::vector<double> time = tr.series("time");

@@ -17,7 +17,17 @@ struct Derivs {
 };
 
 Derivs eval(const MotionProfile::Polynomial& p, double t) {
-  return {p.c0 * t + 0.5 * p.c1 * t * t, p.c0 + p.c1 * t, p.c1, 0.0};
+  // Horner for the value, its two derivatives and its integral from 0
+  Derivs d{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t k = p.c.size(); k-- > 0;) {
+    const double ck = p.c[k], kk = static_cast<double>(k);
+    d.integral = d.integral * t + ck / (kk + 1.0);
+    d.value = d.value * t + ck;
+    if (k >= 1) d.d1 = d.d1 * t + kk * ck;
+    if (k >= 2) d.d2 = d.d2 * t + kk * (kk - 1.0) * ck;
+  }
+  d.integral *= t;
+  return d;
 }
 
 Derivs eval(const MotionProfile::Sine& p, double t) {
@@ -75,14 +85,21 @@ Derivs eval(const MotionProfile::Table& p, double t) {
 }  // namespace
 
 MotionProfile MotionProfile::constant(double value) {
-  MotionProfile p;
-  p.terms_.push_back(Polynomial{value, 0.0});
-  return p;
+  return polynomial({value});
 }
 
 MotionProfile MotionProfile::constant_rate(double initial, double rate) {
+  return polynomial({initial, rate});
+}
+
+MotionProfile MotionProfile::polynomial(std::vector<double> coefficients) {
+  for (std::size_t k = 0; k < coefficients.size(); ++k) {
+    check_input(std::isfinite(coefficients[k]),
+                "polynomial.coefficients[" + std::to_string(k) + "]", coefficients[k],
+                "must be finite");
+  }
   MotionProfile p;
-  p.terms_.push_back(Polynomial{initial, rate});
+  p.terms_.push_back(Polynomial{std::move(coefficients)});
   return p;
 }
 
@@ -92,7 +109,7 @@ MotionProfile MotionProfile::sine(double amplitude,
                                   double offset) {
   MotionProfile p;
   p.terms_.push_back(Sine{amplitude, angular_frequency, phase});
-  if (offset != 0.0) p.terms_.push_back(Polynomial{offset, 0.0});
+  if (offset != 0.0) p.terms_.push_back(Polynomial{{offset}});
   return p;
 }
 

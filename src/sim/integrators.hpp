@@ -57,7 +57,8 @@ class SundialsIntegrator : public Integrator {
   static int roots(double t, N_Vector y, double* g, void* user);
   const std::vector<int>& events_found() const override { return context_.events; }
   Workspace& workspace() override { return context_.workspace; }
-  static void error_handler(int, const char* module, const char* function, char* msg, void* user);
+  static void error_handler(
+      int code, const char* module, const char* function, char* msg, void* user);
 
   RhsContext context_;
   IntegratorOptions options_;

@@ -19,7 +19,9 @@ struct Tolerances {
 
 Tolerances tolerances(const System& system) {
   const double weight = system.model().body_mass() * std::max(1.0, system.model().gravity());
-  return {1e-8 * std::max(1.0, weight), 1e-8, 1e-7 * std::max(1.0, system.model().gravity()), 1e-9};
+  // an event is located to about 1e-10 s; the forces and accelerations a mode switch compares
+  // are continuous there only to that order
+  return {1e-7 * std::max(1.0, weight), 1e-8, 1e-5 * std::max(1.0, system.model().gravity()), 1e-9};
 }
 
 void evaluate(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
@@ -69,8 +71,13 @@ bool modes_consistent(
     if (!contact.spec.unilateral) continue;
     const Vector2 f = ws.constrained.contact_force[c];
     const ContactKinematics& k = ws.constrained.contacts[c];
+    // an active contact must not be moving off or into the surface
+    if (modes.mode[c] != ContactMode::Separated && std::abs(k.gap_rate[1]) > 1e3 * tol.velocity) {
+      return false;
+    }
     switch (modes.mode[c]) {
       case ContactMode::Stuck:
+        if (std::abs(k.gap_rate[0]) > 1e3 * tol.velocity) return false;
         if (f[1] < -tol.force) return false;
         if (std::abs(f[0]) > contact.spec.friction_static * f[1] + tol.force) return false;
         break;
@@ -143,7 +150,6 @@ std::vector<ContactEvent> switch_modes(const System& system,
   const ModeSet before = ws.modes;
   evaluate(system, ws, t, x);
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
-  const double energy_before = kinetic_energy(system.model(), ws.data);
   std::vector<EventKind> trigger(nc, EventKind::None);
   ModeSet proposed = before;
   for (std::size_t i = 0; i < found.size(); ++i) {
@@ -157,6 +163,13 @@ std::vector<ContactEvent> switch_modes(const System& system,
         proposed.slip[c] = 0;
         break;
       case EventKind::SlipOnset:
+        if (force_before[c][1] < 1e-6 * tolerances(system).force / 1e-7) {
+          // the cone closes on a vanishing normal force: the contact is unloading, and leaves
+          proposed.mode[c] = ContactMode::Separated;
+          proposed.slip[c] = 0;
+          trigger[c] = EventKind::LiftOff;
+          break;
+        }
         // the cone's edge reached: lambda_t = +mu lambda_n (slot 1) holds the body against
         // sliding towards -t
         proposed.mode[c] = ContactMode::Sliding;
@@ -174,8 +187,34 @@ std::vector<ContactEvent> switch_modes(const System& system,
         break;
     }
   }
+  // a contact closing on the surface within a hair of it lands together with the one that
+  // triggered (a symmetric landing finds one root a few 1e-10 s before the other)
+  bool any_touchdown = false;
+  for (std::size_t c = 0; c < nc; ++c)
+    any_touchdown = any_touchdown || trigger[c] == EventKind::Touchdown;
+  if (any_touchdown) {
+    const Tolerances tol = tolerances(system);
+    for (std::size_t c = 0; c < nc; ++c) {
+      const ContactKinematics& k = ws.constrained.contacts[c];
+      if (contacts[c].spec.unilateral && before.mode[c] == ContactMode::Separated &&
+          trigger[c] == EventKind::None && k.gap[1] < 10.0 * tol.gap && k.gap_rate[1] < 0.0) {
+        trigger[c] = EventKind::Touchdown;
+        proposed.mode[c] = ContactMode::Stuck;
+        proposed.slip[c] = 0;
+      }
+    }
+  }
+  // a grazing touchdown (no closing speed) needs no impact: let the mode choice decide
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (trigger[c] == EventKind::Touchdown &&
+        ws.constrained.contacts[c].gap_rate[1] > -1e3 * tolerances(system).velocity) {
+      trigger[c] = EventKind::None;
+      proposed.mode[c] = ContactMode::Separated;
+    }
+  }
   // touchdown: plastic impact, stuck if the impulse lies in the friction cone, else sliding
   std::vector<Vector2> impulse(nc, Vector2::Zero());
+  Eigen::VectorXd x_before_impact;
   bool impact = false;
   for (std::size_t c = 0; c < nc; ++c) impact = impact || trigger[c] == EventKind::Touchdown;
   if (impact) {
@@ -184,7 +223,8 @@ std::vector<ContactEvent> switch_modes(const System& system,
     evaluate(system, ws, t, x);
     std::vector<double> arriving_slip(nc, 0.0);
     for (std::size_t c = 0; c < nc; ++c) arriving_slip[c] = ws.constrained.contacts[c].gap_rate[0];
-    const Eigen::VectorXd x_before = x;
+    x_before_impact = x;
+    const Eigen::VectorXd& x_before = x_before_impact;
     for (int attempt = 0; attempt < 2; ++attempt) {
       x = x_before;
       impulse = plastic_impact(system, ws, t, x, proposed);
@@ -206,6 +246,14 @@ std::vector<ContactEvent> switch_modes(const System& system,
                                   std::to_string(impulse[c][1]) + " N s): no consistent impact",
                               t);
       }
+    }
+  }
+  // a contact that sticks or lands is held where it is
+  ws.modes = before;
+  evaluate(system, ws, t, x);
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (trigger[c] == EventKind::Stick || trigger[c] == EventKind::Touchdown) {
+      proposed.anchor[c] = ws.constrained.contacts[c].gap[0];
     }
   }
   ModeSet chosen = proposed;
@@ -238,6 +286,9 @@ std::vector<ContactEvent> switch_modes(const System& system,
       for (std::size_t c = 0; c < nc; ++c) {
         m.mode[c] = options[c][pick[c]].first;
         m.slip[c] = options[c][pick[c]].second;
+        if (m.mode[c] == ContactMode::Stuck && proposed.mode[c] != ContactMode::Stuck) {
+          m.anchor[c] = ws.constrained.contacts[c].gap[0];
+        }
         changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c]) ? 1 : 0;
       }
       candidates.emplace_back(changes, m);
@@ -267,7 +318,15 @@ std::vector<ContactEvent> switch_modes(const System& system,
   }
   ws.modes = chosen;
   evaluate(system, ws, t, x);
-  const double energy_after = kinetic_energy(system.model(), ws.data);
+  // energy the impact dissipates (Kelvin): 1/2 dv' M dv over the dynamic coordinates; with a
+  // still base this is the kinetic energy lost, with a moving prescribed base the base's work
+  // during the impact makes the two differ
+  double dissipated = 0.0;
+  if (impact) {
+    const auto nd = static_cast<Eigen::Index>(ws.constrained.dynamic.size());
+    const Eigen::VectorXd dv = x.segment(nd, nd) - x_before_impact.segment(nd, nd);
+    dissipated = 0.5 * dv.dot(ws.constrained.mass_dd.topLeftCorner(nd, nd) * dv);
+  }
   std::vector<ContactEvent> records;
   for (std::size_t c = 0; c < nc; ++c) {
     const bool changed = chosen.mode[c] != before.mode[c] || chosen.slip[c] != before.slip[c];
@@ -280,7 +339,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
     e.to = chosen.mode[c];
     e.force = force_before[c];
     e.impulse = impulse[c];
-    e.energy_lost = trigger[c] == EventKind::Touchdown ? energy_before - energy_after : 0.0;
+    e.energy_lost = trigger[c] == EventKind::Touchdown ? dissipated : 0.0;
     records.push_back(e);
   }
   return records;

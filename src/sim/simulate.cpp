@@ -71,7 +71,7 @@ void record_sample(const System& system,
       drift_p = std::max(drift_p, std::abs(k.gap[1]));
       drift_v = std::max(drift_v, std::abs(k.gap_rate[1]));
       if (mode == ContactMode::Stuck) {
-        drift_p = std::max(drift_p, std::abs(k.gap[0]));
+        drift_p = std::max(drift_p, std::abs(k.gap[0] - ws.modes.anchor[c]));
         drift_v = std::max(drift_v, std::abs(k.gap_rate[0]));
       }
       // position of the contact point along the base surface

@@ -47,9 +47,14 @@ struct ContactSpec {
 struct ModeSet {
   std::vector<ContactMode> mode;
   std::vector<int> slip;
+  /// Where along the surface a stuck contact is held: its tangential gap (m) when it stuck or
+  /// touched down (0: at the contact's base point).
+  std::vector<double> anchor;
   ModeSet() = default;
-  ModeSet(std::initializer_list<ContactMode> modes) : mode(modes), slip(modes.size(), 0) {}
-  explicit ModeSet(std::vector<ContactMode> modes) : mode(std::move(modes)), slip(mode.size(), 0) {}
+  ModeSet(std::initializer_list<ContactMode> modes)
+      : mode(modes), slip(modes.size(), 0), anchor(modes.size(), 0.0) {}
+  explicit ModeSet(std::vector<ContactMode> modes)
+      : mode(std::move(modes)), slip(mode.size(), 0), anchor(mode.size(), 0.0) {}
   bool operator==(const ModeSet&) const = default;
 };
 

@@ -23,9 +23,9 @@ struct ProfileSample {
 /// closed form for every primitive, so `betad = sin(pi t)` is written as it reads.
 class MotionProfile {
  public:
-  /// c0 + c1 t.
+  /// sum_k c[k] t^k.
   struct Polynomial {
-    double c0 = 0.0, c1 = 0.0;
+    std::vector<double> c;
   };
   /// amplitude * sin(angular_frequency t + phase).
   struct Sine {
@@ -50,6 +50,8 @@ class MotionProfile {
   static MotionProfile constant(double value);
   /// initial + rate t.
   static MotionProfile constant_rate(double initial, double rate);
+  /// sum_k coefficients[k] t^k (e.g. {0, 0, 0, k/6}: an acceleration growing as k t).
+  static MotionProfile polynomial(std::vector<double> coefficients);
   /// offset + amplitude sin(angular_frequency t + phase).
   static MotionProfile sine(double amplitude,
                             double angular_frequency,
