@@ -52,45 +52,41 @@ std::string default_base_coordinate_name(BaseAxis axis) {
   return "?";
 }
 
-int Model::coordinate_index(const std::string& name, const std::string& field) const {
-  for (int i = 0; i < num_coordinates(); ++i) {
-    if (coordinates_[i].name == name) return i;
+namespace {
+
+// index of the element named `name`, or InputError listing the names there are
+template <typename T>
+int find_named(const std::vector<T>& items,
+               const std::string& name,
+               const std::string& field,
+               const std::string& what,
+               const std::string& model) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].name == name) return static_cast<int>(i);
   }
   std::string known;
-  for (const auto& c : coordinates_) known += (known.empty() ? "" : ", ") + c.name;
-  throw InputError(
-      detail::field_message(field, "'" + name + "'",
-                            "unknown coordinate of model '" + name_ + "' (known: " + known + ")"));
+  for (const auto& item : items) known += (known.empty() ? "" : ", ") + item.name;
+  throw InputError(detail::field_message(
+      field, "'" + name + "'",
+      "unknown " + what + " of model '" + model + "' (known: " + known + ")"));
+}
+
+}  // namespace
+
+int Model::coordinate_index(const std::string& name, const std::string& field) const {
+  return find_named(coordinates_, name, field, "coordinate", name_);
 }
 
 int Model::body_index(const std::string& name, const std::string& field) const {
-  for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
-    if (bodies_[i].name == name) return i;
-  }
-  std::string known;
-  for (const auto& b : bodies_) known += (known.empty() ? "" : ", ") + b.name;
-  throw InputError(detail::field_message(
-      field, "'" + name + "'", "unknown body of model '" + name_ + "' (known: " + known + ")"));
+  return find_named(bodies_, name, field, "body", name_);
 }
 
 const Point& Model::point(const std::string& name, const std::string& field) const {
-  for (const auto& p : points_) {
-    if (p.name == name) return p;
-  }
-  std::string known;
-  for (const auto& p : points_) known += (known.empty() ? "" : ", ") + p.name;
-  throw InputError(detail::field_message(
-      field, "'" + name + "'", "unknown point of model '" + name_ + "' (known: " + known + ")"));
+  return points_[static_cast<std::size_t>(find_named(points_, name, field, "point", name_))];
 }
 
 int Model::actuator_index(const std::string& name, const std::string& field) const {
-  for (int i = 0; i < num_actuators(); ++i) {
-    if (actuators_[i].name == name) return i;
-  }
-  std::string known;
-  for (const auto& a : actuators_) known += (known.empty() ? "" : ", ") + a.name;
-  throw InputError(detail::field_message(
-      field, "'" + name + "'", "unknown actuator of model '" + name_ + "' (known: " + known + ")"));
+  return find_named(actuators_, name, field, "actuator", name_);
 }
 
 double Model::body_mass() const {
