@@ -27,6 +27,7 @@ set(SEPDYN_TESTS
   reference/paper_cases_test.cpp
   io/scenario_file_test.cpp
   separation/separation_test.cpp
+  analysis/reduction_study_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

@@ -1,12 +1,16 @@
 // The sepdyn command: run, check and list scenarios.
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "builtin_scenarios.hpp"
 #include <CLI/CLI.hpp>
 
+#include "sepdyn/analysis/reduction.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/run_outputs.hpp"
 
@@ -93,6 +97,43 @@ int run(const std::string& file,
   return kOk;
 }
 
+int compare(const std::string& file,
+            const std::string& out_dir,
+            const std::vector<std::string>& sets,
+            const sepdyn::ReductionGrid& grid,
+            bool quiet) {
+  if (file.empty()) throw sepdyn::InputError("compare: a scenario file is required");
+  const auto start = std::chrono::steady_clock::now();
+  const sepdyn::ReductionStudy study =
+      sepdyn::compare_reduction(file, sets, grid, [&](double done, double total) {
+        if (!quiet && isatty(2)) {
+          const double s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::fprintf(stderr, "\rsepdyn: dynamic run %.0f / %.0f (%.1f s)", done, total, s);
+          if (done == total) std::fprintf(stderr, "\n");
+        }
+      });
+  const sepdyn::ScenarioFile scenario = sepdyn::load_scenario(file, sets);
+  const sepdyn::SimulationResult prescribed = sepdyn::run(scenario.scenario);
+  const nlohmann::json json = sepdyn::reduction_json(study);
+  auto written = sepdyn::write_outputs(scenario, prescribed, out_dir, {{"compare", json}});
+  const std::string csv = out_dir + "/compare.csv", js = out_dir + "/compare.json";
+  sepdyn::write_reduction_csv(study, csv);
+  std::ofstream(js) << json.dump(2) << "\n";
+  std::printf("%12s %12s %16s %16s %14s %10s %10s\n", "inertia", "gain", "max_err_th_rad",
+              "max_err_force_N", "tracking_err", "wall_s", "rhs_evals");
+  for (const auto& r : study.rows) {
+    std::printf("%12.3g %12.3g %16.3e %16.3e %14.3e %10.4f %10ld%s\n", r.inertia, r.gain,
+                r.max_angle_error, r.max_force_error, r.tracking_error, r.wall_time,
+                r.rhs_evaluations, r.completed ? "" : "  (failed)");
+  }
+  std::printf("prescribed: %.4f s, %ld right-hand sides\n", study.prescribed_wall_time,
+              study.prescribed_rhs_evaluations);
+  if (!quiet)
+    std::cerr << "sepdyn: wrote " << csv << " " << js << " and " << out_dir << "/report.html\n";
+  return kOk;
+}
+
 int check(const std::string& file, const std::vector<std::string>& sets) {
   const sepdyn::ScenarioFile s = load(file, sets);
   const auto& model = s.scenario.system->model();
@@ -124,6 +165,7 @@ int main(int argc, char** argv) {
       "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
       "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
       "  sepdyn check examples/paper/case2.yaml\n"
+      "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
       "  sepdyn list\n"
       "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
       "error");
@@ -139,6 +181,17 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "validate a scenario file without running it");
   check_cmd->add_option("file", file, "scenario file")->required();
   check_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
+  auto* compare_cmd = app.add_subcommand("compare",
+                                         "validate the reduction: the base prescribed, then "
+                                         "dynamic over a grid of inertias and servo gains");
+  sepdyn::ReductionGrid grid;
+  compare_cmd->add_option("file", file, "scenario file")->required();
+  compare_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  compare_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
+  compare_cmd->add_option("--inertias", grid.inertias, "platform inertias (kg m^2 or kg)")
+      ->delimiter(',');
+  compare_cmd->add_option("--gains", grid.gains, "servo gains (N m/rad or N/m)")->delimiter(',');
+  compare_cmd->add_flag("-q,--quiet", quiet, "print only the table");
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -152,6 +205,7 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (*check_cmd) return check(file, sets);
+    if (*compare_cmd) return compare(file, out_dir, sets, grid, quiet);
     return run(file, out_dir, sets, quiet);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";

@@ -174,10 +174,13 @@ std::string render_report(const nlohmann::json& data, const std::string& title) 
 void write_report(const ScenarioFile& file,
                   const SimulationResult& result,
                   const nlohmann::json& summary,
-                  const std::string& path) {
+                  const std::string& path,
+                  const nlohmann::json& extra) {
   std::ofstream out(path);
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  out << render_report(make_report_data(file, result, summary), file.scenario.name);
+  nlohmann::json data = make_report_data(file, result, summary);
+  data.update(extra);
+  out << render_report(data, file.scenario.name);
 }
 
 }  // namespace sepdyn

@@ -11,7 +11,8 @@ namespace sepdyn {
 
 std::vector<std::string> write_outputs(const ScenarioFile& file,
                                        const SimulationResult& result,
-                                       const std::string& directory) {
+                                       const std::string& directory,
+                                       const nlohmann::json& report_extra) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec)
@@ -29,7 +30,7 @@ std::vector<std::string> write_outputs(const ScenarioFile& file,
   }
   if (file.outputs.report) {
     written.push_back((dir / "report.html").string());
-    write_report(file, result, summary, written.back());
+    write_report(file, result, summary, written.back(), report_extra);
   }
   return written;
 }

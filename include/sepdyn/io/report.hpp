@@ -22,9 +22,11 @@ nlohmann::json make_report_data(const ScenarioFile& file,
 std::string render_report(const nlohmann::json& data, const std::string& title);
 
 /// Writes report.html; throws InputError if it cannot be written.
+/// `extra` is merged into the page's data (e.g. "compare": a reduction study, drawn on log axes).
 void write_report(const ScenarioFile& file,
                   const SimulationResult& result,
                   const nlohmann::json& summary,
-                  const std::string& path);
+                  const std::string& path,
+                  const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace sepdyn

@@ -4,14 +4,18 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "sepdyn/io/scenario_file.hpp"
 
 namespace sepdyn {
 
 /// Writes the outputs the scenario asks for into `directory` (created if missing) and returns
 /// the paths written. A failed run is written all the same: what was recorded is kept.
-std::vector<std::string> write_outputs(const ScenarioFile& file,
-                                       const SimulationResult& result,
-                                       const std::string& directory);
+std::vector<std::string> write_outputs(
+    const ScenarioFile& file,
+    const SimulationResult& result,
+    const std::string& directory,
+    const nlohmann::json& report_extra = nlohmann::json::object());
 
 }  // namespace sepdyn
