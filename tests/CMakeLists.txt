@@ -28,6 +28,7 @@ set(SEPDYN_TESTS
   io/scenario_file_test.cpp
   separation/separation_test.cpp
   analysis/reduction_study_test.cpp
+  analysis/second_reduction_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)
