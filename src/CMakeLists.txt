@@ -52,6 +52,7 @@ add_library(sepdyn
   io/report.cpp
   io/run_outputs.cpp
   analysis/reduction.cpp
+  analysis/linearization.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)

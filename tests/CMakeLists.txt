@@ -29,6 +29,7 @@ set(SEPDYN_TESTS
   separation/separation_test.cpp
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
+  analysis/linearization_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

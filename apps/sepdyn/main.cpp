@@ -4,12 +4,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "builtin_scenarios.hpp"
 #include <CLI/CLI.hpp>
 
+#include "sepdyn/analysis/linearization.hpp"
 #include "sepdyn/analysis/reduction.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/run_outputs.hpp"
@@ -134,6 +136,47 @@ int compare(const std::string& file,
   return kOk;
 }
 
+int analyze(const std::string& file,
+            const std::string& out_dir,
+            const std::vector<std::string>& sets) {
+  const sepdyn::ScenarioFile s = load(file, sets);
+  const double t = s.scenario.simulation.start_time;
+  const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s.scenario, t);
+  const sepdyn::Linearization lin = sepdyn::linearize(s.scenario, eq, t);
+  const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);
+  const auto& model = s.scenario.system->model();
+  std::printf("%s: equilibrium (residual %.1e)\n ", s.source.c_str(), eq.residual);
+  for (int k = 0; k < model.num_coordinates(); ++k) {
+    std::printf(" %s = %.6f", model.coordinates()[k].name.c_str(), eq.q[k]);
+  }
+  std::printf("\n");
+  for (std::size_t c = 0; c < s.scenario.system->contacts().size(); ++c) {
+    std::printf("  %s: shear = %.3f N  normal = %.3f N\n",
+                s.scenario.system->contacts()[c].spec.name.c_str(), eq.contact_force[c][0],
+                eq.contact_force[c][1]);
+  }
+  std::printf(
+      "linearisation in %ld minimal coordinates; eigenvalues (1/s), damping ratio, natural "
+      "frequency (rad/s):\n",
+      static_cast<long>(lin.tangent.cols()));
+  for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i) {
+    std::printf("  %12.5f %+12.5fi   zeta = %7.4f   wn = %9.4f\n", lin.eigenvalues[i].real(),
+                lin.eigenvalues[i].imag(), st.damping_ratios[static_cast<std::size_t>(i)],
+                st.natural_frequencies[static_cast<std::size_t>(i)]);
+  }
+  if (st.stable) {
+    std::printf("stable; predicted 2 %% settling time %.3f s (ln(50) / slowest decay rate)\n",
+                st.settling_time);
+  } else {
+    std::printf("UNSTABLE: largest real part %+.4f 1/s\n", st.largest_real_part);
+  }
+  std::filesystem::create_directories(out_dir);
+  const std::string path = out_dir + "/analysis.json";
+  std::ofstream(path) << sepdyn::analysis_json(s.scenario, eq, lin, st).dump(2) << "\n";
+  std::fprintf(stderr, "sepdyn: wrote %s\n", path.c_str());
+  return kOk;
+}
+
 int check(const std::string& file, const std::vector<std::string>& sets) {
   const sepdyn::ScenarioFile s = load(file, sets);
   const auto& model = s.scenario.system->model();
@@ -166,6 +209,7 @@ int main(int argc, char** argv) {
       "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
       "  sepdyn check examples/paper/case2.yaml\n"
       "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
+      "  sepdyn analyze examples/paper/case3.yaml\n"
       "  sepdyn list\n"
       "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
       "error");
@@ -192,6 +236,12 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   compare_cmd->add_option("--gains", grid.gains, "servo gains (N m/rad or N/m)")->delimiter(',');
   compare_cmd->add_flag("-q,--quiet", quiet, "print only the table");
+  auto* analyze_cmd = app.add_subcommand(
+      "analyze",
+      "equilibrium, linearisation in the contact mode's minimal coordinates, eigenvalues");
+  analyze_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
+  analyze_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  analyze_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -206,6 +256,7 @@ int main(int argc, char** argv) {
     }
     if (*check_cmd) return check(file, sets);
     if (*compare_cmd) return compare(file, out_dir, sets, grid, quiet);
+    if (*analyze_cmd) return analyze(file, out_dir, sets);
     return run(file, out_dir, sets, quiet);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";

@@ -30,4 +30,7 @@ head -1 "$work/cmp/compare.csv" | grep -q 'max_err_th1_rad' || fail "compare.csv
 head -1 "$work/cmp/compare.csv" | grep -q 'max_err_foot2.normal_N' || fail "compare.csv force column"
 [ "$(wc -l < "$work/cmp/compare.csv")" -eq 5 ] || fail "compare.csv rows"
 grep -q '"compare"' "$work/cmp/report.html" || fail "compare plot data in report.html"
+"$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" > "$work/an.txt" 2>&1 || fail "analyze"
+grep -q 'stable; predicted 2 % settling time' "$work/an.txt" || fail "analyze output: $(cat "$work/an.txt")"
+grep -q '"eigenvalues"' "$work/an/analysis.json" || fail "analysis.json"
 echo "cli OK"

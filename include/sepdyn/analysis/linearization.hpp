@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// Equilibria and linearisation of a scenario in the minimal coordinates of its contact mode.
+///
+/// With the contacts active, the configuration lies on the constraint manifold C(q) = 0. Its
+/// tangent space at q* is spanned by the columns of N (an orthonormal basis of the null space of
+/// the constraint Jacobian), and a nearby state is q = P(q* + N xi), qd = N xid, with P the
+/// projection back onto the manifold. The linearisation is
+/// \f[ \dot{[\xi, \dot\xi]} = A [\xi, \dot\xi],\quad
+///     A = \begin{bmatrix} 0 & I \\ \partial\ddot\xi/\partial\xi & \partial\ddot\xi/\partial\dot\xi
+///     \end{bmatrix},\quad \ddot\xi = N^T \ddot q \f]
+/// by central differences of sepdyn's own constrained dynamics. The disturbance must be steady
+/// (a constant spin rate, a still base): the equilibrium is a state at rest in the base frame.
+
+#include <complex>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sepdyn/sim/scenario.hpp"
+
+namespace sepdyn {
+
+/// A static equilibrium of the scenario's contact mode.
+struct Equilibrium {
+  Eigen::VectorXd q;                   ///< every coordinate
+  std::vector<Vector2> contact_force;  ///< [shear, normal] per contact, N
+  Eigen::VectorXd u;                   ///< actuator inputs there, N m
+  double residual = 0.0;               ///< largest |qdd| left, 1/s^2
+  int iterations = 0;
+};
+
+/// Newton on qdd = 0 over the minimal coordinates, from the scenario's initial state, at
+/// `time`. Throws SimulationError if it does not converge.
+Equilibrium find_equilibrium(const Scenario& scenario, double time);
+
+/// A linearisation about an equilibrium.
+struct Linearization {
+  Eigen::MatrixXd tangent;  ///< N: nd x k, the minimal coordinates' directions in q_d
+  Eigen::MatrixXd A;        ///< 2k x 2k
+  Eigen::VectorXcd eigenvalues;
+};
+
+Linearization linearize(const Scenario& scenario, const Equilibrium& eq, double time);
+
+/// Stability figures of an eigenvalue set.
+struct Stability {
+  bool stable = false;
+  double largest_real_part = 0.0;  ///< 1/s
+  /// predicted 2 % settling time of the slowest mode, ln(50) / min(-Re), s (inf if unstable)
+  double settling_time = 0.0;
+  std::vector<double> damping_ratios, natural_frequencies;  ///< per eigenvalue
+};
+
+Stability assess(const Eigen::VectorXcd& eigenvalues);
+
+/// All of it as JSON (for `sepdyn analyze`).
+nlohmann::json analysis_json(const Scenario& scenario,
+                             const Equilibrium& eq,
+                             const Linearization& lin,
+                             const Stability& st);
+
+}  // namespace sepdyn

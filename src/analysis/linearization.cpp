@@ -1,0 +1,195 @@
+#include "sepdyn/analysis/linearization.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/dynamics/kinematics.hpp"
+#include "sepdyn/sim/initial_state.hpp"
+
+namespace sepdyn {
+namespace {
+
+constexpr double kStep = 1e-6;
+
+// the active constraint rows' Jacobian over the dynamic coordinates at q (qd = 0)
+Eigen::MatrixXd constraint_jacobian(const System& system, const Eigen::VectorXd& q) {
+  const Model& model = system.model();
+  Data data(model);
+  forward_kinematics(model, data, q, Eigen::VectorXd::Zero(q.size()));
+  const auto& dyn = system.dynamic_coordinates();
+  std::vector<Eigen::RowVectorXd> rows;
+  ContactKinematics k;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const ContactMode mode = system.initial_modes().mode[c];
+    if (mode == ContactMode::Separated) continue;
+    contact_kinematics(model, data, system.contacts()[c], k);
+    for (int axis = mode == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis) {
+      Eigen::RowVectorXd row(static_cast<Eigen::Index>(dyn.size()));
+      for (std::size_t i = 0; i < dyn.size(); ++i)
+        row[static_cast<Eigen::Index>(i)] = k.jacobian(axis, dyn[i]);
+      rows.push_back(row);
+    }
+  }
+  Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dyn.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
+  return J;
+}
+
+// orthonormal basis of the null space of J (all of R^n without constraints)
+Eigen::MatrixXd null_space(const Eigen::MatrixXd& J, Eigen::Index n) {
+  if (J.rows() == 0) return Eigen::MatrixXd::Identity(n, n);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::Index rank = svd.rank();
+  return svd.matrixV().rightCols(n - rank);
+}
+
+struct Evaluator {
+  const Scenario& s;
+  double t;
+  Eigen::VectorXd q0;  // the point the tangent basis belongs to
+  Eigen::MatrixXd N;
+  // minimal accelerations at (xi, xid)
+  Eigen::VectorXd operator()(const Eigen::VectorXd& xi, const Eigen::VectorXd& xid) const {
+    const System& system = *s.system;
+    const auto& dyn = system.dynamic_coordinates();
+    Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Zero(q0.size());
+    const Eigen::VectorXd dq = N * xi, dqd = N * xid;
+    for (std::size_t i = 0; i < dyn.size(); ++i) {
+      q[dyn[i]] += dq[static_cast<Eigen::Index>(i)];
+      qd[dyn[i]] = dqd[static_cast<Eigen::Index>(i)];
+    }
+    apply_base_profiles(system.model(), t, q, qd);
+    project_onto_constraints(system, q, qd);
+    Workspace ws = system.make_workspace();
+    const Eigen::VectorXd x = system.make_state(q, qd);
+    Eigen::VectorXd xdot(x.size());
+    if (!system.derivative(t, x.data(), xdot.data(), ws)) {
+      throw SimulationError("linearisation: the dynamics cannot be evaluated near the equilibrium",
+                            t);
+    }
+    const auto nd = static_cast<Eigen::Index>(dyn.size());
+    return N.transpose() * xdot.segment(nd, nd);
+  }
+};
+
+}  // namespace
+
+Equilibrium find_equilibrium(const Scenario& scenario, double time) {
+  const System& system = *scenario.system;
+  Eigen::VectorXd q = scenario.q0, qd = Eigen::VectorXd::Zero(q.size());
+  apply_base_profiles(system.model(), time, q, qd);
+  project_onto_constraints(system, q, qd);
+  Equilibrium eq;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const Eigen::MatrixXd N =
+        null_space(constraint_jacobian(system, q),
+                   static_cast<Eigen::Index>(system.dynamic_coordinates().size()));
+    const Evaluator f{scenario, time, q, N};
+    const Eigen::Index k = N.cols();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+    const Eigen::VectorXd a = f(zero, zero);
+    eq.residual = a.size() ? a.cwiseAbs().maxCoeff() : 0.0;
+    eq.iterations = iteration;
+    if (eq.residual < 1e-10) break;
+    Eigen::MatrixXd J(k, k);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(k, j);
+      J.col(j) = (f(e, zero) - f(-e, zero)) / (2 * kStep);
+    }
+    const Eigen::VectorXd step = -J.fullPivLu().solve(a);
+    const Eigen::VectorXd dq = N * step;
+    const auto& dyn = system.dynamic_coordinates();
+    for (std::size_t i = 0; i < dyn.size(); ++i) q[dyn[i]] += dq[static_cast<Eigen::Index>(i)];
+    project_onto_constraints(system, q, qd);
+  }
+  if (!(eq.residual < 1e-8)) {
+    throw SimulationError("no equilibrium found near the initial state (residual " +
+                              std::to_string(eq.residual) + " after 50 Newton steps)",
+                          time);
+  }
+  eq.q = q;
+  Workspace ws = system.make_workspace();
+  const Eigen::VectorXd x = system.make_state(q, qd);
+  Eigen::VectorXd xdot(x.size());
+  system.derivative(time, x.data(), xdot.data(), ws);
+  eq.contact_force = ws.constrained.contact_force;
+  eq.u = ws.u;
+  return eq;
+}
+
+Linearization linearize(const Scenario& scenario, const Equilibrium& eq, double time) {
+  const System& system = *scenario.system;
+  Linearization lin;
+  lin.tangent = null_space(constraint_jacobian(system, eq.q),
+                           static_cast<Eigen::Index>(system.dynamic_coordinates().size()));
+  const Evaluator f{scenario, time, eq.q, lin.tangent};
+  const Eigen::Index k = lin.tangent.cols();
+  lin.A = Eigen::MatrixXd::Zero(2 * k, 2 * k);
+  lin.A.topRightCorner(k, k).setIdentity();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(k, j);
+    lin.A.block(k, j, k, 1) = (f(e, zero) - f(-e, zero)) / (2 * kStep);
+    lin.A.block(k, k + j, k, 1) = (f(zero, e) - f(zero, -e)) / (2 * kStep);
+  }
+  lin.eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(lin.A).eigenvalues();
+  return lin;
+}
+
+Stability assess(const Eigen::VectorXcd& eigenvalues) {
+  Stability s;
+  s.largest_real_part = -INFINITY;
+  double slowest = INFINITY;
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    const std::complex<double> l = eigenvalues[i];
+    s.largest_real_part = std::max(s.largest_real_part, l.real());
+    slowest = std::min(slowest, -l.real());
+    const double wn = std::abs(l);
+    s.natural_frequencies.push_back(wn);
+    s.damping_ratios.push_back(wn > 0.0 ? -l.real() / wn : 1.0);
+  }
+  s.stable = s.largest_real_part < 0.0;
+  s.settling_time = s.stable ? std::log(50.0) / slowest : INFINITY;
+  return s;
+}
+
+nlohmann::json analysis_json(const Scenario& scenario,
+                             const Equilibrium& eq,
+                             const Linearization& lin,
+                             const Stability& st) {
+  const System& system = *scenario.system;
+  const Model& model = system.model();
+  nlohmann::json j;
+  nlohmann::json q;
+  for (int k = 0; k < model.num_coordinates(); ++k) q[model.coordinates()[k].name] = eq.q[k];
+  j["equilibrium"]["q"] = q;
+  j["equilibrium"]["residual"] = eq.residual;
+  nlohmann::json forces, u;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    forces[system.contacts()[c].spec.name] = {{"shear_N", eq.contact_force[c][0]},
+                                              {"normal_N", eq.contact_force[c][1]}};
+  }
+  for (int a = 0; a < model.num_actuators(); ++a) u[model.actuators()[a].name] = eq.u[a];
+  j["equilibrium"]["contact_forces"] = forces;
+  j["equilibrium"]["actuators_Nm"] = u;
+  j["minimal_coordinates"] = lin.tangent.cols();
+  nlohmann::json eig = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i) {
+    eig.push_back(
+        {{"real", lin.eigenvalues[i].real()},
+         {"imag", lin.eigenvalues[i].imag()},
+         {"damping_ratio", st.damping_ratios[static_cast<std::size_t>(i)]},
+         {"natural_frequency_rad_s", st.natural_frequencies[static_cast<std::size_t>(i)]}});
+  }
+  j["eigenvalues"] = eig;
+  j["stable"] = st.stable;
+  j["largest_real_part"] = st.largest_real_part;
+  j["predicted_settling_time_s"] =
+      std::isfinite(st.settling_time) ? nlohmann::json(st.settling_time) : nlohmann::json();
+  j["settling_definition"] = "ln(50) / (slowest decay rate): 2 % of the slowest mode's envelope";
+  return j;
+}
+
+}  // namespace sepdyn
