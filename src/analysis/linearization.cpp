@@ -13,27 +13,15 @@ namespace {
 
 constexpr double kStep = 1e-6;
 
-// the active constraint rows' Jacobian over the dynamic coordinates at q (qd = 0)
+// the active constraint rows' Jacobian over the dynamic coordinates at q
 Eigen::MatrixXd constraint_jacobian(const System& system, const Eigen::VectorXd& q) {
-  const Model& model = system.model();
-  Data data(model);
-  forward_kinematics(model, data, q, Eigen::VectorXd::Zero(q.size()));
+  Eigen::VectorXd gap, rate;
+  Eigen::MatrixXd full;
+  active_constraint_rows(system, q, Eigen::VectorXd::Zero(q.size()), gap, rate, full);
   const auto& dyn = system.dynamic_coordinates();
-  std::vector<Eigen::RowVectorXd> rows;
-  ContactKinematics k;
-  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const ContactMode mode = system.initial_modes().mode[c];
-    if (mode == ContactMode::Separated) continue;
-    contact_kinematics(model, data, system.contacts()[c], k);
-    for (int axis = mode == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis) {
-      Eigen::RowVectorXd row(static_cast<Eigen::Index>(dyn.size()));
-      for (std::size_t i = 0; i < dyn.size(); ++i)
-        row[static_cast<Eigen::Index>(i)] = k.jacobian(axis, dyn[i]);
-      rows.push_back(row);
-    }
-  }
-  Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dyn.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
+  Eigen::MatrixXd J(full.rows(), static_cast<Eigen::Index>(dyn.size()));
+  for (std::size_t i = 0; i < dyn.size(); ++i)
+    J.col(static_cast<Eigen::Index>(i)) = full.col(dyn[i]);
   return J;
 }
 

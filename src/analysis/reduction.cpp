@@ -9,20 +9,6 @@
 namespace sepdyn {
 namespace {
 
-const char* axis_key(BaseAxis axis) {
-  switch (axis) {
-    case BaseAxis::X:
-      return "x";
-    case BaseAxis::Y:
-      return "y";
-    case BaseAxis::Tilt:
-      return "tilt";
-    case BaseAxis::Spin:
-      return "spin";
-  }
-  return "?";
-}
-
 std::string number(double v) {
   std::ostringstream out;
   out.precision(17);
@@ -46,7 +32,7 @@ ReductionStudy compare_reduction(const std::string& path,
   std::vector<std::string> axes;
   for (const BaseCoordinate& b : model.base_coordinates()) {
     if (b.spec.mode != BaseMode::Prescribed) continue;
-    axes.push_back(axis_key(b.spec.axis));
+    axes.push_back(to_string(b.spec.axis));
     study.base_coordinates.push_back(b.name);
   }
   check_input(!axes.empty(), "base", "no prescribed coordinate",

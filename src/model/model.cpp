@@ -19,7 +19,9 @@ std::string str(const Vector2& v) {
   return out.str();
 }
 
-const char* axis_name(BaseAxis axis) {
+}  // namespace
+
+const char* to_string(BaseAxis axis) {
   switch (axis) {
     case BaseAxis::X:
       return "x";
@@ -32,6 +34,8 @@ const char* axis_name(BaseAxis axis) {
   }
   return "?";
 }
+
+namespace {
 
 // angle terms as coordinate -> coefficient
 using AngleTerms = std::map<int, double>;
@@ -211,7 +215,7 @@ Model ModelBuilder::build() const {
   std::set<BaseAxis> axes;
   for (std::size_t i = 0; i < base_.size(); ++i) {
     const BaseCoordinateSpec& c = base_[i];
-    const std::string f = std::string("model.base.") + axis_name(c.axis);
+    const std::string f = std::string("model.base.") + to_string(c.axis);
     check_input(axes.insert(c.axis).second, f, "repeated", "each base axis may appear once");
     if (c.mode == BaseMode::Dynamic) {
       check_input(std::isfinite(c.inertia) && c.inertia > 0.0, f + ".inertia", c.inertia,
@@ -300,7 +304,7 @@ Model ModelBuilder::build() const {
       if (c.axis != axis) continue;
       BaseCoordinate bc{c, default_base_coordinate_name(axis), 0};
       bc.index = add_coordinate(bc.name, axis == BaseAxis::Tilt || axis == BaseAxis::Spin,
-                                std::string("model.base.") + axis_name(axis));
+                                std::string("model.base.") + to_string(axis));
       m.coordinates_.back().is_base = true;
       m.coordinates_.back().base = static_cast<int>(m.base_.size());
       switch (axis) {

@@ -9,15 +9,12 @@
 #include "sepdyn/dynamics/kinematics.hpp"
 
 namespace sepdyn {
-namespace {
-
-// active constraint rows at (q, qd): gaps, gap rates and their Jacobian (all coordinates)
-void active_rows(const System& system,
-                 const Eigen::VectorXd& q,
-                 const Eigen::VectorXd& qd,
-                 Eigen::VectorXd& gap,
-                 Eigen::VectorXd& rate,
-                 Eigen::MatrixXd& J) {
+void active_constraint_rows(const System& system,
+                            const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd,
+                            Eigen::VectorXd& gap,
+                            Eigen::VectorXd& rate,
+                            Eigen::MatrixXd& J) {
   const Model& model = system.model();
   Data data(model);
   forward_kinematics(model, data, q, qd);
@@ -39,8 +36,6 @@ void active_rows(const System& system,
   J.resize(static_cast<Eigen::Index>(rows.size()), q.size());
   for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
 }
-
-}  // namespace
 
 void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
   for (const BaseCoordinate& b : model.base_coordinates()) {
@@ -91,7 +86,7 @@ void project_onto_constraints(const System& system, Eigen::VectorXd& q, Eigen::V
     return out;
   };
   for (int iteration = 0; iteration < 50; ++iteration) {
-    active_rows(system, q, qd, gap, rate, J);
+    active_constraint_rows(system, q, qd, gap, rate, J);
     if (gap.size() == 0 || gap.cwiseAbs().maxCoeff() < 1e-13) break;
     // least-change step: dq = -J^+ gap on the dynamic coordinates
     const Eigen::VectorXd step = dynamic_columns(J).completeOrthogonalDecomposition().solve(-gap);
@@ -99,7 +94,7 @@ void project_onto_constraints(const System& system, Eigen::VectorXd& q, Eigen::V
     check_input(iteration < 49, "initial.project", "true",
                 "the initial coordinates could not be moved onto the contacts (no convergence)");
   }
-  active_rows(system, q, qd, gap, rate, J);
+  active_constraint_rows(system, q, qd, gap, rate, J);
   if (rate.size() > 0) {
     const Eigen::VectorXd step = dynamic_columns(J).completeOrthogonalDecomposition().solve(-rate);
     for (std::size_t i = 0; i < dyn.size(); ++i) qd[dyn[i]] += step[static_cast<Eigen::Index>(i)];

@@ -89,6 +89,9 @@ struct BaseCoordinateSpec {
   ServoSpec servo;         ///< dynamic only
 };
 
+/// Key of a base axis in scenario files: x, y, tilt, spin.
+const char* to_string(BaseAxis axis);
+
 /// Default name of a base coordinate: xb, yb, phib, beta.
 std::string default_base_coordinate_name(BaseAxis axis);
 

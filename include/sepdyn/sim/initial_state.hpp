@@ -16,6 +16,15 @@ struct ConstraintResidual {
   std::string detail;  ///< e.g. "foot2: gap [0.01, -0.002] m, rate [0, 0] m/s"
 };
 
+/// Gaps, gap rates and Jacobian (over every coordinate) of the rows the initial contact modes
+/// hold at (q, qd): both rows of a stuck contact, the normal row of a sliding one.
+void active_constraint_rows(const System& system,
+                            const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd,
+                            Eigen::VectorXd& gap,
+                            Eigen::VectorXd& rate,
+                            Eigen::MatrixXd& J);
+
 /// Residual of the active contacts at (q, qd); q and qd are full coordinate vectors.
 ConstraintResidual constraint_residual(const System& system,
                                        const Eigen::VectorXd& q,
