@@ -141,6 +141,32 @@ int analyze(const std::string& file,
             const std::vector<std::string>& sets) {
   const sepdyn::ScenarioFile s = load(file, sets);
   const double t = s.scenario.simulation.start_time;
+  if (s.disturbance_period > 0.0) {
+    // a periodic disturbance has no equilibrium: Floquet multipliers of the periodic response
+    const sepdyn::Floquet f = sepdyn::floquet(s.scenario, s.disturbance_period);
+    std::printf(
+        "%s: periodic disturbance (period %.4f s); Floquet multipliers of the periodic response\n"
+        "in %ld minimal coordinates (|mu| < 1: stable):\n",
+        s.source.c_str(), f.period, static_cast<long>(f.tangent.cols()));
+    nlohmann::json mu = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < f.multipliers.size(); ++i) {
+      std::printf("  %12.6f %+12.6fi   |mu| = %.6f\n", f.multipliers[i].real(),
+                  f.multipliers[i].imag(), std::abs(f.multipliers[i]));
+      mu.push_back({{"real", f.multipliers[i].real()},
+                    {"imag", f.multipliers[i].imag()},
+                    {"modulus", std::abs(f.multipliers[i])}});
+    }
+    std::printf("%s\n", f.stable ? "stable" : "UNSTABLE");
+    std::filesystem::create_directories(out_dir);
+    const std::string path = out_dir + "/analysis.json";
+    std::ofstream(path) << nlohmann::json{{"period_s", f.period},
+                                          {"floquet_multipliers", mu},
+                                          {"stable", f.stable}}
+                               .dump(2)
+                        << "\n";
+    std::fprintf(stderr, "sepdyn: wrote %s\n", path.c_str());
+    return kOk;
+  }
   const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s.scenario, t);
   const sepdyn::Linearization lin = sepdyn::linearize(s.scenario, eq, t);
   const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);

@@ -118,3 +118,38 @@ TEST(Linearization, PredictsTheNonlinearResponseToASmallPush) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+TEST(Floquet, ForASteadyDisturbanceTheMultipliersAreTheExponentialsOfTheEigenvalues) {
+  // the monodromy of an autonomous system over T is exp(A T): two formulations, one answer
+  const ScenarioFile f = example(3, {"simulation.rtol=1e-12", "simulation.atol=1e-13"});
+  const Linearization lin = linearize(f.scenario, find_equilibrium(f.scenario, 0.0), 0.0);
+  const double T = 0.5;
+  const Floquet fl = floquet(f.scenario, T, 40);
+  ASSERT_EQ(fl.multipliers.size(), lin.eigenvalues.size());
+  std::vector<double> expected, got;
+  for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i) {
+    expected.push_back(std::abs(std::exp(lin.eigenvalues[i] * T)));
+    got.push_back(std::abs(fl.multipliers[i]));
+  }
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-4) << i;
+  EXPECT_TRUE(fl.stable);
+}
+
+TEST(Floquet, Case4IsStableOnItsPeriodicResponse) {
+  const ScenarioFile f = example(4, {"simulation.rtol=1e-11", "simulation.atol=1e-12"});
+  const Floquet fl = floquet(f.scenario, 2.0, 5);
+  EXPECT_TRUE(fl.stable);
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < fl.multipliers.size(); ++i)
+    largest = std::max(largest, std::abs(fl.multipliers[i]));
+  EXPECT_LT(largest, 1.0);
+  EXPECT_GT(largest, 1e-4);  // measurable: the slow modes decay by e^-2.6 or so per period
+}
+
+}  // namespace
+}  // namespace sepdyn
