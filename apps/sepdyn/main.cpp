@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "builtin_scenarios.hpp"
 #include <CLI/CLI.hpp>
@@ -136,9 +137,24 @@ int compare(const std::string& file,
   return kOk;
 }
 
+struct LqrOptions {
+  std::string design;                  // "" or "lqr"
+  double q = 1.0, r = 1e-4;            // weights on [xi, xid] and on the inputs
+  std::vector<std::string> actuators;  // empty: all
+};
+
+std::string scenario_text(const std::string& file) {
+  if (file.empty()) return sepdyn::builtin::scenarios().front().text;
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 int analyze(const std::string& file,
             const std::string& out_dir,
-            const std::vector<std::string>& sets) {
+            const std::vector<std::string>& sets,
+            const LqrOptions& lqr) {
   const sepdyn::ScenarioFile s = load(file, sets);
   const double t = s.scenario.simulation.start_time;
   if (s.disturbance_period > 0.0) {
@@ -200,6 +216,26 @@ int analyze(const std::string& file,
   const std::string path = out_dir + "/analysis.json";
   std::ofstream(path) << sepdyn::analysis_json(s.scenario, eq, lin, st).dump(2) << "\n";
   std::fprintf(stderr, "sepdyn: wrote %s\n", path.c_str());
+  if (lqr.design == "lqr") {
+    std::vector<int> actuators;
+    for (const auto& a : lqr.actuators) actuators.push_back(model.actuator_index(a, "--actuators"));
+    if (actuators.empty()) {
+      for (int a = 0; a < model.num_actuators(); ++a) actuators.push_back(a);
+    }
+    const sepdyn::DesignedFeedback d =
+        sepdyn::design_lqr(s.scenario, eq, lin, lqr.q, lqr.r, actuators);
+    const std::string designed = out_dir + "/designed.yaml";
+    std::ofstream(designed) << sepdyn::scenario_with_linear_feedback(
+        scenario_text(file), sets, model, d.kp, d.kd, d.reference);
+    // the closed loop, from the designed file itself
+    const sepdyn::ScenarioFile check = sepdyn::load_scenario(designed);
+    const sepdyn::Stability cl = sepdyn::assess(
+        sepdyn::linearize(check.scenario, sepdyn::find_equilibrium(check.scenario, t), t)
+            .eigenvalues);
+    std::printf("LQR (Q = %g I, R = %g I): closed loop %s, largest real part %+.4f 1/s; wrote %s\n",
+                lqr.q, lqr.r, cl.stable ? "stable" : "UNSTABLE", cl.largest_real_part,
+                designed.c_str());
+  }
   return kOk;
 }
 
@@ -236,6 +272,7 @@ int main(int argc, char** argv) {
       "  sepdyn check examples/paper/case2.yaml\n"
       "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
       "  sepdyn analyze examples/paper/case3.yaml\n"
+      "  sepdyn analyze examples/paper/case3.yaml --design lqr --actuators u12,u13,u23\n"
       "  sepdyn list\n"
       "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
       "error");
@@ -268,6 +305,15 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
   analyze_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
   analyze_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
+  LqrOptions lqr;
+  analyze_cmd->add_option("--design", lqr.design, "design a controller on the linearisation: lqr")
+      ->check(CLI::IsMember({"lqr"}));
+  analyze_cmd
+      ->add_option("--q", lqr.q, "LQR state weight (Q = q I on the minimal coordinates and rates)")
+      ->capture_default_str();
+  analyze_cmd->add_option("--r", lqr.r, "LQR input weight (R = r I)")->capture_default_str();
+  analyze_cmd->add_option("--actuators", lqr.actuators, "actuators the LQR may use (default: all)")
+      ->delimiter(',');
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -282,7 +328,7 @@ int main(int argc, char** argv) {
     }
     if (*check_cmd) return check(file, sets);
     if (*compare_cmd) return compare(file, out_dir, sets, grid, quiet);
-    if (*analyze_cmd) return analyze(file, out_dir, sets);
+    if (*analyze_cmd) return analyze(file, out_dir, sets, lqr);
     return run(file, out_dir, sets, quiet);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";

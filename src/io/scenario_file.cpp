@@ -482,6 +482,49 @@ ScenarioFile parse_scenario(const std::string& text,
   return out;
 }
 
+std::string scenario_with_linear_feedback(const std::string& text,
+                                          const std::vector<std::string>& overrides,
+                                          const Model& model,
+                                          const Eigen::MatrixXd& kp,
+                                          const Eigen::MatrixXd& kd,
+                                          const Eigen::VectorXd& reference) {
+  YAML::Node root = YAML::Load(text);
+  for (const auto& o : overrides) io::apply_override(root, o);
+  YAML::Node feedback;
+  feedback["type"] = "linear";
+  for (int a = 0; a < model.num_actuators(); ++a) {
+    for (int c = 0; c < model.num_coordinates(); ++c) {
+      if (kp(a, c) == 0.0 && kd(a, c) == 0.0) continue;
+      YAML::Node g;
+      g["actuator"] = model.actuators()[a].name;
+      g["coordinate"] = model.coordinates()[c].name;
+      g["kp"] = kp(a, c);
+      g["kd"] = kd(a, c);
+      feedback["gains"].push_back(g);
+    }
+  }
+  for (int c = 0; c < model.num_body_coordinates(); ++c) {
+    feedback["reference"][model.coordinates()[c].name] = reference[c];
+    // the designed feedback is local: the run starts at the equilibrium it was designed about
+    root["initial"]["q"][model.coordinates()[c].name] = reference[c];
+  }
+  YAML::Node controllers(YAML::NodeType::Sequence);
+  if (root["controller"] && root["controller"].IsSequence()) {
+    controllers = root["controller"];
+  } else if (root["controller"]) {
+    controllers.push_back(root["controller"]);
+  }
+  controllers.push_back(feedback);
+  root["controller"] = controllers;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << root;
+  return std::string(
+             "# written by sepdyn analyze --design lqr: the scenario's controller plus an LQR\n"
+             "# feedback designed on its linearisation about the equilibrium, starting there\n") +
+         out.c_str() + "\n";
+}
+
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError("scenario file '" + path + "': cannot be opened");

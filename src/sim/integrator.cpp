@@ -146,7 +146,8 @@ int SundialsIntegrator::rhs(double t, N_Vector y, N_Vector ydot, void* user) {
 }
 
 void SundialsIntegrator::error_handler(
-    int, const char* module, const char* function, char* msg, void* user) {
+    int code, const char* module, const char* function, char* msg, void* user) {
+  if (code > 0) return;  // warnings (e.g. t + h == t) precede the error that matters
   record_solver_message(*static_cast<RhsContext*>(user), module, function, msg);
 }
 

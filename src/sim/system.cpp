@@ -15,6 +15,7 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   qdd_prescribed = VectorN::Zero(n);
   tau = VectorN::Zero(n);
   u = VectorU::Zero(model.num_actuators());
+  u_offset = VectorU::Zero(model.num_actuators());
   modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
 }
 
@@ -160,6 +161,7 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   expand(t, x, ws);
   forward_kinematics(model_, ws.data, ws.q, ws.qd);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
+  ws.u += ws.u_offset;
   ws.tau.noalias() = model_.actuator_map() * ws.u;
   // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
   for (const Servo& s : servos_) {

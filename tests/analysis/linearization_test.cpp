@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "sepdyn/control/ankle.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
+#include "sepdyn/sim/initial_state.hpp"
 
 namespace sepdyn {
 namespace {
@@ -149,6 +151,95 @@ TEST(Floquet, Case4IsStableOnItsPeriodicResponse) {
     largest = std::max(largest, std::abs(fl.multipliers[i]));
   EXPECT_LT(largest, 1.0);
   EXPECT_GT(largest, 1e-4);  // measurable: the slow modes decay by e^-2.6 or so per period
+}
+
+}  // namespace
+}  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+TEST(Lqr, ScalarRiccatiHasItsClosedForm) {
+  // a x + b u, cost q x^2 + r u^2: X = r (a + sqrt(a^2 + b^2 q / r)) / b^2
+  Eigen::MatrixXd A(1, 1), B(1, 1), Q(1, 1), R(1, 1);
+  A << 1.0;
+  B << 2.0;
+  Q << 3.0;
+  R << 4.0;
+  EXPECT_NEAR(solve_care(A, B, Q, R)(0, 0), 4.0 * (1.0 + std::sqrt(1.0 + 4.0 * 3.0 / 4.0)) / 4.0,
+              1e-12);
+}
+
+TEST(Lqr, SolvesTheRiccatiEquationAndStabilises) {
+  Eigen::MatrixXd A(4, 4), B(4, 2);
+  A << 0, 1, 0, 0, 3, -0.1, 1, 0, 0, 0, 0, 1, -1, 0, 2, -0.2;  // two unstable modes
+  B << 0, 0, 1, 0, 0, 0, 0.5, 1;
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(4, 4),
+                        R = 0.1 * Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd X = solve_care(A, B, Q, R);
+  const Eigen::MatrixXd residual =
+      A.transpose() * X + X * A - X * B * R.inverse() * B.transpose() * X + Q;
+  EXPECT_LT(residual.norm(), 1e-9 * X.norm());
+  EXPECT_GT(X.llt().matrixL().toDenseMatrix().diagonal().minCoeff(), 0.0);  // X > 0
+  const Eigen::MatrixXd K = lqr(A, B, Q, R);
+  EXPECT_TRUE(assess(Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K).eigenvalues()).stable);
+  EXPECT_FALSE(assess(Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues()).stable);
+}
+
+TEST(Lqr, HipTorquesWithFullStateFeedbackHoldTheSingleSupportStance) {
+  // the co-activation law cannot hold case 3 without an ankle (a saddle), but the body on its
+  // point foot is controllable through the hip torques: LQR on the linearisation stabilises it
+  const ScenarioFile f = example(3, {"controller[1].kp=0", "controller[1].kd=0"});
+  const Equilibrium eq = find_equilibrium(f.scenario, 0.0);
+  const Linearization lin = linearize(f.scenario, eq, 0.0);
+  EXPECT_FALSE(assess(lin.eigenvalues).stable);
+  const Eigen::Index k = lin.tangent.cols();
+  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2 * k, 2 * k);
+  const Eigen::MatrixXd R = 1e-4 * Eigen::MatrixXd::Identity(lin.B.cols(), lin.B.cols());
+  // the hips only: the ankle actuators' columns are removed
+  Eigen::MatrixXd Bh = lin.B.leftCols(3);
+  const Eigen::MatrixXd K = lqr(lin.A, Bh, Q, R.topLeftCorner(3, 3));
+  EXPECT_TRUE(assess(Eigen::EigenSolver<Eigen::MatrixXd>(lin.A - Bh * K).eigenvalues()).stable);
+  // and on the nonlinear model: from the equilibrium with a push, the stance holds
+  const DesignedFeedback d = design_lqr(f.scenario, eq, lin, 1.0, 1e-4, {0, 1, 2});
+  const System& old = *f.scenario.system;
+  const Model& model = old.model();
+  std::vector<ContactSpec> contacts;
+  for (const auto& c : old.contacts()) contacts.push_back(c.spec);
+  // the scenario's co-activation law (K E', L E' on th1..th3) plus the designed feedback
+  const int n = model.num_coordinates(), nu = model.num_actuators();
+  Eigen::MatrixXd ckp = Eigen::MatrixXd::Zero(nu, n), ckd = ckp;
+  const double K3[3] = {300, 300, 200}, L3[3] = {50, 50, 50};
+  for (int a = 0; a < 3; ++a) {
+    for (int c = 2; c < 5; ++c) {
+      ckp(a, c) = K3[a] * model.actuator_map()(c, a);
+      ckd(a, c) = L3[a] * model.actuator_map()(c, a);
+    }
+  }
+  Eigen::VectorXd ref = Eigen::VectorXd::Zero(n);
+  ref[3] = ref[4] = std::numbers::pi;
+  std::vector<std::unique_ptr<Controller>> parts;
+  parts.push_back(
+      std::make_unique<LinearFeedback>(model, ckp, ckd, ref, Eigen::VectorXd::Zero(nu)));
+  parts.push_back(std::make_unique<LinearFeedback>(model, d.kp, d.kd, d.reference, d.offset));
+  Scenario s;
+  s.system =
+      std::make_unique<System>(model, contacts, std::make_unique<SumController>(std::move(parts)));
+  s.q0 = eq.q;
+  s.qd0 = Eigen::VectorXd::Zero(eq.q.size());
+  s.qd0[2] = 0.05;  // push the torso
+  Eigen::VectorXd qd = s.qd0;
+  project_onto_constraints(*s.system, s.q0, qd);
+  s.qd0 = qd;
+  s.qd0[5] = 1.0;
+  s.simulation = f.scenario.simulation;
+  s.simulation.end_time = 5.0;
+  const SimulationResult r = run(s);
+  ASSERT_TRUE(r.completed) << r.error;
+  double worst = 0.0;
+  for (double v : r.trajectory.series("th2")) worst = std::max(worst, std::abs(v - eq.q[3]));
+  EXPECT_LT(worst, 0.05);
+  EXPECT_NEAR(r.trajectory.at(r.trajectory.num_rows() - 1, "th2"), eq.q[3], 1e-4);  // back to rest
 }
 
 }  // namespace

@@ -33,4 +33,10 @@ grep -q '"compare"' "$work/cmp/report.html" || fail "compare plot data in report
 "$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" > "$work/an.txt" 2>&1 || fail "analyze"
 grep -q 'stable; predicted 2 % settling time' "$work/an.txt" || fail "analyze output: $(cat "$work/an.txt")"
 grep -q '"eigenvalues"' "$work/an/analysis.json" || fail "analysis.json"
+"$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" > "$work/lqr.txt" 2>&1 || fail "analyze case 3"
+grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be unstable"
+"$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" \
+  --design lqr --actuators u12,u13,u23 > "$work/lqr.txt" 2>&1 || fail "design lqr: $(cat "$work/lqr.txt")"
+grep -q 'closed loop stable' "$work/lqr.txt" || fail "LQR closed loop: $(cat "$work/lqr.txt")"
+"$sepdyn" run "$work/lqr/designed.yaml" -q -o "$work/lqr/run" > /dev/null || fail "running the designed scenario"
 echo "cli OK"

@@ -39,6 +39,7 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time);
 struct Linearization {
   Eigen::MatrixXd tangent;  ///< N: nd x k, the minimal coordinates' directions in q_d
   Eigen::MatrixXd A;        ///< 2k x 2k
+  Eigen::MatrixXd B;        ///< 2k x num_actuators: d [xid, xidd] / d u
   Eigen::VectorXcd eigenvalues;
 };
 
@@ -78,5 +79,47 @@ struct Floquet {
 };
 
 Floquet floquet(const Scenario& scenario, double period, int settle_periods = 10);
+
+}  // namespace sepdyn
+
+namespace sepdyn {
+
+/// Solves the continuous algebraic Riccati equation A'X + XA - XBR^-1B'X + Q = 0 for the
+/// stabilising X (Q symmetric >= 0, R symmetric > 0), from the stable invariant subspace of the
+/// Hamiltonian [[A, -B R^-1 B'], [-Q, -A']] (complex eigenvectors, X = Re(V2 V1^-1)). Throws
+/// InputError if (A, B) cannot be stabilised (an eigenvalue on the imaginary axis).
+Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A,
+                           const Eigen::MatrixXd& B,
+                           const Eigen::MatrixXd& Q,
+                           const Eigen::MatrixXd& R);
+
+/// LQR gain K = R^-1 B' X for u = u* - K z, z = [xi, xid].
+Eigen::MatrixXd lqr(const Eigen::MatrixXd& A,
+                    const Eigen::MatrixXd& B,
+                    const Eigen::MatrixXd& Q,
+                    const Eigen::MatrixXd& R);
+
+}  // namespace sepdyn
+
+namespace sepdyn {
+
+/// A feedback designed on a linearisation, to be *added* to the scenario's own controller (the
+/// linearisation includes it): du = -Kp (q - reference) - Kd qd in the model's full coordinates
+/// (a LinearFeedback with zero offset), from du = -K [xi, xid], xi = N'(q_d - q*_d),
+/// xid = N' qd_d.
+struct DesignedFeedback {
+  Eigen::MatrixXd kp, kd;     ///< num_actuators x num_coordinates
+  Eigen::VectorXd reference;  ///< q*
+  Eigen::VectorXd offset;     ///< zero: the scenario's controller supplies u* at q*
+};
+
+/// LQR with weights Q = diag(q_weight) on [xi, xid] and R = r_weight I on the actuators in
+/// `actuators` (indices; the others get no feedback).
+DesignedFeedback design_lqr(const Scenario& scenario,
+                            const Equilibrium& eq,
+                            const Linearization& lin,
+                            double q_weight,
+                            double r_weight,
+                            const std::vector<int>& actuators);
 
 }  // namespace sepdyn

@@ -35,6 +35,17 @@ ScenarioFile parse_scenario(const std::string& text,
                             const std::string& source,
                             const std::vector<std::string>& overrides = {});
 
+/// The scenario text with a `linear` controller added to its controller (a list afterwards):
+/// gains[i] = {actuator, coordinate, kp, kd} for every non-zero entry, reference by coordinate;
+/// the initial coordinates become the reference (the feedback is local). Overrides are applied
+/// first, as for parse_scenario.
+std::string scenario_with_linear_feedback(const std::string& text,
+                                          const std::vector<std::string>& overrides,
+                                          const Model& model,
+                                          const Eigen::MatrixXd& kp,
+                                          const Eigen::MatrixXd& kd,
+                                          const Eigen::VectorXd& reference);
+
 /// Reads and parses a scenario file; relative table paths are resolved against its folder.
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
 

@@ -29,6 +29,8 @@ struct Workspace {
   ConstrainedData constrained;
   VectorN q, qd, qdd_prescribed, tau;
   VectorU u;
+  /// Added to the controller's inputs (zero unless set): for linearising with respect to them.
+  VectorU u_offset;
   ModeSet modes;  ///< the contacts' current modes (set by the simulation at events)
   SolveStatus status = SolveStatus::Ok;
 };
