@@ -217,3 +217,20 @@ TEST(Events, Rk4FindsTheSameEvents) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+TEST(Events, NoScenarioPenetratesThePlatform) {
+  for (const char* name : {"drop", "slip", "spin-up", "hop"}) {
+    const ScenarioRun r = run_example(name);
+    const Trajectory& tr = r.result.trajectory;
+    for (const Contact& c : r.file.scenario.system->contacts()) {
+      for (double gap : tr.series(c.spec.name + ".gap"))
+        ASSERT_GT(gap, -1e-9) << name << " " << c.spec.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sepdyn
