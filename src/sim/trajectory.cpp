@@ -15,13 +15,6 @@ void Trajectory::add_row(const std::vector<double>& row) {
   values_.insert(values_.end(), row.begin(), row.end());
 }
 
-bool Trajectory::has_column(const std::string& name) const {
-  for (const auto& n : names_) {
-    if (n == name) return true;
-  }
-  return false;
-}
-
 std::size_t Trajectory::column(const std::string& name) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
     if (names_[i] == name) return i;

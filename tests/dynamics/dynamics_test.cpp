@@ -143,6 +143,19 @@ TEST_P(DynamicsTest, EnergyAndSpinMomentumAgreeWithTheMassMatrix) {
   EXPECT_NEAR(spin_angular_momentum(model, data), (M * qd)[s], 1e-12);
 }
 
+TEST_P(DynamicsTest, CentreOfMassVelocityIsTheRateOfTheCentreOfMass) {
+  const Vector2 v = centre_of_mass_velocity(model, data);
+  const Vector2 v_fd = derivative(
+      [&](double s) {
+        Data d(model);
+        forward_kinematics(model, d, q + s * qd, qd);
+        return centre_of_mass(model, d);
+      },
+      1e-3);
+  ASSERT_GT(v.norm(), 0.1);
+  EXPECT_TRUE(MatrixNear(v, v_fd, 1e-9));
+}
+
 INSTANTIATE_TEST_SUITE_P(RandomStates, DynamicsTest, ::testing::Values(11u, 12u, 13u));
 
 TEST(Dynamics, CentrifugalForceOfAPointMassOnAStillArm) {

@@ -21,7 +21,6 @@ class Trajectory {
   const std::vector<std::string>& units() const { return units_; }
   /// Index of a column; throws InputError if unknown.
   std::size_t column(const std::string& name) const;
-  bool has_column(const std::string& name) const;
   double at(std::size_t row, std::size_t column) const {
     return values_[row * num_columns() + column];
   }
