@@ -52,7 +52,15 @@ add_library(sepdyn
   io/report.cpp
   io/run_outputs.cpp
   analysis/reduction.cpp
+  analysis/minimal_chart.cpp
+  analysis/equilibrium.cpp
   analysis/linearization.cpp
+  analysis/stability.cpp
+  analysis/floquet.cpp
+  analysis/lqr.cpp
+  analysis/lyapunov.cpp
+  analysis/basin.cpp
+  analysis/analysis_json.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)

@@ -30,6 +30,8 @@ set(SEPDYN_TESTS
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp
+  analysis/minimal_chart_test.cpp
+  analysis/domain_of_attraction_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

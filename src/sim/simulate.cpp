@@ -142,6 +142,25 @@ SimulationResult simulate(const System& system,
         const AdvanceResult a = integrator->advance(next, x);
         if (!a.event) break;
         Workspace& iws = integrator->workspace();
+        if (options.stop_at_first_event) {
+          // record what triggered, without resolving the new modes
+          ws.modes = iws.modes;
+          record_sample(system, a.time, x, ws, result.trajectory);
+          const std::vector<int>& found = integrator->events_found();
+          for (int f = 0; f < static_cast<int>(found.size()); ++f) {
+            if (found[static_cast<std::size_t>(f)] == 0) continue;
+            const auto c = static_cast<std::size_t>(f / kEventsPerContact);
+            ContactEvent e;
+            e.time = a.time;
+            e.contact = system.contacts()[c].spec.name;
+            e.kind = system.event_kind(ws.modes, f);
+            e.from = e.to = ws.modes.mode[c];
+            e.force = ws.constrained.contact_force[c];
+            result.events.push_back(e);
+          }
+          result.stopped_at_event = true;
+          break;
+        }
         const auto records = switch_modes(system, iws, a.time, x, integrator->events_found());
         result.events.insert(result.events.end(), records.begin(), records.end());
         switches_here = std::abs(a.time - last_event) < 1e-10 ? switches_here + 1 : 1;
@@ -155,6 +174,7 @@ SimulationResult simulate(const System& system,
         integrator->reset(a.time, x);
         if (next - a.time <= eps) break;  // the event fell on the output time itself
       }
+      if (result.stopped_at_event) break;
       t = next;
       ws.modes = integrator->workspace().modes;
       record_sample(system, t, x, ws, result.trajectory);

@@ -1,14 +1,15 @@
 // Equilibria and linearisation in the minimal coordinates of the contact mode, against the hand-
 // derived torso dynamics of case 1, the simulated settling, and the nonlinear response.
 
-#include "sepdyn/analysis/linearization.hpp"
-
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "sepdyn/analysis/analysis_json.hpp"
+#include "sepdyn/analysis/lqr.hpp"
+#include "sepdyn/analysis/lyapunov.hpp"
 #include "sepdyn/control/ankle.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"

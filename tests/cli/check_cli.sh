@@ -31,8 +31,17 @@ head -1 "$work/cmp/compare.csv" | grep -q 'max_err_foot2.normal_N' || fail "comp
 [ "$(wc -l < "$work/cmp/compare.csv")" -eq 5 ] || fail "compare.csv rows"
 grep -q '"compare"' "$work/cmp/report.html" || fail "compare plot data in report.html"
 "$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" > "$work/an.txt" 2>&1 || fail "analyze"
-grep -q 'stable; predicted 2 % settling time' "$work/an.txt" || fail "analyze output: $(cat "$work/an.txt")"
-grep -q '"eigenvalues"' "$work/an/analysis.json" || fail "analysis.json"
+grep -q 'stable (margin .*); predicted 2 % settling time' "$work/an.txt" || fail "analyze output: $(cat "$work/an.txt")"
+grep -q 'Lyapunov estimate of the domain of attraction' "$work/an.txt" || fail "no Lyapunov estimate: $(cat "$work/an.txt")"
+grep -q 'starts inside the Lyapunov estimate' "$work/an.txt" || fail "no basin map: $(cat "$work/an.txt")"
+for key in '"eigenvalues"' '"lyapunov"' '"basin"' '"C"'; do
+  grep -q "$key" "$work/an/analysis.json" || fail "analysis.json has no $key"
+done
+for f in report.html timeseries.csv summary.json; do [ -s "$work/an/$f" ] || fail "analyze wrote no $f"; done
+"$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" --basin-x q.th7=0:1:3 > "$work/bad.txt" 2>&1
+code=$?
+[ "$code" = 2 ] || fail "a bad --basin-x must exit 2, got $code"
+grep -q -- "--basin-x" "$work/bad.txt" || fail "the error must name --basin-x: $(cat "$work/bad.txt")"
 "$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" > "$work/lqr.txt" 2>&1 || fail "analyze case 3"
 grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be unstable"
 "$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" \

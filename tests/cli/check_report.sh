@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Opens a report.html in headless Chromium and checks the page's self-test: three plots holding
-# every sample of the run, an animation that advances, and no console errors.
+# Opens report.html pages in headless Chromium and checks their self-tests: three plots holding
+# every sample of the run, an animation that advances, no console errors; and for the report of
+# `sepdyn analyze`, the eigenvalue map and the basin map with the Lyapunov estimate drawn.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
 set -euo pipefail
 sepdyn=$1 chromium=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 "$sepdyn" run -q -o "$work/run" > /dev/null
 samples=$(($(wc -l < "$work/run/timeseries.csv") - 1))
-dom=$(timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-  --disable-background-networking --disable-component-update --disable-sync \
-  --user-data-dir="$work/profile" --virtual-time-budget=5000 --dump-dom "file://$work/run/report.html" 2>/dev/null)
-selftest=$(printf '%s' "$dom" | grep -o 'data-selftest="[^"]*"' | sed -e 's/^data-selftest="//' -e 's/"$//' -e 's/&quot;/"/g')
+selftest_of() {
+  local dom
+  dom=$(timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/profile" --virtual-time-budget=5000 --dump-dom "file://$1" 2>/dev/null)
+  printf '%s' "$dom" | grep -o 'data-selftest="[^"]*"' | sed -e 's/^data-selftest="//' -e 's/"$//' -e 's/&quot;/"/g'
+}
+selftest=$(selftest_of "$work/run/report.html")
 echo "self-test: $selftest"
 [ -n "$selftest" ] || { echo "FAIL: the page did not run its self-test"; exit 1; }
 expect() { printf '%s' "$selftest" | grep -q -- "$1" || { echo "FAIL: expected $1"; exit 1; }; }
@@ -18,4 +23,11 @@ expect '"plots":3'
 expect "\"points\":\[$samples,$samples,$samples\]"
 expect '"advanced":true'
 expect '"errors":\[\]'
+expect '"analysis":{"eigenvalues":0,"cells":0,"trace":0}'
+# the analysis report: two eigenvalues (case 1 has one minimal coordinate), 7 x 5 basin cells
+"$sepdyn" analyze -q -o "$work/analyze" --basin-x q.th1=-0.3:0.3:7 --basin-y qd.th1=-3:3:5 > /dev/null
+selftest=$(selftest_of "$work/analyze/report.html")
+echo "analysis self-test: $selftest"
+expect '"errors":\[\]'
+expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*}'
 echo "report OK ($samples samples)"

@@ -16,6 +16,10 @@ struct SimulationOptions {
   double start_time = 0.0;        ///< s
   double end_time = 10.0;         ///< s
   double output_interval = 0.01;  ///< s between recorded samples
+  /// End the run at the first contact event: a sample is recorded there and the event's
+  /// trigger (to = from: the new modes are not resolved) goes into the events; the run counts
+  /// as completed. E.g. to classify a perturbed start as a fall at its first lift-off.
+  bool stop_at_first_event = false;
   IntegratorOptions integrator;
 };
 
@@ -28,6 +32,7 @@ struct SimulationResult {
   std::string error;                 ///< why the run stopped early (empty if completed)
   std::vector<ContactEvent> events;  ///< every contact event, in time order
   double failed_at = 0.0;            ///< simulated time of the failure, s
+  bool stopped_at_event = false;     ///< ended early by SimulationOptions::stop_at_first_event
 };
 
 /// Called after each sample with (t, end_time); may be empty.

@@ -1,0 +1,209 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "command_support.hpp"
+#include "commands.hpp"
+
+#include "sepdyn/analysis/analysis_json.hpp"
+#include "sepdyn/analysis/lqr.hpp"
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/io/run_outputs.hpp"
+
+namespace cli {
+namespace {
+
+void print_equilibrium(const sepdyn::ScenarioFile& s, const sepdyn::Equilibrium& eq) {
+  const auto& model = s.scenario.system->model();
+  std::printf("%s: equilibrium (residual %.1e)\n ", s.source.c_str(), eq.residual);
+  for (int k = 0; k < model.num_coordinates(); ++k)
+    std::printf(" %s = %.6f", model.coordinates()[k].name.c_str(), eq.q[k]);
+  std::printf("\n");
+  const auto& contacts = s.scenario.system->contacts();
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    std::printf("  %s: shear = %.3f N  normal = %.3f N\n", contacts[c].spec.name.c_str(),
+                eq.contact_force[c][0], eq.contact_force[c][1]);
+  }
+  if (!contacts.empty()) std::printf("  centre of pressure: %.4f m\n", eq.centre_of_pressure);
+}
+
+void print_stability(const sepdyn::Linearization& lin, const sepdyn::Stability& st) {
+  std::printf(
+      "linearisation in %ld minimal coordinates; eigenvalues (1/s), damping ratio, natural "
+      "frequency (rad/s):\n",
+      static_cast<long>(lin.tangent.cols()));
+  for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i) {
+    std::printf("  %12.5f %+12.5fi   zeta = %7.4f   wn = %9.4f\n", lin.eigenvalues[i].real(),
+                lin.eigenvalues[i].imag(), st.damping_ratios[static_cast<std::size_t>(i)],
+                st.natural_frequencies[static_cast<std::size_t>(i)]);
+  }
+  if (st.stable) {
+    std::printf(
+        "stable (margin %.4f 1/s); predicted 2 %% settling time %.3f s (ln(50) / slowest decay "
+        "rate)\n",
+        -st.largest_real_part, st.settling_time);
+  } else {
+    std::printf("UNSTABLE: largest real part %+.4f 1/s\n", st.largest_real_part);
+  }
+}
+
+// the basin cells the Lyapunov estimate covers, and how many of them recovered
+std::pair<int, int> estimate_inside_basin(const sepdyn::BasinMap& map,
+                                          const sepdyn::LyapunovEstimate& e) {
+  int inside = 0, recovered = 0;
+  for (const auto& c : map.cells) {
+    if (!(c.level <= e.level)) continue;
+    ++inside;
+    recovered += c.outcome == sepdyn::BasinOutcome::Recovered;
+  }
+  return {inside, recovered};
+}
+
+int analyze_periodic(const sepdyn::ScenarioFile& s,
+                     const std::string& out_dir,
+                     const AnalyzeOptions& options) {
+  // a periodic disturbance has no equilibrium: Floquet multipliers of the periodic response
+  const sepdyn::Floquet f = sepdyn::floquet(s.scenario, s.disturbance_period);
+  std::printf(
+      "%s: periodic disturbance (period %.4f s); Floquet multipliers of the periodic response\n"
+      "in %ld minimal coordinates (|mu| < 1: stable):\n",
+      s.source.c_str(), f.period, static_cast<long>(f.tangent.cols()));
+  for (Eigen::Index i = 0; i < f.multipliers.size(); ++i) {
+    std::printf("  %12.6f %+12.6fi   |mu| = %.6f\n", f.multipliers[i].real(),
+                f.multipliers[i].imag(), std::abs(f.multipliers[i]));
+  }
+  std::printf("%s\n", f.stable ? "stable" : "UNSTABLE");
+  const nlohmann::json json = sepdyn::floquet_json(f);
+  std::filesystem::create_directories(out_dir);
+  const std::string path = out_dir + "/analysis.json";
+  std::ofstream(path) << json.dump(2) << "\n";
+  const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
+  auto written = sepdyn::write_outputs(s, response, out_dir, {{"analysis", json}});
+  if (!options.quiet) {
+    std::fprintf(stderr, "sepdyn: wrote %s", path.c_str());
+    for (const auto& w : written) std::fprintf(stderr, " %s", w.c_str());
+    std::fprintf(stderr, "\n");
+  }
+  return kOk;
+}
+
+void design(const std::string& file,
+            const std::vector<std::string>& sets,
+            const sepdyn::ScenarioFile& s,
+            const sepdyn::Equilibrium& eq,
+            const sepdyn::Linearization& lin,
+            const std::string& out_dir,
+            const AnalyzeOptions& options) {
+  const auto& model = s.scenario.system->model();
+  const double t = s.scenario.simulation.start_time;
+  std::vector<int> actuators;
+  for (const auto& a : options.actuators)
+    actuators.push_back(model.actuator_index(a, "--actuators"));
+  if (actuators.empty()) {
+    for (int a = 0; a < model.num_actuators(); ++a) actuators.push_back(a);
+  }
+  const sepdyn::DesignedFeedback d =
+      sepdyn::design_lqr(s.scenario, eq, lin, options.q, options.r, actuators);
+  const std::string designed = out_dir + "/designed.yaml";
+  std::ofstream(designed) << sepdyn::scenario_with_linear_feedback(scenario_text(file), sets, model,
+                                                                   d.kp, d.kd, d.reference);
+  // the closed loop, from the designed file itself
+  const sepdyn::ScenarioFile check = sepdyn::load_scenario(designed);
+  const sepdyn::Stability cl = sepdyn::assess(
+      sepdyn::linearize(check.scenario, sepdyn::find_equilibrium(check.scenario, t), t)
+          .eigenvalues);
+  std::printf("LQR (Q = %g I, R = %g I): closed loop %s, largest real part %+.4f 1/s; wrote %s\n",
+              options.q, options.r, cl.stable ? "stable" : "UNSTABLE", cl.largest_real_part,
+              designed.c_str());
+}
+
+}  // namespace
+
+int analyze(const std::string& file,
+            const std::string& out_dir,
+            const std::vector<std::string>& sets,
+            const AnalyzeOptions& options) {
+  const sepdyn::ScenarioFile s = load(file, sets);
+  if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
+  const double t = s.scenario.simulation.start_time;
+  const sepdyn::System& system = *s.scenario.system;
+  std::vector<std::string> outputs = options.outputs;
+  if (outputs.empty()) {
+    for (const auto& c : system.contacts()) {
+      outputs.push_back(c.spec.name + ".shear");
+      outputs.push_back(c.spec.name + ".normal");
+    }
+    if (!system.contacts().empty()) outputs.push_back("cop_x");
+  }
+  const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s.scenario, t);
+  const sepdyn::Linearization lin = sepdyn::linearize(s.scenario, eq, t, outputs);
+  const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);
+  print_equilibrium(s, eq);
+  print_stability(lin, st);
+  nlohmann::json json = sepdyn::analysis_json(s.scenario, eq, lin, st);
+  const sepdyn::MinimalChart chart(s.scenario, eq.q, t);
+  std::optional<sepdyn::LyapunovEstimate> lyapunov;
+  if (st.stable) {
+    lyapunov = sepdyn::estimate_domain_of_attraction(chart, lin.A);
+    std::printf(
+        "Lyapunov estimate of the domain of attraction: z'Pz <= %.4g (A'P + PA = -I), bounded "
+        "by %s;\n  checked on %d rays and %d samples (%d shrank it); reach along each minimal "
+        "coordinate and rate:",
+        lyapunov->level, lyapunov->limited_by.c_str(), lyapunov->rays, lyapunov->samples,
+        lyapunov->sample_violations);
+    for (Eigen::Index i = 0; i < lyapunov->extent.size(); ++i)
+      std::printf(" %.4g", lyapunov->extent[i]);
+    std::printf("\n");
+    json["lyapunov"] = sepdyn::lyapunov_json(*lyapunov);
+  }
+  if (options.basin && chart.size() > 0) {
+    auto axes = sepdyn::default_basin_axes(chart, lyapunov ? &*lyapunov : nullptr);
+    if (!options.basin_x.empty())
+      axes[0] = sepdyn::parse_basin_axis(system, "--basin-x", options.basin_x);
+    if (!options.basin_y.empty())
+      axes[1] = sepdyn::parse_basin_axis(system, "--basin-y", options.basin_y);
+    sepdyn::BasinOptions bo;
+    bo.horizon = options.basin_horizon;
+    bo.threads = options.threads;
+    const bool show = !options.quiet && isatty(2);
+    const sepdyn::BasinMap map = sepdyn::basin_map(
+        s.scenario, chart, axes[0], axes[1], lyapunov ? &*lyapunov : nullptr, st.settling_time, bo,
+        [&](double done, double total) {
+          if (show) std::fprintf(stderr, "\rsepdyn: basin start %.0f / %.0f", done, total);
+          if (show && done == total) std::fprintf(stderr, "\n");
+        });
+    const auto trace = lyapunov ? sepdyn::level_set_trace(chart, *lyapunov, axes[0], axes[1])
+                                : std::vector<std::array<double, 2>>{};
+    json["basin"] = sepdyn::basin_json(map, trace);
+    std::printf("basin map over %s [%g, %g] %s x %s [%g, %g] %s, %g s per start (%.2f s wall):",
+                map.x.label.c_str(), map.x.min, map.x.max, map.x.unit.c_str(), map.y.label.c_str(),
+                map.y.min, map.y.max, map.y.unit.c_str(), map.horizon, map.wall_time);
+    for (const auto& [outcome, n] : json["basin"]["counts"].items())
+      std::printf(" %d %s", n.get<int>(), outcome.c_str());
+    std::printf("\n");
+    if (lyapunov) {
+      const auto [inside, recovered] = estimate_inside_basin(map, *lyapunov);
+      std::printf("  of the %d starts inside the Lyapunov estimate, %d recovered\n", inside,
+                  recovered);
+      json["basin"]["lyapunov_cells"] = {{"inside", inside}, {"recovered", recovered}};
+    }
+  }
+  std::filesystem::create_directories(out_dir);
+  const std::string path = out_dir + "/analysis.json";
+  std::ofstream(path) << json.dump(2) << "\n";
+  if (options.design == "lqr") design(file, sets, s, eq, lin, out_dir, options);
+  // the scenario's own response, with the analysis drawn in its report
+  const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
+  auto written = sepdyn::write_outputs(s, response, out_dir, {{"analysis", json}});
+  if (!options.quiet) {
+    std::fprintf(stderr, "sepdyn: wrote %s", path.c_str());
+    for (const auto& w : written) std::fprintf(stderr, " %s", w.c_str());
+    std::fprintf(stderr, "\n");
+  }
+  return kOk;
+}
+
+}  // namespace cli

@@ -1,0 +1,46 @@
+#pragma once
+// What every sepdyn command shares: exit codes, loading a scenario, progress on stderr.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "sepdyn/io/scenario_file.hpp"
+
+namespace cli {
+
+// exit codes
+constexpr int kOk = 0;
+constexpr int kInputError = 2;
+constexpr int kSimulationFailed = 3;
+constexpr int kInternalError = 4;
+
+// the scenario file (empty: the built-in default) with --set overrides
+sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides);
+
+// the scenario's text (empty: the built-in default)
+std::string scenario_text(const std::string& file);
+
+// prints progress on stderr once a run has taken more than a second
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+  void operator()(double t, double end) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(250))
+      return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\rsepdyn: t = %.2f / %.2f s (%3.0f %%)", t, end, 100.0 * t / end);
+  }
+  ~Progress() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool quiet_, shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace cli

@@ -1,0 +1,41 @@
+#pragma once
+// The sepdyn commands; each returns the process's exit code.
+
+#include <string>
+#include <vector>
+
+#include "sepdyn/analysis/reduction.hpp"
+
+namespace cli {
+
+int run(const std::string& file,
+        const std::string& out_dir,
+        const std::vector<std::string>& sets,
+        bool quiet);
+
+int check(const std::string& file, const std::vector<std::string>& sets);
+
+int compare(const std::string& file,
+            const std::string& out_dir,
+            const std::vector<std::string>& sets,
+            const sepdyn::ReductionGrid& grid,
+            bool quiet);
+
+struct AnalyzeOptions {
+  std::vector<std::string> outputs;    // signals for C and D (empty: support forces and cop_x)
+  std::string design;                  // "" or "lqr"
+  double q = 1.0, r = 1e-4;            // LQR weights on [xi, xid] and on the inputs
+  std::vector<std::string> actuators;  // LQR inputs (empty: all)
+  bool basin = true;
+  std::string basin_x, basin_y;  // "q.NAME=MIN:MAX:COUNT" (empty: defaults)
+  double basin_horizon = 0.0;    // s (0: from the predicted settling time)
+  int threads = 0;               // basin map workers (0: every hardware thread)
+  bool quiet = false;
+};
+
+int analyze(const std::string& file,
+            const std::string& out_dir,
+            const std::vector<std::string>& sets,
+            const AnalyzeOptions& options);
+
+}  // namespace cli

@@ -1,0 +1,76 @@
+#include <cstdio>
+#include <iostream>
+
+#include "command_support.hpp"
+#include "commands.hpp"
+
+#include "sepdyn/io/run_outputs.hpp"
+
+namespace cli {
+
+int run(const std::string& file,
+        const std::string& out_dir,
+        const std::vector<std::string>& sets,
+        bool quiet) {
+  const sepdyn::ScenarioFile scenario = load(file, sets);
+  if (!quiet)
+    std::cerr << "sepdyn: running " << scenario.source << ": " << scenario.scenario.description
+              << "\n";
+  sepdyn::SimulationResult result;
+  {
+    Progress progress(quiet);
+    result = sepdyn::run(scenario.scenario, std::ref(progress));
+  }
+  const auto written = sepdyn::write_outputs(scenario, result, out_dir);
+  const auto& tr = result.trajectory;
+  if (tr.num_rows() > 0) {
+    const std::size_t last = tr.num_rows() - 1;
+    const auto& model = scenario.scenario.system->model();
+    std::printf("t = %.3f s", tr.at(last, "time"));
+    for (int k = 0; k < model.num_body_coordinates(); ++k) {
+      const auto& c = model.coordinates()[k];
+      if (c.is_angle) std::printf("  %s = %.6f rad", c.name.c_str(), tr.at(last, c.name));
+    }
+    std::printf("\n");
+    for (const auto& c : scenario.scenario.system->contacts()) {
+      const std::string& n = c.spec.name;
+      std::printf("%s: shear = %.3f N  normal = %.3f N\n", n.c_str(), tr.at(last, n + ".shear"),
+                  tr.at(last, n + ".normal"));
+    }
+  }
+  if (!quiet) {
+    std::cerr << "sepdyn: " << tr.num_rows() << " samples (" << result.stats.steps << " steps, "
+              << result.stats.rhs_evaluations << " right-hand sides, " << result.wall_time * 1e3
+              << " ms); wrote";
+    for (const auto& w : written) std::cerr << " " << w;
+    std::cerr << "\n";
+  }
+  if (!result.completed) {
+    std::cerr << "sepdyn: simulation failed " << result.error
+              << "; the samples recorded before the failure are kept in " << out_dir << "\n";
+    return kSimulationFailed;
+  }
+  return kOk;
+}
+
+int check(const std::string& file, const std::vector<std::string>& sets) {
+  const sepdyn::ScenarioFile s = load(file, sets);
+  const auto& model = s.scenario.system->model();
+  std::printf("%s: valid\n  model %s: %d coordinates (", s.source.c_str(), model.name().c_str(),
+              model.num_coordinates());
+  for (int k = 0; k < model.num_coordinates(); ++k) {
+    std::printf("%s%s", k ? ", " : "", model.coordinates()[k].name.c_str());
+  }
+  std::printf("), %d integrated\n",
+              static_cast<int>(s.scenario.system->dynamic_coordinates().size()));
+  std::printf("  contacts:");
+  for (const auto& c : s.scenario.system->contacts())
+    std::printf(" %s (%s)", c.spec.name.c_str(), to_string(c.spec.mode));
+  std::printf("\n  controller: %s\n  simulation: %g s, %s, output every %g s\n",
+              s.scenario.system->controller().describe().c_str(), s.scenario.simulation.end_time,
+              to_string(s.scenario.simulation.integrator.kind),
+              s.scenario.simulation.output_interval);
+  return kOk;
+}
+
+}  // namespace cli

@@ -1,0 +1,63 @@
+#include "sepdyn/analysis/equilibrium.hpp"
+
+#include <Eigen/Dense>
+
+#include "sepdyn/analysis/minimal_chart.hpp"
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/sim/initial_state.hpp"
+
+namespace sepdyn {
+
+Equilibrium find_equilibrium(const Scenario& scenario, double time) {
+  constexpr double kStep = 1e-6;
+  const System& system = *scenario.system;
+  Eigen::VectorXd q = scenario.q0, qd = Eigen::VectorXd::Zero(q.size());
+  apply_base_profiles(system.model(), time, q, qd);
+  project_onto_constraints(system, q, qd);
+  Equilibrium eq;
+  Workspace ws = system.make_workspace();
+  auto accelerations = [&](const MinimalChart& chart, const Eigen::VectorXd& z) {
+    Eigen::VectorXd zdot;
+    if (!chart.derivative(z, ws, zdot)) {
+      throw SimulationError("equilibrium: the dynamics cannot be evaluated near the initial state",
+                            time);
+    }
+    return Eigen::VectorXd(zdot.tail(chart.size()));
+  };
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    // a fresh chart at every iterate: its tangent is exact there
+    const MinimalChart chart(scenario, q, time);
+    const Eigen::Index k = chart.size();
+    const Eigen::VectorXd origin = Eigen::VectorXd::Zero(2 * k);
+    const Eigen::VectorXd a = accelerations(chart, origin);
+    eq.residual = a.size() ? a.cwiseAbs().maxCoeff() : 0.0;
+    eq.iterations = iteration;
+    if (eq.residual < 1e-10) break;
+    Eigen::MatrixXd J(k, k);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(2 * k, j);
+      J.col(j) = (accelerations(chart, e) - accelerations(chart, -e)) / (2 * kStep);
+    }
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * k);
+    z.head(k) = -J.fullPivLu().solve(a);
+    if (!chart.state(z, q, qd)) {
+      throw SimulationError("equilibrium: a Newton step left the contact manifold", time);
+    }
+    qd.setZero();
+  }
+  if (!(eq.residual < 1e-8)) {
+    throw SimulationError("no equilibrium found near the initial state (residual " +
+                              std::to_string(eq.residual) + " after 50 Newton steps)",
+                          time);
+  }
+  eq.q = q;
+  const Eigen::VectorXd x = system.make_state(q, Eigen::VectorXd::Zero(q.size()));
+  Trajectory one = make_trajectory(system);
+  record_sample(system, time, x, ws, one);
+  eq.contact_force = ws.constrained.contact_force;
+  eq.u = ws.u;
+  eq.centre_of_pressure = system.contacts().empty() ? std::nan("") : one.at(0, one.column("cop_x"));
+  return eq;
+}
+
+}  // namespace sepdyn

@@ -1,0 +1,25 @@
+#include "sepdyn/analysis/stability.hpp"
+
+#include <cmath>
+#include <complex>
+
+namespace sepdyn {
+
+Stability assess(const Eigen::VectorXcd& eigenvalues) {
+  Stability s;
+  s.largest_real_part = -INFINITY;
+  double slowest = INFINITY;
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    const std::complex<double> l = eigenvalues[i];
+    s.largest_real_part = std::max(s.largest_real_part, l.real());
+    slowest = std::min(slowest, -l.real());
+    const double wn = std::abs(l);
+    s.natural_frequencies.push_back(wn);
+    s.damping_ratios.push_back(wn > 0.0 ? -l.real() / wn : 1.0);
+  }
+  s.stable = s.largest_real_part < 0.0;
+  s.settling_time = s.stable ? std::log(50.0) / slowest : INFINITY;
+  return s;
+}
+
+}  // namespace sepdyn
