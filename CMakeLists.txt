@@ -19,6 +19,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# SLICOT (Fortran) solves the Riccati and Lyapunov equations; its shared library brings LAPACK
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 
 # warnings, sanitizers and Eigen settings for project targets only
 add_library(sepdyn_options INTERFACE)

@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEBIAN_PACKAGES := cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev \
                    libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
-                   nlohmann-json3-dev libmuparser-dev
+                   nlohmann-json3-dev libmuparser-dev libslicot-dev
 CMAKE_FLAGS ?=
 
 .PHONY: run test deps build bench format clean

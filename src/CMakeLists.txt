@@ -58,6 +58,7 @@ add_library(sepdyn
   analysis/stability.cpp
   analysis/floquet.cpp
   analysis/lqr.cpp
+  analysis/slicot.cpp
   analysis/lyapunov.cpp
   analysis/basin.cpp
   analysis/analysis_json.cpp
@@ -68,4 +69,4 @@ target_link_libraries(sepdyn
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE sepdyn_options SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER)
+          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER ${SLICOT_LIBRARY})

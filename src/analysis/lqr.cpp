@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "sepdyn/common/error.hpp"
+#include "slicot.hpp"
 
 namespace sepdyn {
 
@@ -16,23 +17,18 @@ Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A,
   check_input(A.cols() == n && B.rows() == n && Q.rows() == n && Q.cols() == n &&
                   R.rows() == B.cols() && R.cols() == B.cols(),
               "lqr", "sizes", "A n x n, B n x m, Q n x n, R m x m");
-  const Eigen::MatrixXd G = B * R.llt().solve(B.transpose());
-  Eigen::MatrixXd H(2 * n, 2 * n);
-  H << A, -G, -Q, -A.transpose();
-  const Eigen::ComplexEigenSolver<Eigen::MatrixXd> es(H);
-  Eigen::MatrixXcd V(2 * n, n);
-  Eigen::Index found = 0;
-  for (Eigen::Index i = 0; i < 2 * n; ++i) {
-    const double re = es.eigenvalues()[i].real();
-    check_input(std::abs(re) > 1e-9 * (1.0 + std::abs(es.eigenvalues()[i])), "lqr",
-                "an eigenvalue on the imaginary axis",
-                "(A, B) must be stabilisable and (A, Q) detectable");
-    if (re < 0.0 && found < n) V.col(found++) = es.eigenvectors().col(i);
-  }
-  check_input(found == n, "lqr", found, "the Hamiltonian must have n stable eigenvalues");
-  const Eigen::MatrixXcd X = V.bottomRows(n) * V.topRows(n).inverse();
-  const Eigen::MatrixXd Xr = X.real();
-  return 0.5 * (Xr + Xr.transpose());
+  const Eigen::LLT<Eigen::MatrixXd> r(R);
+  check_input(r.info() == Eigen::Success, "lqr", "R", "symmetric positive definite");
+  const Eigen::MatrixXd G = B * r.solve(B.transpose());
+  Eigen::MatrixXd X;
+  Eigen::VectorXcd closed_loop;
+  const int info = slicot::care(A, 0.5 * (G + G.transpose()), 0.5 * (Q + Q.transpose()), X,
+                                closed_loop);
+  check_input(info != 4 && info != 2 && info != 3, "lqr", "the Hamiltonian",
+              "n stable eigenvalues: (A, B) must be stabilisable and (A, Q) detectable");
+  check_input(info == 0, "lqr", "SLICOT SB02MD INFO = " + std::to_string(info),
+              "a solvable Riccati equation");
+  return 0.5 * (X + X.transpose());
 }
 
 Eigen::MatrixXd lqr(const Eigen::MatrixXd& A,

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "sepdyn/common/error.hpp"
+#include "slicot.hpp"
 
 namespace sepdyn {
 
@@ -13,18 +14,12 @@ Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   const Eigen::Index n = A.rows();
   check_input(A.cols() == n && Q.rows() == n && Q.cols() == n, "lyapunov", "sizes",
               "A and Q square and of one size");
-  // vec(A'P + PA) = (I (x) A' + A' (x) I) vec(P), column-major vec
-  const Eigen::MatrixXd At = A.transpose();
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n * n, n * n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    K.block(i * n, i * n, n, n) += At;
-    for (Eigen::Index j = 0; j < n; ++j) K.block(i * n, j * n, n, n).diagonal().array() += At(i, j);
-  }
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
-  check_input(lu.isInvertible(), "lyapunov", "A",
+  double scale = 1.0;
+  Eigen::MatrixXd P;
+  const int info = slicot::lyapunov(A, -0.5 * (Q + Q.transpose()), P, scale);
+  check_input(info == 0, "lyapunov", "A",
               "no two eigenvalues of A may sum to zero (A must be Hurwitz)");
-  const Eigen::VectorXd p = lu.solve(-Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n));
-  const Eigen::MatrixXd P = Eigen::Map<const Eigen::MatrixXd>(p.data(), n, n);
+  P /= scale;
   return 0.5 * (P + P.transpose());
 }
 

@@ -9,9 +9,10 @@
 namespace sepdyn {
 
 /// Solves the continuous algebraic Riccati equation A'X + XA - XBR^-1B'X + Q = 0 for the
-/// stabilising X (Q symmetric >= 0, R symmetric > 0), from the stable invariant subspace of the
-/// Hamiltonian [[A, -B R^-1 B'], [-Q, -A']] (complex eigenvectors, X = Re(V2 V1^-1)). Throws
-/// InputError if (A, B) cannot be stabilised (an eigenvalue on the imaginary axis).
+/// stabilising X (Q symmetric >= 0, R symmetric > 0) by Laub's Schur method on the Hamiltonian
+/// [[A, -B R^-1 B'], [-Q, -A']] (SLICOT SB02MD, with scaling). Throws InputError if (A, B) cannot
+/// be stabilised or (A, Q) is not detectable (the Hamiltonian has fewer than n stable
+/// eigenvalues).
 Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A,
                            const Eigen::MatrixXd& B,
                            const Eigen::MatrixXd& Q,

@@ -20,9 +20,8 @@
 
 namespace sepdyn {
 
-/// Solves A'P + PA = -Q (A Hurwitz, Q symmetric) by the Kronecker form
-/// (I (x) A' + A' (x) I) vec P = -vec Q. Throws InputError if A has eigenvalues lambda_i +
-/// lambda_j = 0 (no unique solution).
+/// Solves A'P + PA = -Q (A Hurwitz, Q symmetric) by the Bartels-Stewart method (SLICOT SB03MD).
+/// Throws InputError if A has eigenvalues with lambda_i + lambda_j = 0 (no unique solution).
 Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q);
 
 struct LyapunovOptions {
