@@ -27,6 +27,7 @@ set(SEPDYN_TESTS
   reference/paper_cases_test.cpp
   io/scenario_file_test.cpp
   separation/separation_test.cpp
+  separation/mode_consistency_test.cpp
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp

@@ -83,6 +83,10 @@ bool modes_consistent(
         break;
       case ContactMode::Sliding:
         if (f[1] < -tol.force) return false;
+        // kinetic friction opposes the slip: a moving contact slides the way it moves
+        if (std::abs(k.gap_rate[0]) >= tol.velocity && modes.slip[c] * k.gap_rate[0] < 0.0) {
+          return false;
+        }
         if (std::abs(k.gap_rate[0]) < tol.velocity &&
             modes.slip[c] * gap_acceleration(ws, c, 0) < -tol.acceleration) {
           return false;

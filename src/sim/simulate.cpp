@@ -115,6 +115,8 @@ SimulationResult simulate(const System& system,
               "simulation.end_time", options.end_time, "must be finite and > start_time (s)");
   check_input(std::isfinite(options.output_interval) && options.output_interval > 0.0,
               "simulation.output_interval", options.output_interval, "must be finite and > 0 (s)");
+  check_input(options.max_switches_at_one_instant >= 0, "max_switches_at_one_instant",
+              options.max_switches_at_one_instant, "must be >= 0");
   check_input(x0.size() == system.state_size(), "initial state", x0.size(),
               "expected " + std::to_string(system.state_size()) + " entries");
   const auto start = std::chrono::steady_clock::now();
@@ -130,7 +132,6 @@ SimulationResult simulate(const System& system,
     integrator->reset(t0, x);
     record_sample(system, t0, x, ws, result.trajectory);
     // a run of switches without time advancing is a chattering loop, not physics
-    constexpr int kMaxSwitchesAtOneInstant = 20;
     int switches_here = 0;
     double last_event = -INFINITY;
     for (long i = 1; i <= samples + 1; ++i) {
@@ -165,7 +166,7 @@ SimulationResult simulate(const System& system,
         result.events.insert(result.events.end(), records.begin(), records.end());
         switches_here = std::abs(a.time - last_event) < 1e-10 ? switches_here + 1 : 1;
         last_event = a.time;
-        if (switches_here > kMaxSwitchesAtOneInstant) {
+        if (switches_here > options.max_switches_at_one_instant) {
           throw SimulationError(
               "at t = " + std::to_string(a.time) + " s: the contact modes chatter (" +
                   std::to_string(switches_here) + " switches without time advancing)",

@@ -20,6 +20,8 @@ struct SimulationOptions {
   /// trigger (to = from: the new modes are not resolved) goes into the events; the run counts
   /// as completed. E.g. to classify a perturbed start as a fall at its first lift-off.
   bool stop_at_first_event = false;
+  /// Mode switches allowed at one instant (within 1e-10 s) before the run stops as chattering.
+  int max_switches_at_one_instant = 20;
   IntegratorOptions integrator;
 };
 
