@@ -43,6 +43,10 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                     s.friction_kinetic <= s.friction_static,
                 fc + ".friction_kinetic", s.friction_kinetic,
                 "must be finite, >= 0 and <= friction_static");
+    check_input(!std::isnan(s.extent[0]) && !std::isnan(s.extent[1]) && s.extent[0] < s.extent[1] &&
+                    s.extent[0] <= 0.0 && s.extent[1] >= 0.0,
+                fc + ".extent", s.extent.transpose(),
+                "[start, end] with start < end, start <= 0 <= end (m along the surface from 'at')");
     Contact c;
     c.spec = s;
     c.body = p.body;

@@ -241,7 +241,7 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
   std::vector<ContactSpec> out;
   for (const Reader& c : root.list("contacts")) {
     c.expect_keys({"name", "point", "at", "normal", "friction_static", "friction_kinetic", "mode",
-                   "unilateral"});
+                   "unilateral", "extent"});
     ContactSpec s;
     s.name = c.text("name");
     s.point = c.text("point", s.name);
@@ -253,6 +253,13 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
     const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
     s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
     s.unilateral = c.flag("unilateral", true);
+    if (c.has("extent")) {
+      s.extent = c.vector2("extent");
+      if (!(s.extent[0] < s.extent[1] && s.extent[0] <= 0.0 && s.extent[1] >= 0.0))
+        c.fail("extent", "[" + std::to_string(s.extent[0]) + ", " + std::to_string(s.extent[1]) + "]",
+               "[start, end] with start < end and start <= 0 <= end (m along the surface from "
+               "'at')");
+    }
     out.push_back(s);
   }
   return out;

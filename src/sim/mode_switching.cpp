@@ -24,6 +24,15 @@ Tolerances tolerances(const System& system) {
   return {1e-7 * std::max(1.0, weight), 1e-8, 1e-5 * std::max(1.0, system.model().gravity()), 1e-9};
 }
 
+// the contact point is past an end of its (finite) surface, or at an end and moving off it
+bool beyond_surface(const Contact& contact, const ContactKinematics& k, const Tolerances& tol) {
+  const double d = contact.edge_distance(k.gap[0]);
+  if (!std::isfinite(d) || d > tol.gap) return false;
+  if (d < -tol.gap) return true;
+  const bool low_end = k.gap[0] - contact.spec.extent[0] <= contact.spec.extent[1] - k.gap[0];
+  return low_end ? k.gap_rate[0] <= 0.0 : k.gap_rate[0] >= 0.0;
+}
+
 void evaluate(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
   Eigen::VectorXd xdot(x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) {
@@ -71,8 +80,9 @@ bool modes_consistent(
     if (!contact.spec.unilateral) continue;
     const Vector2 f = ws.constrained.contact_force[c];
     const ContactKinematics& k = ws.constrained.contacts[c];
-    // an active contact must not be moving off or into the surface
-    if (modes.mode[c] != ContactMode::Separated && std::abs(k.gap_rate[1]) > 1e3 * tol.velocity) {
+    // an active contact must not be moving off or into the surface, nor be past its end
+    if (modes.mode[c] != ContactMode::Separated &&
+        (std::abs(k.gap_rate[1]) > 1e3 * tol.velocity || beyond_surface(contact, k, tol))) {
       return false;
     }
     switch (modes.mode[c]) {
@@ -93,7 +103,8 @@ bool modes_consistent(
         }
         break;
       case ContactMode::Separated:
-        if (k.gap[1] > tol.gap || k.gap_rate[1] > tol.velocity) break;
+        if (k.gap[1] > tol.gap || k.gap_rate[1] > tol.velocity || beyond_surface(contact, k, tol))
+          break;
         if (k.gap_rate[1] < -tol.velocity || gap_acceleration(ws, c, 1) < -tol.acceleration)
           return false;
         break;
@@ -187,6 +198,10 @@ std::vector<ContactEvent> switch_modes(const System& system,
         proposed.mode[c] = ContactMode::Stuck;
         proposed.slip[c] = 0;
         break;
+      case EventKind::OffEdge:  // off the end of the surface: nothing holds it any more
+        proposed.mode[c] = ContactMode::Separated;
+        proposed.slip[c] = 0;
+        break;
       case EventKind::None:
         break;
     }
@@ -201,11 +216,20 @@ std::vector<ContactEvent> switch_modes(const System& system,
     for (std::size_t c = 0; c < nc; ++c) {
       const ContactKinematics& k = ws.constrained.contacts[c];
       if (contacts[c].spec.unilateral && before.mode[c] == ContactMode::Separated &&
-          trigger[c] == EventKind::None && k.gap[1] < 10.0 * tol.gap && k.gap_rate[1] < 0.0) {
+          trigger[c] == EventKind::None && k.gap[1] < 10.0 * tol.gap && k.gap_rate[1] < 0.0 &&
+          !beyond_surface(contacts[c], k, tol)) {
         trigger[c] = EventKind::Touchdown;
         proposed.mode[c] = ContactMode::Stuck;
         proposed.slip[c] = 0;
       }
+    }
+  }
+  // the gap closing beyond the surface's end is no touchdown: the point passes the end
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (trigger[c] == EventKind::Touchdown &&
+        beyond_surface(contacts[c], ws.constrained.contacts[c], tolerances(system))) {
+      trigger[c] = EventKind::None;
+      proposed.mode[c] = ContactMode::Separated;
     }
   }
   // a grazing touchdown (no closing speed) needs no impact: let the mode choice decide
@@ -274,7 +298,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
         continue;
       }
       const ContactKinematics& k = ws.constrained.contacts[c];
-      if (k.gap[1] > tol.gap) {
+      if (k.gap[1] > tol.gap || beyond_surface(contacts[c], k, tol)) {
         options[c] = {{ContactMode::Separated, 0}};  // not touching: nothing else is possible
       } else {
         options[c] = {{ContactMode::Stuck, 0},

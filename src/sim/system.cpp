@@ -31,6 +31,8 @@ const char* to_string(EventKind kind) {
       return "stick";
     case EventKind::Touchdown:
       return "touchdown";
+    case EventKind::OffEdge:
+      return "off-edge";
   }
   return "?";
 }
@@ -56,7 +58,9 @@ EventKind System::event_kind(const ModeSet& modes, int i) const {
     case ContactMode::Stuck:
       return slot == 0 ? EventKind::LiftOff : EventKind::SlipOnset;
     case ContactMode::Sliding:
-      return slot == 0 ? EventKind::LiftOff : slot == 1 ? EventKind::Stick : EventKind::None;
+      return slot == 0   ? EventKind::LiftOff
+             : slot == 1 ? EventKind::Stick
+                         : EventKind::OffEdge;
     case ContactMode::Separated:
       return slot == 0 ? EventKind::Touchdown : EventKind::None;
   }
@@ -80,6 +84,9 @@ void System::events(const Workspace& ws, double* g) const {
       case ContactMode::Sliding:
         gc[0] = f[1];
         gc[1] = ws.modes.slip[c] * k.gap_rate[0];  // stick: the slip speed reaches 0
+        // off the end: the distance to the nearer end of a finite surface reaches 0
+        if (std::isfinite(contacts_[c].edge_distance(k.gap[0])))
+          gc[2] = contacts_[c].edge_distance(k.gap[0]);
         break;
       case ContactMode::Separated:
         gc[0] = k.gap[1];  // touchdown: the normal gap closes

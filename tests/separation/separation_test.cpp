@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sepdyn/common/error.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/dynamics/kinematics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
@@ -112,6 +113,48 @@ TEST(Slip, StartsAtTheAccelerationFrictionAllowsAndSlidesAsCoulombPredicts) {
     // relative to the platform: at rest, then v = mu_k g (t - ts) - k (t^2 - ts^2) / 2
     const double v = t < ts ? 0.0 : mu_k * kG * (t - ts) - k * (t * t - ts * ts) / 2;
     ASSERT_NEAR(tr.at(i, "xd"), v, 1e-7) << "t = " << t;
+  }
+}
+
+// the board ends 1 m behind the puck: it slides off there and falls past the end
+TEST(SlideOff, LeavesAtTheBoardsEndAndFallsFreelyPastIt) {
+  const double k = 0.5, mu_k = 0.2, ts = 6.0, end = -1.0;
+  const ScenarioRun r = run_example("slide-off");
+  ASSERT_EQ(r.result.events.size(), 2u);
+  const ContactEvent& off = r.result.events[1];
+  EXPECT_EQ(off.kind, EventKind::OffEdge);
+  EXPECT_EQ(off.to, ContactMode::Separated);
+  // lag behind the board d(u) = mu_k g u^2 / 2 - k (u^3 / 6 + ts u^2 / 2), u = t - ts
+  auto lag = [&](double u) { return mu_k * kG * u * u / 2 - k * (u * u * u / 6 + ts * u * u / 2); };
+  auto rate = [&](double u) { return mu_k * kG * u - k * (u * u / 2 + ts * u); };
+  double u = 1.0;
+  for (int i = 0; i < 30; ++i) u -= (lag(u) - end) / rate(u);
+  EXPECT_NEAR(off.time, ts + u, 1e-6);
+  const Trajectory& tr = r.result.trajectory;
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    const double t = tr.at(i, "time");
+    if (t <= off.time) {
+      ASSERT_NEAR(tr.at(i, "y"), 0.0, 1e-9) << "t = " << t;
+      continue;
+    }
+    // free: it falls, and keeps the velocity it left with along the board's motion
+    const double dt = t - off.time;
+    ASSERT_NEAR(tr.at(i, "y"), -kG * dt * dt / 2, 1e-6) << "t = " << t;
+    ASSERT_EQ(tr.at(i, "bottom.mode"), 2.0) << "t = " << t;  // separated
+    const double board_speed = k * t * t / 2, left_with = k * off.time * off.time / 2 + rate(u);
+    ASSERT_NEAR(tr.at(i, "xd"), left_with - board_speed, 1e-6) << "t = " << t;
+  }
+}
+
+TEST(SlideOff, AnExtentThatDoesNotHoldTheContactPointIsRefused) {
+  for (const std::string bad : {"[0.5, 1]", "[1, -1]", "[-1, -0.5]"}) {
+    try {
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/slide-off.yaml",
+                    {"contacts[0].extent=" + bad});
+      ADD_FAILURE() << bad << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("extent"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -11,6 +11,8 @@
 /// frame (N).
 
 #include <initializer_list>
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,10 @@ struct ContactSpec {
   double friction_static = 1.0;           ///< mu_s >= 0
   double friction_kinetic = 1.0;          ///< mu_k >= 0, <= mu_s
   ContactMode mode = ContactMode::Stuck;  ///< initial mode
+  /// The surface is the segment from base_point + extent[0] t to base_point + extent[1] t
+  /// (t the tangent, m; infinite by default): a sliding contact that reaches an end leaves it,
+  /// and a separated one touches down only between the ends (the board's edge is not a contact).
+  Vector2 extent{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   /// Unilateral (the default): the contact lifts off when its normal force reaches 0, slips when
   /// the friction cone is left, and touches down again; bilateral: pinned whatever the force.
   bool unilateral = true;
@@ -65,6 +71,11 @@ struct Contact {
   Vector2 local = Vector2::Zero();     ///< P in that body's frame
   Vector2 tangent = Vector2::UnitX();  ///< t = -S n (so n = +y gives t = +x)
   Vector2 normal = Vector2::UnitY();
+  /// Distance along the surface from P's foot to the nearer end (negative beyond an end; +inf
+  /// on an infinite surface), from the tangential gap.
+  double edge_distance(double tangential_gap) const {
+    return std::min(tangential_gap - spec.extent[0], spec.extent[1] - tangential_gap);
+  }
 };
 
 /// Validates contact specs against a model (names, points, normals, friction).

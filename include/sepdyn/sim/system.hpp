@@ -43,6 +43,7 @@ enum class EventKind {
   SlipOnset,  ///< stuck: the tangential force reaches the friction cone, mu_s lambda_n -+ lambda_t
   Stick,      ///< sliding: the slip speed reaches 0
   Touchdown,  ///< separated: the normal gap reaches 0
+  OffEdge,    ///< sliding: the contact point reaches an end of a finite surface
 };
 inline constexpr int kEventsPerContact = 3;
 const char* to_string(EventKind kind);
