@@ -62,6 +62,29 @@ std::pair<int, int> estimate_inside_basin(const sepdyn::BasinMap& map,
   return {inside, recovered};
 }
 
+// writes analysis.json, then the scenario's own response with the analysis drawn in its report
+int write_analysis(const sepdyn::ScenarioFile& s,
+                   const std::string& out_dir,
+                   const nlohmann::json& json,
+                   bool quiet) {
+  std::filesystem::create_directories(out_dir);
+  const std::string path = out_dir + "/analysis.json";
+  std::ofstream(path) << json.dump(2) << "\n";
+  const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
+  const auto written = sepdyn::write_outputs(s, response, out_dir, {{"analysis", json}});
+  if (!quiet) {
+    std::fprintf(stderr, "sepdyn: wrote %s", path.c_str());
+    for (const auto& w : written) std::fprintf(stderr, " %s", w.c_str());
+    std::fprintf(stderr, "\n");
+  }
+  if (!response.completed) {
+    std::fprintf(stderr,
+                 "sepdyn: note: the scenario's own run stopped early (%s); its samples are kept\n",
+                 response.error.c_str());
+  }
+  return kOk;
+}
+
 int analyze_periodic(const sepdyn::ScenarioFile& s,
                      const std::string& out_dir,
                      const AnalyzeOptions& options) {
@@ -76,18 +99,7 @@ int analyze_periodic(const sepdyn::ScenarioFile& s,
                 f.multipliers[i].imag(), std::abs(f.multipliers[i]));
   }
   std::printf("%s\n", f.stable ? "stable" : "UNSTABLE");
-  const nlohmann::json json = sepdyn::floquet_json(f);
-  std::filesystem::create_directories(out_dir);
-  const std::string path = out_dir + "/analysis.json";
-  std::ofstream(path) << json.dump(2) << "\n";
-  const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
-  auto written = sepdyn::write_outputs(s, response, out_dir, {{"analysis", json}});
-  if (!options.quiet) {
-    std::fprintf(stderr, "sepdyn: wrote %s", path.c_str());
-    for (const auto& w : written) std::fprintf(stderr, " %s", w.c_str());
-    std::fprintf(stderr, "\n");
-  }
-  return kOk;
+  return write_analysis(s, out_dir, sepdyn::floquet_json(f), options.quiet);
 }
 
 void design(const std::string& file,
@@ -191,19 +203,11 @@ int analyze(const std::string& file,
       json["basin"]["lyapunov_cells"] = {{"inside", inside}, {"recovered", recovered}};
     }
   }
-  std::filesystem::create_directories(out_dir);
-  const std::string path = out_dir + "/analysis.json";
-  std::ofstream(path) << json.dump(2) << "\n";
-  if (options.design == "lqr") design(file, sets, s, eq, lin, out_dir, options);
-  // the scenario's own response, with the analysis drawn in its report
-  const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
-  auto written = sepdyn::write_outputs(s, response, out_dir, {{"analysis", json}});
-  if (!options.quiet) {
-    std::fprintf(stderr, "sepdyn: wrote %s", path.c_str());
-    for (const auto& w : written) std::fprintf(stderr, " %s", w.c_str());
-    std::fprintf(stderr, "\n");
+  if (options.design == "lqr") {
+    std::filesystem::create_directories(out_dir);
+    design(file, sets, s, eq, lin, out_dir, options);
   }
-  return kOk;
+  return write_analysis(s, out_dir, json, options.quiet);
 }
 
 }  // namespace cli

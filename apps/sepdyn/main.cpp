@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
       "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
       "  sepdyn analyze examples/paper/case3.yaml\n"
       "  sepdyn analyze examples/paper/case3.yaml --design lqr --actuators u12,u13,u23\n"
-      "  sepdyn analyze examples/paper/case1.yaml --basin-x q.th3=-0.6:0.6:31 --basin-y "
-      "qd.th3=-3:3:31\n"
+      "  sepdyn analyze examples/paper/case1.yaml --basin-x q.th1=-0.6:0.6:31 --basin-y "
+      "qd.th1=-3:3:31\n"
+      "  sepdyn analyze examples/paper/case3.yaml --basin-x push.head.x=-100:100:21 --basin-y "
+      "push.hip.x=-100:100:21\n"
       "  sepdyn list\n"
       "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
       "error");
@@ -71,8 +73,9 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--actuators", an.actuators, "actuators the LQR may use (default: all)")
       ->delimiter(',');
   analyze_cmd->add_option("--basin-x", an.basin_x,
-                          "basin map axis: q.NAME=MIN:MAX:COUNT (offset) or qd.NAME=MIN:MAX:COUNT "
-                          "(rate) (default: the freest coordinate)");
+                          "basin map axis: q.NAME=MIN:MAX:COUNT (offset), qd.NAME=MIN:MAX:COUNT "
+                          "(rate) or push.POINT.x=MIN:MAX:COUNT (impulse, N s; or .y) (default: "
+                          "the freest coordinate)");
   analyze_cmd->add_option("--basin-y", an.basin_y,
                           "basin map axis (default: that coordinate's rate)");
   analyze_cmd

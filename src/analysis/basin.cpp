@@ -9,6 +9,9 @@
 #include <Eigen/Dense>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/contact/contact.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/dynamics/kinematics.hpp"
 #include "sepdyn/sim/initial_state.hpp"
 
 namespace sepdyn {
@@ -31,6 +34,45 @@ Eigen::VectorXd free_step(const System& system,
   Eigen::VectorXd step = Eigen::VectorXd::Zero(J.cols());
   for (std::size_t i = 0; i < free.size(); ++i) step[free[i]] = s[static_cast<Eigen::Index>(i)];
   return step;
+}
+
+// the velocity change of an impulse p at a point along a base-frame axis, with the active
+// contacts holding: M dv = Jp' p + Jc' L, Jc dv = 0 (over the dynamic coordinates)
+Eigen::VectorXd push_response(const System& system,
+                              const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd,
+                              const BasinAxis& axis,
+                              double impulse,
+                              const Eigen::MatrixXd& contact_rows) {
+  const Model& model = system.model();
+  ContactSpec probe;
+  probe.name = "push";
+  probe.point = axis.point;
+  const Contact pushed = compile_contacts(model, {probe}).front();
+  Data data(model);
+  forward_kinematics(model, data, q, qd);
+  ContactKinematics k;
+  contact_kinematics(model, data, pushed, k);  // rows: the point along the base frame's x, y
+  const auto& dyn = system.dynamic_coordinates();
+  const auto nd = static_cast<Eigen::Index>(dyn.size());
+  const MatrixN& M = mass_matrix(model, data);
+  Eigen::MatrixXd Md(nd, nd), Jc(contact_rows.rows(), nd);
+  Eigen::VectorXd f(nd);
+  for (Eigen::Index i = 0; i < nd; ++i) {
+    f[i] = impulse * k.jacobian(axis.direction, dyn[static_cast<std::size_t>(i)]);
+    Jc.col(i) = contact_rows.col(dyn[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < nd; ++j)
+      Md(i, j) = M(dyn[static_cast<std::size_t>(i)], dyn[static_cast<std::size_t>(j)]);
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(Md);
+  Eigen::VectorXd dv = llt.solve(f);
+  if (Jc.rows() > 0) {
+    const Eigen::MatrixXd MinvJt = llt.solve(Jc.transpose());
+    dv -= MinvJt * (Jc * MinvJt).completeOrthogonalDecomposition().solve(Jc * dv);
+  }
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(q.size());
+  for (Eigen::Index i = 0; i < nd; ++i) out[dyn[static_cast<std::size_t>(i)]] = dv[i];
+  return out;
 }
 
 double parse_number(const std::string& field, const std::string& text) {
@@ -69,24 +111,39 @@ const char* to_string(BasinOutcome outcome) {
 BasinAxis parse_basin_axis(const System& system,
                            const std::string& field,
                            const std::string& spec) {
-  const std::string expected = "q.NAME=MIN:MAX:COUNT or qd.NAME=MIN:MAX:COUNT";
+  const std::string expected =
+      "q.NAME=MIN:MAX:COUNT, qd.NAME=MIN:MAX:COUNT or push.POINT.x=MIN:MAX:COUNT (or .y)";
   const auto eq = spec.find('=');
   const auto dot = spec.find('.');
   check_input(eq != std::string::npos && dot != std::string::npos && dot < eq, field,
               "'" + spec + "'", expected);
   BasinAxis axis;
   const std::string kind = spec.substr(0, dot), name = spec.substr(dot + 1, eq - dot - 1);
-  check_input(kind == "q" || kind == "qd", field, "'" + spec + "'",
-              expected + " (q: a coordinate's offset, qd: its rate)");
-  axis.kind = kind == "q" ? BasinAxis::Kind::Coordinate : BasinAxis::Kind::Rate;
   const Model& model = system.model();
-  axis.coordinate = model.coordinate_index(name, field);
-  const auto& dyn = system.dynamic_coordinates();
-  check_input(std::find(dyn.begin(), dyn.end(), axis.coordinate) != dyn.end(), field, name,
-              "a dynamic coordinate (this one is prescribed by its profile)");
-  const bool angle = model.coordinates()[axis.coordinate].is_angle;
   axis.label = spec.substr(0, eq);
-  axis.unit = std::string(angle ? "rad" : "m") + (kind == "qd" ? "/s" : "");
+  if (kind == "push") {
+    const auto last = name.rfind('.');
+    check_input(
+        last != std::string::npos && (name.substr(last + 1) == "x" || name.substr(last + 1) == "y"),
+        field, "'" + spec + "'", "push.POINT.x or push.POINT.y (the base frame's axes)");
+    axis.kind = BasinAxis::Kind::Push;
+    axis.point = name.substr(0, last);
+    axis.direction = name.substr(last + 1) == "x" ? 0 : 1;
+    bool known = false;
+    for (const auto& p : model.points()) known = known || p.name == axis.point;
+    check_input(known, field, axis.point, "a point of the model");
+    axis.unit = "N s";
+  } else {
+    check_input(kind == "q" || kind == "qd", field, "'" + spec + "'",
+                expected + " (q: a coordinate's offset, qd: its rate, push: an impulse)");
+    axis.kind = kind == "q" ? BasinAxis::Kind::Coordinate : BasinAxis::Kind::Rate;
+    axis.coordinate = model.coordinate_index(name, field);
+    const auto& dyn = system.dynamic_coordinates();
+    check_input(std::find(dyn.begin(), dyn.end(), axis.coordinate) != dyn.end(), field, name,
+                "a dynamic coordinate (this one is prescribed by its profile)");
+    const bool angle = model.coordinates()[axis.coordinate].is_angle;
+    axis.unit = std::string(angle ? "rad" : "m") + (kind == "qd" ? "/s" : "");
+  }
   const std::string range = spec.substr(eq + 1);
   const auto c1 = range.find(':'), c2 = range.find(':', c1 == std::string::npos ? 0 : c1 + 1);
   check_input(c1 != std::string::npos && c2 != std::string::npos, field, "'" + spec + "'",
@@ -152,7 +209,7 @@ bool perturbed_state(const MinimalChart& chart,
     if (axis->kind == BasinAxis::Kind::Coordinate) {
       q[axis->coordinate] += v;
       fixed_q.push_back(axis->coordinate);
-    } else {
+    } else if (axis->kind == BasinAxis::Kind::Rate) {
       qd[axis->coordinate] += v;
       fixed_qd.push_back(axis->coordinate);
     }
@@ -175,6 +232,9 @@ bool perturbed_state(const MinimalChart& chart,
     qd += free_step(system, J, rate, fixed_qd);
     active_constraint_rows(system, q, qd, gap, rate, J);
     if (!(rate.cwiseAbs().maxCoeff() < 1e-9)) return false;
+  }
+  for (const auto& [axis, v] : {std::pair{&x, a}, std::pair{&y, b}}) {
+    if (axis->kind == BasinAxis::Kind::Push) qd += push_response(system, q, qd, *axis, v, J);
   }
   return q.allFinite() && qd.allFinite();
 }

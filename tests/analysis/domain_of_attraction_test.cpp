@@ -12,6 +12,9 @@
 #include "sepdyn/analysis/lyapunov.hpp"
 #include "sepdyn/analysis/stability.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/contact/contact.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/dynamics/kinematics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/initial_state.hpp"
 
@@ -191,11 +194,65 @@ TEST(BasinAxis, PerturbedStartsOffsetTheAxisCoordinateAndKeepTheContacts) {
   EXPECT_LT(r.velocity, 1e-9) << r.detail;
 }
 
+// the velocity of a model point in the base frame, from forward kinematics already in `data`
+Vector2 point_velocity_in_base(const System& system, const Data& data, const std::string& point) {
+  ContactSpec probe;
+  probe.name = "probe";
+  probe.point = point;
+  const Contact c = compile_contacts(system.model(), {probe}).front();
+  ContactKinematics k;
+  contact_kinematics(system.model(), data, c, k);
+  return k.gap_rate;
+}
+
+// a push on a free body changes its linear momentum by the impulse; on the standing biped the
+// feet hold, and the work done, 1/2 p v (from rest), is the kinetic energy it gets
+TEST(BasinAxis, APushChangesTheMomentumByTheImpulse) {
+  const ScenarioFile drop =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/drop.yaml");
+  const System& free = *drop.scenario.system;
+  const MinimalChart chart(drop.scenario, drop.scenario.q0, 0.0);
+  ASSERT_EQ(chart.size(), free.model().num_coordinates());  // in the air: no constraint
+  const BasinAxis px = parse_basin_axis(free, "x", "push.head.x=-10:10:3");
+  const BasinAxis py = parse_basin_axis(free, "y", "push.hip.y=-10:10:3");
+  EXPECT_EQ(px.unit, "N s");
+  Eigen::VectorXd q, qd;
+  ASSERT_TRUE(perturbed_state(chart, px, py, 6.0, -4.0, q, qd));
+  Data data(free.model());
+  forward_kinematics(free.model(), data, q, qd);
+  const Vector2 momentum = free.model().body_mass() * centre_of_mass_velocity(free.model(), data);
+  EXPECT_NEAR(momentum.x(), 6.0, 1e-9);
+  EXPECT_NEAR(momentum.y(), -4.0, 1e-9);
+
+  const Analysed a(example(1));
+  const System& standing = *a.file.scenario.system;
+  const BasinAxis head = parse_basin_axis(standing, "x", "push.head.x=-30:30:5");
+  const BasinAxis none = parse_basin_axis(standing, "y", "qd.th1=0:1:2");
+  ASSERT_TRUE(perturbed_state(a.chart, head, none, 20.0, 0.0, q, qd));
+  const ConstraintResidual r = constraint_residual(standing, q, qd);
+  EXPECT_LT(r.velocity, 1e-9) << r.detail;  // the feet hold
+  // and on a push at the hip, which the two pinned legs hold still, nothing moves
+  Eigen::VectorXd qh, qdh;
+  ASSERT_TRUE(perturbed_state(a.chart, parse_basin_axis(standing, "x", "push.hip.x=-1:1:3"), none,
+                              20.0, 0.0, qh, qdh));
+  Data d(standing.model());
+  Eigen::VectorXd q0 = q, qd0 = qd;
+  ASSERT_TRUE(perturbed_state(a.chart, head, none, 0.0, 0.0, q0, qd0));
+  const Eigen::VectorXd dv = qd - qd0;
+  EXPECT_LT((qdh - qd0).norm(), 1e-9);
+  EXPECT_GT(dv.norm(), 0.1);
+  forward_kinematics(standing.model(), d, q, dv);  // the velocity change alone
+  const double energy = kinetic_energy(standing.model(), d);
+  const Vector2 head_velocity = point_velocity_in_base(standing, d, "head");
+  EXPECT_NEAR(energy, 0.5 * 20.0 * head_velocity.x(), 1e-9 * energy);
+}
+
 TEST(BasinAxis, BadSpecificationsNameTheFieldAndWhatIsExpected) {
   const ScenarioFile f = example(1);
   const System& system = *f.scenario.system;
-  for (const std::string spec : {"th1=-1:1:5", "p.th1=-1:1:5", "q.th9=-1:1:5", "q.th1=-1:1",
-                                 "q.th1=1:-1:5", "q.th1=-1:1:1", "q.th1=-1:x:5", "q.beta=0:1:3"}) {
+  for (const std::string spec :
+       {"th1=-1:1:5", "p.th1=-1:1:5", "q.th9=-1:1:5", "q.th1=-1:1", "q.th1=1:-1:5", "q.th1=-1:1:1",
+        "q.th1=-1:x:5", "q.beta=0:1:3", "push.knee.x=0:1:3", "push.hip.z=0:1:3"}) {
     try {
       parse_basin_axis(system, "--basin-x", spec);
       ADD_FAILURE() << spec << ": no error";

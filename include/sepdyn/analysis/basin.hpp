@@ -14,23 +14,27 @@
 
 namespace sepdyn {
 
-/// One axis: the initial offset of a coordinate from the equilibrium ("q.NAME", rad or m) or
-/// the initial rate of a coordinate ("qd.NAME", rad/s or m/s), over [min, max] in `count`
+/// One axis: the initial offset of a coordinate from the equilibrium ("q.NAME", rad or m), the
+/// initial rate of a coordinate ("qd.NAME", rad/s or m/s), or a push: an impulse at a model
+/// point along the base frame's x or y ("push.POINT.x", N s), over [min, max] in `count`
 /// values. The other dynamic coordinates (and rates) move least, in the minimum-norm sense, to
-/// keep the contacts.
+/// keep the contacts; a push is taken with the contacts holding (their impulses react it).
 struct BasinAxis {
-  enum class Kind { Coordinate, Rate };
+  enum class Kind { Coordinate, Rate, Push };
   Kind kind = Kind::Coordinate;
-  int coordinate = -1;
-  std::string label;  ///< "q.NAME" or "qd.NAME"
-  std::string unit;   ///< "rad", "m", "rad/s" or "m/s"
+  int coordinate = -1;  ///< Coordinate, Rate
+  std::string point;    ///< Push: the model point
+  int direction = 0;    ///< Push: 0 along the base frame's x, 1 along y
+  std::string label;    ///< "q.NAME", "qd.NAME" or "push.POINT.x"
+  std::string unit;     ///< "rad", "m", "rad/s", "m/s" or "N s"
   double min = 0.0, max = 0.0;
   int count = 0;
   double value(int i) const { return count > 1 ? min + (max - min) * i / (count - 1) : min; }
 };
 
-/// Parses "q.NAME=MIN:MAX:COUNT" or "qd.NAME=MIN:MAX:COUNT" (NAME a dynamic coordinate, COUNT
-/// >= 2). InputError names `field`, the value and what is expected.
+/// Parses "q.NAME=MIN:MAX:COUNT", "qd.NAME=MIN:MAX:COUNT" (NAME a dynamic coordinate) or
+/// "push.POINT.x=MIN:MAX:COUNT" (or .y; POINT a model point), COUNT >= 2. InputError names
+/// `field`, the value and what is expected.
 BasinAxis parse_basin_axis(const System& system, const std::string& field, const std::string& spec);
 
 /// Axes when none are given: the dynamic coordinate that moves most freely in the contact mode
