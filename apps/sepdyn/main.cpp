@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
       "  sepdyn analyze examples/paper/case3.yaml --basin-x push.head.x=-100:100:21 --basin-y "
       "push.hip.x=-100:100:21\n"
       "  sepdyn list\n"
-      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept), 4 internal "
+      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept) or nothing "
+      "to "
+      "analyse (no equilibrium), 4 internal "
       "error");
   std::string file, out_dir = "out";
   std::vector<std::string> sets;
@@ -105,6 +107,10 @@ int main(int argc, char** argv) {
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";
     return cli::kInputError;
+  } catch (const sepdyn::SimulationError& e) {
+    // an analysis that needs a simulation or an equilibrium the scenario does not have
+    std::cerr << "sepdyn: error: " << e.what() << "\n";
+    return cli::kSimulationFailed;
   } catch (const std::exception& e) {
     std::cerr << "sepdyn: internal error: " << e.what() << "\n";
     return cli::kInternalError;

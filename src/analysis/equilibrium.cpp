@@ -46,9 +46,18 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time) {
     qd.setZero();
   }
   if (!(eq.residual < 1e-8)) {
-    throw SimulationError("no equilibrium found near the initial state (residual " +
-                              std::to_string(eq.residual) + " after 50 Newton steps)",
-                          time);
+    std::string held;
+    for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+      held += (held.empty() ? "" : ", ") + system.contacts()[c].spec.name + " " +
+              to_string(system.initial_modes().mode[c]);
+    }
+    throw SimulationError(
+        "no equilibrium found near the initial state (largest minimal acceleration " +
+            std::to_string(eq.residual) + " 1/s^2 after 50 Newton steps) of the contact mode (" +
+            (held.empty() ? std::string("no contacts") : held) +
+            "): an equilibrium needs a steady disturbance and a stance the held contacts can "
+            "support",
+        time);
   }
   eq.q = q;
   const Eigen::VectorXd x = system.make_state(q, Eigen::VectorXd::Zero(q.size()));

@@ -38,6 +38,10 @@ for key in '"eigenvalues"' '"lyapunov"' '"basin"' '"C"'; do
   grep -q "$key" "$work/an/analysis.json" || fail "analysis.json has no $key"
 done
 for f in report.html timeseries.csv summary.json; do [ -s "$work/an/$f" ] || fail "analyze wrote no $f"; done
+"$sepdyn" analyze "$src/examples/separation/drop.yaml" -o "$work/drop" > "$work/drop.txt" 2>&1
+code=$?
+[ "$code" = 3 ] || fail "analyzing a body in free fall must exit 3 (no equilibrium), got $code"
+grep -q "no equilibrium found" "$work/drop.txt" || fail "the error must say why: $(cat "$work/drop.txt")"
 "$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" --basin-x q.th7=0:1:3 > "$work/bad.txt" 2>&1
 code=$?
 [ "$code" = 2 ] || fail "a bad --basin-x must exit 2, got $code"
