@@ -238,7 +238,7 @@ TEST(Hop, LeavesWhenThePlatformOutrunsGravityAndLandsBallistically) {
 }
 
 TEST(Events, DoNotDependOnTheMaximumStepOrTheOutputInterval) {
-  for (const char* name : {"drop", "hop", "slip"}) {
+  for (const char* name : {"drop", "hop", "slip", "slide-off"}) {
     const ScenarioRun fine = run_example(name, {"simulation.max_step=1e-3"});
     const ScenarioRun coarse =
         run_example(name, {"simulation.max_step=0.1", "simulation.output_interval=0.05"});
