@@ -9,62 +9,77 @@ namespace {
 
 // Small dense Cholesky with compile-time sizes. Eigen's LLT, even on fixed-size matrices, solves
 // matrix right-hand sides through its blocked triangular kernels, whose set-up dominates at
-// N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll completely.
+// N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll completely. The
+// factor keeps the reciprocals of its diagonal: the substitutions multiply instead of divide.
 template <int N>
-bool cholesky_in_place(Eigen::Matrix<double, N, N>& A) {
-  for (int j = 0; j < N; ++j) {
-    double d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > 0.0)) return false;
-    d = std::sqrt(d);
-    A(j, j) = d;
-    for (int i = j + 1; i < N; ++i) {
-      double v = A(i, j);
-      for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
-      A(i, j) = v / d;
+struct SmallCholesky {
+  Eigen::Matrix<double, N, N> L;  // lower triangle
+  Eigen::Matrix<double, N, 1> inverse_diagonal;
+
+  bool factor(const Eigen::Matrix<double, N, N>& A) {
+    L = A;
+    for (int j = 0; j < N; ++j) {
+      double d = L(j, j);
+      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      if (!(d > 0.0)) return false;
+      d = std::sqrt(d);
+      L(j, j) = d;
+      inverse_diagonal[j] = 1.0 / d;
+      for (int i = j + 1; i < N; ++i) {
+        double v = L(i, j);
+        for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+        L(i, j) = v * inverse_diagonal[j];
+      }
+    }
+    return true;
+  }
+  // b = L^-1 b, for each column
+  template <int K>
+  void forward(Eigen::Matrix<double, N, K>& b) const {
+    for (int c = 0; c < K; ++c) {
+      for (int i = 0; i < N; ++i) {
+        double v = b(i, c);
+        for (int k = 0; k < i; ++k) v -= L(i, k) * b(k, c);
+        b(i, c) = v * inverse_diagonal[i];
+      }
     }
   }
-  return true;
-}
-
-// x = (L L^T)^-1 b, in place, for each column of b
-template <int N, int K>
-void cholesky_solve(const Eigen::Matrix<double, N, N>& L, Eigen::Matrix<double, N, K>& b) {
-  for (int c = 0; c < K; ++c) {
-    for (int i = 0; i < N; ++i) {
-      double v = b(i, c);
-      for (int k = 0; k < i; ++k) v -= L(i, k) * b(k, c);
-      b(i, c) = v / L(i, i);
-    }
+  // b = L^-T b
+  void backward(Eigen::Matrix<double, N, 1>& b) const {
     for (int i = N - 1; i >= 0; --i) {
-      double v = b(i, c);
-      for (int k = i + 1; k < N; ++k) v -= L(k, i) * b(k, c);
-      b(i, c) = v / L(i, i);
+      double v = b[i];
+      for (int k = i + 1; k < N; ++k) v -= L(k, i) * b[k];
+      b[i] = v * inverse_diagonal[i];
     }
   }
-}
+};
 
-// fixed sizes: N dynamic coordinates, R constraint rows
+// fixed sizes: N dynamic coordinates, R constraint rows. With M = L L^T, W = L^-1 J^T and
+// g = L^-1 f: the Schur complement J M^-1 J^T = W^T W, J M^-1 f = W^T g, and the accelerations
+// M^-1 (f + J^T lambda) = L^-T (g + W lambda): R + 1 forward substitutions and one backward.
 template <int N, int R>
 SolveStatus solve_fixed(ConstrainedData& out) {
-  Eigen::Matrix<double, N, N> L = out.mass_dd.template topLeftCorner<N, N>();
-  if (!cholesky_in_place(L)) return SolveStatus::MassMatrixNotPositiveDefinite;
-  Eigen::Matrix<double, N, 1> a = out.free_force.template head<N>();
-  cholesky_solve(L, a);
+  SmallCholesky<N> M;
+  if (!M.factor(out.mass_dd.template topLeftCorner<N, N>())) {
+    return SolveStatus::MassMatrixNotPositiveDefinite;
+  }
+  Eigen::Matrix<double, N, 1> g = out.free_force.template head<N>();
+  M.forward(g);
   if constexpr (R > 0) {
-    const Eigen::Matrix<double, R, N> J = out.jacobian.template topLeftCorner<R, N>();
-    Eigen::Matrix<double, N, R> Y = J.transpose();
-    cholesky_solve(L, Y);
-    Eigen::Matrix<double, R, R> A = J * Y;
-    if (!cholesky_in_place(A)) return SolveStatus::ConstraintsSingular;
-    Eigen::Matrix<double, R, 1> lambda = -(J * a + out.rhs.template head<R>());
-    cholesky_solve(A, lambda);
-    a += Y * lambda;
+    Eigen::Matrix<double, N, R> W = out.jacobian.template topLeftCorner<R, N>().transpose();
+    M.forward(W);
+    SmallCholesky<R> S;
+    if (!S.factor(W.transpose() * W)) return SolveStatus::ConstraintsSingular;
+    Eigen::Matrix<double, R, 1> lambda = -(W.transpose() * g + out.rhs.template head<R>());
+    S.forward(lambda);
+    S.backward(lambda);
+    g += W * lambda;
     out.lambda = lambda;
   } else {
     out.lambda.resize(0);
   }
-  out.free_acceleration = a;
+  M.backward(g);
+  out.free_acceleration = g;
   return SolveStatus::Ok;
 }
 
