@@ -33,10 +33,12 @@ void forward_kinematics(const Model& model,
       angle += coefficient * q[j];
       omega += coefficient * qd[j];
     }
-    k.angle = angle;
     k.omega = omega;
-    k.cos = std::cos(angle);
-    k.sin = std::sin(angle);
+    if (angle != k.angle) {  // a body whose angle has not changed (a still base) keeps its sincos
+      k.angle = angle;
+      k.cos = std::cos(angle);
+      k.sin = std::sin(angle);
+    }
     // origin: parent's origin plus this joint's terms
     if (body.parent >= 0) {
       const BodyKinematics& p = data.bodies[body.parent];
