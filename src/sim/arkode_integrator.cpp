@@ -39,7 +39,7 @@ class ArkodeIntegrator final : public SundialsIntegrator {
   AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
     const int flag = ERKStepEvolve(mem_, t, y_, &t_, ARK_NORMAL);
-    finish(flag, "ARKODE", x);
+    finish(flag, "ARKODE", t, x);
     if (flag == ARK_ROOT_RETURN) ERKStepGetRootInfo(mem_, context_.events.data());
     return {t_, flag == ARK_ROOT_RETURN};
   }

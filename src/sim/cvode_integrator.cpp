@@ -56,7 +56,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
   AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
     const int flag = CVode(mem_, t, y_, &t_, CV_NORMAL);
-    finish(flag, "CVODE", x);
+    finish(flag, "CVODE", t, x);
     if (flag == CV_ROOT_RETURN) CVodeGetRootInfo(mem_, context_.events.data());
     return {t_, flag == CV_ROOT_RETURN};
   }

@@ -1,5 +1,6 @@
 #include "sepdyn/sim/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -78,8 +79,26 @@ std::string describe_failure(const RhsContext& context, double t) {
   return out.str();
 }
 
+bool RhsContext::holds(double t, const double* x) const {
+  if (!holds_evaluation || t != evaluated_t) return false;
+  for (Eigen::Index i = 0; i < evaluated_x.size(); ++i) {
+    if (x[i] != evaluated_x[i]) return false;
+  }
+  return true;
+}
+
+bool evaluate_at(RhsContext& context, double t, const double* x) {
+  if (context.holds(t, x)) return true;
+  context.holds_evaluation = false;
+  if (!context.system.derivative(t, x, context.scratch.data(), context.workspace)) return false;
+  context.holds_evaluation = true;
+  context.evaluated_t = t;
+  context.evaluated_x = Eigen::Map<const Eigen::VectorXd>(x, context.evaluated_x.size());
+  return true;
+}
+
 int evaluate_events(RhsContext& context, double t, const double* x, double* g) {
-  if (!context.system.derivative(t, x, context.scratch.data(), context.workspace)) {
+  if (!evaluate_at(context, t, x)) {
     context.message = describe_failure(context, t);
     return -1;
   }
@@ -99,7 +118,10 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   // a non-finite value in a trial step may be the step's fault; many within one output
   // interval are the model's (a solver would otherwise creep up to the bad time step by step)
   constexpr int kMaxRetries = 20;
-  if (context.system.derivative(t, x, xdot, context.workspace)) return 0;
+  if (evaluate_at(context, t, x)) {
+    std::copy_n(context.scratch.data(), context.scratch.size(), xdot);
+    return 0;
+  }
   context.failed_at = t;
   context.message = describe_failure(context, t);
   const bool retry =
@@ -123,11 +145,26 @@ void SundialsIntegrator::load(double t0, const Eigen::VectorXd& x0) {
   SEPDYN_DEMAND(x0.size() == n_);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y_), n_) = x0;
   t_ = t0;
+  context_.holds_evaluation = false;  // the modes may have changed
   context_.message.clear();
   context_.failures = 0;
 }
 
-void SundialsIntegrator::finish(int flag, const char* solver, Eigen::VectorXd& x) const {
+void SundialsIntegrator::finish(int flag,
+                                const char* solver,
+                                double target,
+                                Eigen::VectorXd& x) const {
+  // both solvers: -1 is "too much work" (CV_TOO_MUCH_WORK, ARK_TOO_MUCH_WORK)
+  constexpr int kTooMuchWork = -1;
+  if (flag == kTooMuchWork) {
+    throw SimulationError(std::string(solver) + " failed: more than " +
+                              std::to_string(options_.max_steps) +
+                              " steps before t = " + std::to_string(target) +
+                              " s (raise simulation.max_steps, or the problem is stiff: try "
+                              "cvode-bdf) " +
+                              context_.message,
+                          t_);
+  }
   if (flag < 0) {
     throw SimulationError(
         std::string(solver) + " failed (flag " + std::to_string(flag) + ") " + context_.message,

@@ -16,15 +16,27 @@ struct RhsContext {
       : system(s),
         workspace(s.make_workspace()),
         scratch(s.state_size()),
+        evaluated_x(s.state_size()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
   Workspace workspace;
-  Eigen::VectorXd scratch;  // xdot of event-function evaluations
+  Eigen::VectorXd scratch;  // xdot of the last evaluation
+  // (t, x) of the last successful evaluation: a point evaluated again (the event functions at
+  // an output time and then its sample; RK4's first stage after the events at the step's end)
+  // is not evaluated twice. Cleared whenever the modes may change (reset).
+  bool holds_evaluation = false;
+  double evaluated_t = 0.0;
+  Eigen::VectorXd evaluated_x;
+  bool holds(double t, const double* x) const;
   std::vector<int> events;  // roots found at the last event
   double failed_at = 0.0;
   int failures = 0;     // non-finite evaluations since the last output (reset by advance())
   std::string message;  // last solver or evaluation error
 };
+
+/// Evaluates the system at (t, x) into context.workspace and context.scratch, unless that is
+/// the point it holds. False if the evaluation failed (context.workspace.status says why).
+bool evaluate_at(RhsContext& context, double t, const double* x);
 
 /// Message for a failed right-hand side, from the workspace status.
 std::string describe_failure(const RhsContext& context, double t);
@@ -51,12 +63,16 @@ class SundialsIntegrator : public Integrator {
   ~SundialsIntegrator() override;
   /// Copies x0 into the solver's vector and clears the last error.
   void load(double t0, const Eigen::VectorXd& x0);
-  /// Throws SimulationError naming `solver` if `flag` < 0, else copies the state out.
-  void finish(int flag, const char* solver, Eigen::VectorXd& x) const;
+  /// Throws SimulationError naming `solver` if `flag` < 0 (for too many steps, naming the
+  /// output time `target` and the setting), else copies the state out.
+  void finish(int flag, const char* solver, double target, Eigen::VectorXd& x) const;
   static int rhs(double t, N_Vector y, N_Vector ydot, void* user);
   static int roots(double t, N_Vector y, double* g, void* user);
   const std::vector<int>& events_found() const override { return context_.events; }
   Workspace& workspace() override { return context_.workspace; }
+  const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
+    return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
+  }
   static void error_handler(
       int code, const char* module, const char* function, char* msg, void* user);
 

@@ -224,6 +224,24 @@ std::vector<ContactEvent> switch_modes(const System& system,
       }
     }
   }
+  // likewise a contact unloaded to within a hair of zero leaves with the one that lifted off:
+  // its own root may lie 1e-14 s later, and once its force starts at or below zero the root
+  // finding cannot see it cross. If it must stay (its gap would close), the mode choice below
+  // finds the proposal inconsistent and keeps it.
+  bool any_lift_off = false;
+  for (std::size_t c = 0; c < nc; ++c)
+    any_lift_off = any_lift_off || trigger[c] == EventKind::LiftOff;
+  if (any_lift_off) {
+    const Tolerances tol = tolerances(system);
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (contacts[c].spec.unilateral && before.mode[c] != ContactMode::Separated &&
+          trigger[c] == EventKind::None && force_before[c][1] < 10.0 * tol.force) {
+        trigger[c] = EventKind::LiftOff;
+        proposed.mode[c] = ContactMode::Separated;
+        proposed.slip[c] = 0;
+      }
+    }
+  }
   // the gap closing beyond the surface's end is no touchdown: the point passes the end
   for (std::size_t c = 0; c < nc; ++c) {
     if (trigger[c] == EventKind::Touchdown &&

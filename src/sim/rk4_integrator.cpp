@@ -29,6 +29,7 @@ class Rk4Integrator final : public Integrator {
     SEPDYN_DEMAND(x0.size() == x_.size());
     t_ = t0;
     x_ = x0;
+    context_.holds_evaluation = false;  // the modes may have changed
     if (g0_.size() > 0) events_at(t_, x_, g0_);
   }
 
@@ -59,6 +60,9 @@ class Rk4Integrator final : public Integrator {
 
   const std::vector<int>& events_found() const override { return context_.events; }
   Workspace& workspace() override { return context_.workspace; }
+  const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
+    return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
+  }
   IntegratorStats stats() const override { return stats_; }
 
  private:
@@ -108,7 +112,7 @@ class Rk4Integrator final : public Integrator {
   }
 
   void eval(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
-    ++stats_.rhs_evaluations;
+    if (!context_.holds(t, x.data())) ++stats_.rhs_evaluations;  // counts real evaluations
     if (evaluate_rhs(context_, t, x.data(), xdot.data()) != 0) {
       throw SimulationError("RK4 failed " + context_.message, t);
     }

@@ -38,7 +38,6 @@ void record_sample(const System& system,
                    const Eigen::VectorXd& x,
                    Workspace& ws,
                    Trajectory& trajectory) {
-  const Model& m = system.model();
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
       throw SimulationError("at t = " + std::to_string(t) + " s: state entry " + std::to_string(i) +
@@ -46,25 +45,36 @@ void record_sample(const System& system,
                             t);
     }
   }
-  Eigen::VectorXd xdot(x.size());
+  // the state holds at most 2 n coordinates and rates and n servo integrals
+  SEPDYN_DEMAND(x.size() <= 3 * kMaxCoordinates);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxCoordinates, 1> xdot(x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) {
     throw SimulationError("at t = " + std::to_string(t) +
                               " s: the dynamics could not be evaluated (singular or non-finite)",
                           t);
   }
-  std::vector<double> row;
-  row.reserve(trajectory.num_columns());
-  row.push_back(t);
-  for (int k = 0; k < m.num_coordinates(); ++k) row.push_back(ws.q[k]);
-  for (int k = 0; k < m.num_coordinates(); ++k) row.push_back(ws.qd[k]);
-  for (int a = 0; a < m.num_actuators(); ++a) row.push_back(ws.u[a]);
+  append_sample(system, t, ws, trajectory);
+}
+
+void append_sample(const System& system, double t, const Workspace& ws, Trajectory& trajectory) {
+  const Model& m = system.model();
+  double* out = trajectory.new_row();
+  double* const end = out + trajectory.num_columns();
+  auto put = [&out, end](double v) {
+    SEPDYN_DEMAND(out < end);
+    *out++ = v;
+  };
+  put(t);
+  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.q[k]);
+  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.qd[k]);
+  for (int a = 0; a < m.num_actuators(); ++a) put(ws.u[a]);
   const auto& cd = ws.constrained;
   double drift_p = 0.0, drift_v = 0.0, normal_sum = 0.0, normal_moment = 0.0;
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
     const Contact& contact = system.contacts()[c];
     const Vector2 f = cd.contact_force[c];
-    row.push_back(f[0]);
-    row.push_back(f[1]);
+    put(f[0]);
+    put(f[1]);
     const ContactMode mode = ws.modes.mode[c];
     if (mode != ContactMode::Separated) {
       const ContactKinematics& k = cd.contacts[c];
@@ -81,8 +91,8 @@ void record_sample(const System& system,
     }
   }
   const Vector2 com = centre_of_mass(m, ws.data);
-  row.push_back(com.x());
-  row.push_back(com.y());
+  put(com.x());
+  put(com.y());
   if (!system.contacts().empty()) {
     // a torque of the base on the body (an ankle) moves the centre of pressure: the support's
     // moment sum N_i s_i + tau_ccw equals N_total cop
@@ -91,18 +101,17 @@ void record_sample(const System& system,
       const ActuatorSpec& spec = m.actuators()[a];
       if (spec.reaction_body == base) normal_moment += static_cast<int>(spec.sense) * ws.u[a];
     }
-    row.push_back(normal_sum != 0.0 ? normal_moment / normal_sum
-                                    : std::numeric_limits<double>::quiet_NaN());
+    put(normal_sum != 0.0 ? normal_moment / normal_sum : std::numeric_limits<double>::quiet_NaN());
   }
-  row.push_back(kinetic_energy(m, ws.data) + potential_energy(m, ws.data));
-  if (m.has_spin()) row.push_back(spin_angular_momentum(m, ws.data));
-  row.push_back(drift_p);
-  row.push_back(drift_v);
+  put(kinetic_energy(m, ws.data) + potential_energy(m, ws.data));
+  if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
+  put(drift_p);
+  put(drift_v);
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    row.push_back(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
-    row.push_back(cd.contacts[c].gap[1]);
+    put(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
+    put(cd.contacts[c].gap[1]);
   }
-  trajectory.add_row(row);
+  SEPDYN_DEMAND(out == end);
 }
 
 SimulationResult simulate(const System& system,
@@ -177,8 +186,13 @@ SimulationResult simulate(const System& system,
       }
       if (result.stopped_at_event) break;
       t = next;
-      ws.modes = integrator->workspace().modes;
-      record_sample(system, t, x, ws, result.trajectory);
+      // the event functions at an output time evaluate the system there: the sample reuses it
+      if (const Workspace* held = integrator->evaluation_at(t, x)) {
+        append_sample(system, t, *held, result.trajectory);
+      } else {
+        ws.modes = integrator->workspace().modes;
+        record_sample(system, t, x, ws, result.trajectory);
+      }
       if (progress) progress(t, t1);
     }
     result.completed = true;

@@ -15,6 +15,12 @@ void Trajectory::add_row(const std::vector<double>& row) {
   values_.insert(values_.end(), row.begin(), row.end());
 }
 
+double* Trajectory::new_row() {
+  SEPDYN_DEMAND(num_columns() > 0);
+  values_.resize(values_.size() + num_columns(), 0.0);
+  return values_.data() + values_.size() - num_columns();
+}
+
 std::size_t Trajectory::column(const std::string& name) const {
   for (std::size_t i = 0; i < names_.size(); ++i) {
     if (names_[i] == name) return i;

@@ -90,5 +90,56 @@ TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
   }
 }
 
+TEST(Simulation, MaxStepsBoundsTheStepsBetweenTwoOutputs) {
+  for (IntegratorKind kind : {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk}) {
+    Scenario s = paper_double_support_case(2);
+    s.simulation.end_time = 2.0;
+    s.simulation.output_interval = 1.0;
+    s.simulation.integrator.kind = kind;
+    s.simulation.integrator.relative_tolerance = s.simulation.integrator.absolute_tolerance = 1e-10;
+    s.simulation.integrator.max_steps = 5;
+    const SimulationResult r = run(s);
+    EXPECT_FALSE(r.completed) << to_string(kind);
+    EXPECT_EQ(r.trajectory.num_rows(), 1u) << to_string(kind);  // the start only
+    EXPECT_THAT(r.error, ::testing::HasSubstr("more than 5 steps before t = 1")) << to_string(kind);
+    EXPECT_THAT(r.error, ::testing::HasSubstr("simulation.max_steps")) << to_string(kind);
+    EXPECT_LT(r.stats.steps, 10) << to_string(kind);
+    // the same run with room enough completes
+    s.simulation.integrator.max_steps = 100000;
+    EXPECT_TRUE(run(s).completed) << to_string(kind);
+  }
+}
+
+// a sample reuses the integrator's evaluation at its output time (the event functions'):
+// every recorded column equals a fresh evaluation of the recorded state
+TEST(Simulation, ASampleThatReusesAnEvaluationEqualsAFreshOne) {
+  for (IntegratorKind kind :
+       {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+    Scenario s = paper_double_support_case(2);
+    s.simulation.end_time = 1.0;
+    s.simulation.output_interval = 0.05;
+    s.simulation.integrator.kind = kind;
+    const SimulationResult r = run(s);
+    ASSERT_TRUE(r.completed) << r.error;
+    const System& system = *s.system;
+    const Trajectory& t = r.trajectory;
+    Workspace ws = system.make_workspace();
+    Trajectory fresh = make_trajectory(system);
+    for (std::size_t i = 0; i < t.num_rows(); ++i) {
+      Eigen::VectorXd q(system.model().num_coordinates()), qd(q.size());
+      for (int k = 0; k < q.size(); ++k) {
+        const std::string& name = system.model().coordinates()[k].name;
+        q[k] = t.at(i, name);
+        qd[k] = t.at(i, name + "d");
+      }
+      record_sample(system, t.at(i, "time"), system.make_state(q, qd), ws, fresh);
+      for (std::size_t c = 0; c < t.num_columns(); ++c) {
+        EXPECT_NEAR(fresh.at(i, c), t.at(i, c), 1e-12 * std::max(1.0, std::abs(t.at(i, c))))
+            << to_string(kind) << ": " << t.names()[c] << " at t = " << t.at(i, "time");
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sepdyn

@@ -67,6 +67,9 @@ class Integrator {
   virtual const std::vector<int>& events_found() const = 0;
   /// The workspace the integrator evaluates in; its `modes` are the contact modes integrated.
   virtual Workspace& workspace() = 0;
+  /// The workspace if its last evaluation was at exactly (t, x) (and the current modes), else
+  /// null: a sample at a point the integrator has just evaluated need not evaluate it again.
+  virtual const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const = 0;
   virtual IntegratorStats stats() const = 0;
 };
 

@@ -57,6 +57,9 @@ void record_sample(const System& system,
                    Workspace& ws,
                    Trajectory& trajectory);
 
+/// Records one sample from a workspace already evaluated at time t (System::derivative).
+void append_sample(const System& system, double t, const Workspace& ws, Trajectory& trajectory);
+
 /// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad
 /// options; a failure during the run ends it and is reported in the result.
 SimulationResult simulate(const System& system,

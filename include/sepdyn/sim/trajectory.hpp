@@ -14,6 +14,9 @@ class Trajectory {
   void add_column(std::string name, std::string unit);
   /// Appends a row (size must equal num_columns()).
   void add_row(const std::vector<double>& row);
+  /// Appends a row of num_columns() zeros and returns it to be filled (valid until the next
+  /// row is added): a row without a temporary.
+  double* new_row();
 
   std::size_t num_columns() const { return names_.size(); }
   std::size_t num_rows() const { return num_columns() ? values_.size() / num_columns() : 0; }
