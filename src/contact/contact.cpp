@@ -74,7 +74,7 @@ void contact_kinematics(const Model& model,
   const Body& base_body = model.bodies()[0];
   // relative position d = p_P - o_B and velocity in S
   const Vector2 d = out.point.position - base.origin;
-  const Vector2 dv = out.point.velocity - base.origin_jacobian * data.qd;
+  const Vector2 dv = out.point.velocity - jacobian_times(base_body, base.origin_jacobian, data.qd);
   const double w = base.omega;
   // contact frame axes in S: rows of E = [t n]^T R_B^T
   Eigen::Matrix2d E;

@@ -34,9 +34,11 @@ LinearFeedback::LinearFeedback(const Model& model,
 }
 
 void LinearFeedback::compute(const ControlInput& in, VectorU& u) const {
+  // lazy products: a few actuators by a few coordinates, where a general kernel's set-up
+  // dominates
   u = offset_;
-  u.noalias() -= kp_ * (in.data.q - reference_);
-  u.noalias() -= kd_ * in.data.qd;
+  u.noalias() -= kp_.lazyProduct(in.data.q - reference_);
+  u.noalias() -= kd_.lazyProduct(in.data.qd);
 }
 
 }  // namespace sepdyn

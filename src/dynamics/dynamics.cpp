@@ -10,14 +10,18 @@ const MatrixN& mass_matrix(const Model& model, Data& data) {
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const Matrix2N& J = data.bodies[b].com_jacobian;
-    // upper triangle of M += m J^T J (plain loops: J is 2 x n and mostly zero columns, where a
-    // general product would pack and dispatch)
-    for (int i = 0; i < n; ++i) {
+    // upper triangle of M += m J^T J + I a a^T over the columns the body depends on (the
+    // others are zero; angle_terms are among them)
+    const auto& deps = body.dependencies;
+    const std::size_t nd = deps.size();
+    for (std::size_t a = 0; a < nd; ++a) {
+      const int i = deps[a];
       const double a0 = body.mass * J(0, i), a1 = body.mass * J(1, i);
-      if (a0 == 0.0 && a1 == 0.0) continue;
-      for (int j = i; j < n; ++j) M(i, j) += a0 * J(0, j) + a1 * J(1, j);
+      for (std::size_t c = a; c < nd; ++c) {
+        const int j = deps[c];
+        M(i, j) += a0 * J(0, j) + a1 * J(1, j);
+      }
     }
-    // + I a a^T
     for (const auto& [i, ci] : body.angle_terms) {
       for (const auto& [j, cj] : body.angle_terms) {
         if (j >= i) M(i, j) += body.inertia * ci * cj;

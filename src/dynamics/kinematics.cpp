@@ -15,6 +15,14 @@ void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Matrix2N& 
 
 }  // namespace
 
+Vector2 jacobian_times(const Body& body,
+                       const Matrix2N& jacobian,
+                       const Eigen::Ref<const Eigen::VectorXd>& v) {
+  Vector2 out = Vector2::Zero();
+  for (int k : body.dependencies) out += jacobian.col(k) * v[k];
+  return out;
+}
+
 void forward_kinematics(const Model& model,
                         Data& data,
                         const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -76,7 +84,7 @@ void forward_kinematics(const Model& model,
     k.com_jacobian = k.origin_jacobian;
     add_rotation_jacobian(body, rc, k.com_jacobian);
     k.com_bias = k.origin_bias - rc * (omega * omega);
-    k.com_velocity.noalias() = k.com_jacobian * qd;
+    k.com_velocity = jacobian_times(body, k.com_jacobian, qd);
   }
 }
 
@@ -88,7 +96,7 @@ void point_kinematics(
   out.jacobian = k.origin_jacobian;
   add_rotation_jacobian(model.bodies()[body], rc, out.jacobian);
   out.bias = k.origin_bias - rc * (k.omega * k.omega);
-  out.velocity.noalias() = out.jacobian * data.qd;
+  out.velocity = jacobian_times(model.bodies()[body], out.jacobian, data.qd);
 }
 
 Vector2 point_position(const Data& data, int body, const Vector2& local) {

@@ -341,6 +341,26 @@ Model ModelBuilder::build() const {
     }
   }
 
+  // what each body's Jacobians depend on: its parent's, its angle's and its origin terms'
+  for (std::size_t b = 0; b < m.bodies_.size(); ++b) {
+    Body& body = m.bodies_[b];
+    std::set<int> deps;
+    if (body.parent >= 0) {
+      const auto& p = m.bodies_[static_cast<std::size_t>(body.parent)].dependencies;
+      deps.insert(p.begin(), p.end());
+    }
+    for (const auto& [k, coefficient] : body.angle_terms) deps.insert(k);
+    for (const TranslationTerm& t : body.origin_terms) {
+      if (t.coordinate >= 0) deps.insert(t.coordinate);
+      if (t.frame >= 0) {
+        for (const auto& [k, coefficient] :
+             m.bodies_[static_cast<std::size_t>(t.frame)].angle_terms)
+          deps.insert(k);
+      }
+    }
+    body.dependencies.assign(deps.begin(), deps.end());
+  }
+
   // points
   std::set<std::string> point_names;
   for (std::size_t i = 0; i < points_.size(); ++i) {

@@ -58,9 +58,7 @@ EventKind System::event_kind(const ModeSet& modes, int i) const {
     case ContactMode::Stuck:
       return slot == 0 ? EventKind::LiftOff : EventKind::SlipOnset;
     case ContactMode::Sliding:
-      return slot == 0   ? EventKind::LiftOff
-             : slot == 1 ? EventKind::Stick
-                         : EventKind::OffEdge;
+      return slot == 0 ? EventKind::LiftOff : slot == 1 ? EventKind::Stick : EventKind::OffEdge;
     case ContactMode::Separated:
       return slot == 0 ? EventKind::Touchdown : EventKind::None;
   }
@@ -169,7 +167,8 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   forward_kinematics(model_, ws.data, ws.q, ws.qd);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
   ws.u += ws.u_offset;
-  ws.tau.noalias() = model_.actuator_map() * ws.u;
+  // lazy: at these sizes a general matrix-vector kernel costs more in dispatch than it saves
+  ws.tau.noalias() = model_.actuator_map().lazyProduct(ws.u);
   // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
   for (const Servo& s : servos_) {
     const ProfileSample target = s.base->spec.profile.sample(t);

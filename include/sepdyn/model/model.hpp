@@ -123,6 +123,9 @@ struct Body {
   VectorN angle_jacobian;  ///< d angle / dq, dense (dim num_coordinates)
   /// Origin of the body frame: parent's origin + sum of these (in S).
   std::vector<TranslationTerm> origin_terms;
+  /// The coordinates the body's position and angle depend on, ascending: the only columns of
+  /// its Jacobians that can be non-zero (the algorithms loop over these, not over all of q).
+  std::vector<int> dependencies;
 };
 
 /// A named point fixed on a body.
