@@ -7,28 +7,34 @@
 namespace sepdyn {
 namespace {
 
-// Small dense Cholesky with compile-time sizes. Eigen's LLT, even on fixed-size matrices, solves
-// matrix right-hand sides through its blocked triangular kernels, whose set-up dominates at
-// N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll completely. The
-// factor keeps the reciprocals of its diagonal: the substitutions multiply instead of divide.
+// Small dense LDL^T (L unit lower) with compile-time sizes. Eigen's LLT, even on fixed-size
+// matrices, solves matrix right-hand sides through its blocked triangular kernels, whose set-up
+// dominates at N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll
+// completely. LDL^T rather than LL^T: a factorisation at these sizes is bound by the latency of
+// its chain of pivots, and LDL^T's chain has one division per pivot where LL^T's has a square
+// root and a division; the substitutions with a unit L divide nothing.
 template <int N>
-struct SmallCholesky {
-  Eigen::Matrix<double, N, N> L;  // lower triangle
-  Eigen::Matrix<double, N, 1> inverse_diagonal;
+struct SmallLdlt {
+  Eigen::Matrix<double, N, N> L;  // strictly lower triangle (unit diagonal implied)
+  Eigen::Matrix<double, N, 1> pivot, inverse_pivot;  // D and D^-1
 
+  // false unless every pivot is positive (A symmetric positive definite)
   bool factor(const Eigen::Matrix<double, N, N>& A) {
     L = A;
+    Eigen::Matrix<double, N, 1> t = Eigen::Matrix<double, N, 1>::Zero();  // row j of L times D
     for (int j = 0; j < N; ++j) {
       double d = L(j, j);
-      for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+      for (int k = 0; k < j; ++k) {
+        t[k] = L(j, k) * pivot[k];
+        d -= L(j, k) * t[k];
+      }
       if (!(d > 0.0)) return false;
-      d = std::sqrt(d);
-      L(j, j) = d;
-      inverse_diagonal[j] = 1.0 / d;
+      pivot[j] = d;
+      inverse_pivot[j] = 1.0 / d;
       for (int i = j + 1; i < N; ++i) {
         double v = L(i, j);
-        for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
-        L(i, j) = v * inverse_diagonal[j];
+        for (int k = 0; k < j; ++k) v -= L(i, k) * t[k];
+        L(i, j) = v * inverse_pivot[j];
       }
     }
     return true;
@@ -37,43 +43,45 @@ struct SmallCholesky {
   template <int K>
   void forward(Eigen::Matrix<double, N, K>& b) const {
     for (int c = 0; c < K; ++c) {
-      for (int i = 0; i < N; ++i) {
+      for (int i = 1; i < N; ++i) {
         double v = b(i, c);
         for (int k = 0; k < i; ++k) v -= L(i, k) * b(k, c);
-        b(i, c) = v * inverse_diagonal[i];
+        b(i, c) = v;
       }
     }
   }
-  // b = L^-T b
+  // b = L^-T D^-1 b
   void backward(Eigen::Matrix<double, N, 1>& b) const {
     for (int i = N - 1; i >= 0; --i) {
-      double v = b[i];
+      double v = b[i] * inverse_pivot[i];
       for (int k = i + 1; k < N; ++k) v -= L(k, i) * b[k];
-      b[i] = v * inverse_diagonal[i];
+      b[i] = v;
     }
   }
 };
 
-// fixed sizes: N dynamic coordinates, R constraint rows. With M = L L^T, W = L^-1 J^T and
-// g = L^-1 f: the Schur complement J M^-1 J^T = W^T W, J M^-1 f = W^T g, and the accelerations
-// M^-1 (f + J^T lambda) = L^-T (g + W lambda): R + 1 forward substitutions and one backward.
+// fixed sizes: N dynamic coordinates, R constraint rows. With M = L D L^T, V = L^-1 J^T and
+// g = L^-1 f: the Schur complement J M^-1 J^T = V^T D^-1 V, J M^-1 f = V^T D^-1 g, and the
+// accelerations M^-1 (f + J^T lambda) = L^-T D^-1 (g + V lambda): R + 1 forward substitutions
+// and one backward.
 template <int N, int R>
 SolveStatus solve_fixed(ConstrainedData& out) {
-  SmallCholesky<N> M;
+  SmallLdlt<N> M;
   if (!M.factor(out.mass_dd.template topLeftCorner<N, N>())) {
     return SolveStatus::MassMatrixNotPositiveDefinite;
   }
   Eigen::Matrix<double, N, 1> g = out.free_force.template head<N>();
   M.forward(g);
   if constexpr (R > 0) {
-    Eigen::Matrix<double, N, R> W = out.jacobian.template topLeftCorner<R, N>().transpose();
-    M.forward(W);
-    SmallCholesky<R> S;
-    if (!S.factor(W.transpose() * W)) return SolveStatus::ConstraintsSingular;
-    Eigen::Matrix<double, R, 1> lambda = -(W.transpose() * g + out.rhs.template head<R>());
+    Eigen::Matrix<double, N, R> V = out.jacobian.template topLeftCorner<R, N>().transpose();
+    M.forward(V);
+    const Eigen::Matrix<double, N, R> DV = M.inverse_pivot.asDiagonal() * V;
+    SmallLdlt<R> S;
+    if (!S.factor(V.transpose() * DV)) return SolveStatus::ConstraintsSingular;
+    Eigen::Matrix<double, R, 1> lambda = -(DV.transpose() * g + out.rhs.template head<R>());
     S.forward(lambda);
     S.backward(lambda);
-    g += W * lambda;
+    g += V * lambda;
     out.lambda = lambda;
   } else {
     out.lambda.resize(0);
