@@ -34,11 +34,13 @@ LinearFeedback::LinearFeedback(const Model& model,
 }
 
 void LinearFeedback::compute(const ControlInput& in, VectorU& u) const {
-  // lazy products: a few actuators by a few coordinates, where a general kernel's set-up
-  // dominates
+  // plain loops: a few actuators by a few coordinates, where a general kernel's set-up
+  // dominates; column by column (the gains are column-major)
   u = offset_;
-  u.noalias() -= kp_.lazyProduct(in.data.q - reference_);
-  u.noalias() -= kd_.lazyProduct(in.data.qd);
+  for (Eigen::Index j = 0; j < kp_.cols(); ++j) {
+    const double e = in.data.q[j] - reference_[j], v = in.data.qd[j];
+    for (Eigen::Index i = 0; i < kp_.rows(); ++i) u[i] -= kp_(i, j) * e + kd_(i, j) * v;
+  }
 }
 
 }  // namespace sepdyn

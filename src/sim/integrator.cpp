@@ -133,6 +133,10 @@ SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOpt
     : context_(system), options_(options), n_(system.state_size()) {
   SEPDYN_DEMAND(SUNContext_Create(nullptr, &sun_) == 0);
   y_ = N_VNew_Serial(n_, sun_);
+  // fused vector operations: one pass for what the solvers otherwise do in several calls
+  // (their own bookkeeping is a third of a run at these sizes); the solvers' vectors are
+  // clones of this one and inherit the setting
+  N_VEnableFusedOps_Serial(y_, SUNTRUE);
   N_VConst(0.0, y_);
 }
 

@@ -167,8 +167,13 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   forward_kinematics(model_, ws.data, ws.q, ws.qd);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
   ws.u += ws.u_offset;
-  // lazy: at these sizes a general matrix-vector kernel costs more in dispatch than it saves
-  ws.tau.noalias() = model_.actuator_map().lazyProduct(ws.u);
+  // tau = actuator_map u, column by column: at these sizes a general kernel's set-up dominates
+  const Eigen::MatrixXd& map = model_.actuator_map();
+  ws.tau.setZero();
+  for (Eigen::Index a = 0; a < map.cols(); ++a) {
+    const double ua = ws.u[a];
+    for (Eigen::Index k = 0; k < map.rows(); ++k) ws.tau[k] += map(k, a) * ua;
+  }
   // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
   for (const Servo& s : servos_) {
     const ProfileSample target = s.base->spec.profile.sample(t);
