@@ -113,6 +113,60 @@ TEST(ModeConsistency, PainlevesParadoxIsReportedAsNoConsistentMode) {
   EXPECT_EQ(ok.ws.modes.mode[0], ContactMode::Sliding);  // it keeps sliding, pressing
 }
 
+// an inverted V of two unit legs (no gravity) standing on a platform, feet 1 m apart, whose
+// downward acceleration grows from zero (y_b = -t^3/6): at t = 0 both normal forces are exactly
+// zero, and after it either foot would have to pull to stay. The event finds one lift-off; the
+// other foot leaves with it.
+TEST(ModeConsistency, AContactUnloadedWithTheOneThatLiftsOffLeavesToo) {
+  const ScenarioFile f = parse_scenario(R"(
+name: unloading-legs
+model:
+  name: legs
+  gravity: 0
+  bodies:
+    - {name: leg2, mass: 1, inertia: 1/12, com: [0, -0.5]}
+    - {name: leg3, mass: 1, inertia: 1/12, com: [0, -0.5]}
+  joints:
+    - {type: floating, child: leg2, coordinates: [x, y, th2]}
+    - {type: revolute, parent: leg2, child: leg3, parent_point: [0, 0], child_point: [0, 0],
+       coordinate: th3}
+  points:
+    - {name: foot2, body: leg2, at: [0, -1]}
+    - {name: foot3, body: leg3, at: [0, -1]}
+base:
+  y: {mode: prescribed, profile: {type: polynomial, coefficients: [0, 0, 0, -1/6]}}
+contacts:
+  - {name: foot2, point: foot2, at: [-0.5, 0], friction_static: 1, friction_kinetic: 1}
+  - {name: foot3, point: foot3, at: [0.5, 0], friction_static: 1, friction_kinetic: 1}
+initial:
+  q: {x: 0, y: sqrt(3)/2, th2: -pi/6, th3: pi/6}
+simulation: {end_time: 1}
+)",
+                                        "legs.yaml", {});
+  const System& s = *f.scenario.system;
+  Workspace ws = s.make_workspace();
+  Eigen::VectorXd x = f.scenario.initial_state();  // the body's coordinates are the base's
+  // riding on one foot after t = 0 takes a pull: the legs would fold towards the falling
+  // platform, and the foot must drag them down with it
+  ModeSet one = s.initial_modes();
+  one.mode[0] = ContactMode::Separated;
+  modes_consistent(s, ws, 0.1, x, one);
+  EXPECT_LT(ws.constrained.contact_force[1][1], -1e-3);
+  // while both feet hold, the pull is shared: their forces vanish together at t = 0
+  modes_consistent(s, ws, 0.0, x, s.initial_modes());
+  ASSERT_LT(std::abs(ws.constrained.contact_force[0][1]), 1e-12);
+  ASSERT_LT(std::abs(ws.constrained.contact_force[1][1]), 1e-12);
+  // the lift-off event of foot2 at t = 0 releases both
+  ws.modes = s.initial_modes();
+  std::vector<int> found(static_cast<std::size_t>(s.num_events()), 0);
+  found[0] = -1;
+  const auto records = switch_modes(s, ws, 0.0, x, found);
+  EXPECT_EQ(ws.modes.mode[0], ContactMode::Separated);
+  EXPECT_EQ(ws.modes.mode[1], ContactMode::Separated);
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[1].kind, EventKind::LiftOff);
+}
+
 TEST(Chattering, TooManySwitchesAtOneInstantStopTheRunAndSaySo) {
   const ScenarioFile f =
       load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/drop.yaml");
