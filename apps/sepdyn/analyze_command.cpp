@@ -45,8 +45,13 @@ void print_stability(const sepdyn::Linearization& lin, const sepdyn::Stability& 
         "stable (margin %.4f 1/s); predicted 2 %% settling time %.3f s (ln(50) / slowest decay "
         "rate)\n",
         -st.largest_real_part, st.settling_time);
-  } else {
+  } else if (st.unstable) {
     std::printf("UNSTABLE: largest real part %+.4f 1/s\n", st.largest_real_part);
+  } else {
+    std::printf(
+        "MARGINAL: %d eigenvalue(s) on the imaginary axis (a free coordinate such as an "
+        "undriven platform's angle, or an undamped mode), none to the right of it\n",
+        st.neutral);
   }
 }
 

@@ -71,6 +71,8 @@ nlohmann::json analysis_json(const Scenario& scenario,
   }
   j["eigenvalues"] = eig;
   j["stable"] = st.stable;
+  j["verdict"] = verdict(st);
+  j["neutral_modes"] = st.neutral;
   j["largest_real_part"] = st.largest_real_part;
   j["stability_margin_1_s"] = -st.largest_real_part;
   j["predicted_settling_time_s"] = finite_or_null(st.settling_time);

@@ -11,6 +11,24 @@ namespace sepdyn {
 Equilibrium find_equilibrium(const Scenario& scenario, double time) {
   constexpr double kStep = 1e-6;
   const System& system = *scenario.system;
+  // a dynamic base coordinate that moves (a servo tracking a turning target, a platform given a
+  // spin) has no state at rest: the equilibrium would be a relative one, which is not built
+  for (const int k : system.dynamic_coordinates()) {
+    const Coordinate& c = system.model().coordinates()[static_cast<std::size_t>(k)];
+    if (!c.is_base) continue;
+    const double rate = system.model()
+                            .base_coordinates()[static_cast<std::size_t>(c.base)]
+                            .spec.profile.sample(time)
+                            .rate;
+    if (rate != 0.0) {
+      throw SimulationError("no equilibrium at rest: the dynamic base coordinate '" + c.name +
+                                "' moves (its profile's rate is " + std::to_string(rate) +
+                                " at t = " + std::to_string(time) +
+                                " s); analyse the prescribed base (the reduction), or give it a "
+                                "profile at rest",
+                            time);
+    }
+  }
   Eigen::VectorXd q = scenario.q0, qd = Eigen::VectorXd::Zero(q.size());
   apply_base_profiles(system.model(), time, q, qd);
   project_onto_constraints(system, q, qd);

@@ -10,6 +10,7 @@
 #include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/lyapunov.hpp"
+#include "sepdyn/common/error.hpp"
 #include "sepdyn/control/ankle.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
@@ -80,6 +81,39 @@ TEST(Linearization, SingleSupportIsUnstableWithoutTheAnkleAndStableWithIt) {
   const Stability stable = assess(
       linearize(with_ankle.scenario, find_equilibrium(with_ankle.scenario, 0.0), 0.0).eigenvalues);
   EXPECT_TRUE(stable.stable);
+}
+
+TEST(Stability, NeutralEigenvaluesAreMarginalNeitherStableNorUnstable) {
+  const Stability a = assess(Eigen::Vector3cd(-1.0, {-0.5, 2.0}, {-0.5, -2.0}));
+  EXPECT_STREQ(verdict(a), "stable");
+  EXPECT_NEAR(a.settling_time, std::log(50.0) / 0.5, 1e-12);
+  const Stability m = assess(Eigen::Vector3cd(-1.0, 1e-12, -1e-12));
+  EXPECT_STREQ(verdict(m), "marginal");
+  EXPECT_EQ(m.neutral, 2);
+  EXPECT_FALSE(m.stable);
+  EXPECT_FALSE(m.unstable);
+  const Stability u = assess(Eigen::Vector3cd(-1.0, 1e-6, 0.0));
+  EXPECT_STREQ(verdict(u), "unstable");
+}
+
+// a free platform (dynamic spin, no servo, at rest): its angle is a free coordinate, so the stance
+// on it is marginal (a double zero eigenvalue), and its other modes are case 1's without spin
+TEST(Linearization, AFreePlatformsAngleIsANeutralMode) {
+  const ScenarioFile f = example(1, {"base.spin.mode=dynamic", "base.spin.inertia=200",
+                                     "base.spin.profile={type: constant, value: 0}"});
+  const Equilibrium eq = find_equilibrium(f.scenario, 0.0);
+  const Stability st = assess(linearize(f.scenario, eq, 0.0).eigenvalues);
+  EXPECT_STREQ(verdict(st), "marginal");
+  EXPECT_EQ(st.neutral, 2);
+  // a platform made to turn has no equilibrium at rest, and the analysis says why
+  const ScenarioFile turning = example(1, {"base.spin.mode=dynamic", "base.spin.inertia=200"});
+  try {
+    find_equilibrium(turning.scenario, 0.0);
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("dynamic base coordinate 'beta' moves"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Linearization, PredictsTheNonlinearResponseToASmallPush) {
