@@ -203,7 +203,7 @@ bool perturbed_state(const MinimalChart& chart,
   const System& system = chart.system();
   q = chart.origin();
   qd = Eigen::VectorXd::Zero(q.size());
-  apply_base_profiles(system.model(), chart.time(), q, qd);
+  apply_prescribed_profiles(system.model(), chart.time(), q, qd);
   std::vector<int> fixed_q, fixed_qd;
   for (const auto& [axis, v] : {std::pair{&x, a}, std::pair{&y, b}}) {
     if (axis->kind == BasinAxis::Kind::Coordinate) {

@@ -41,7 +41,7 @@ Eigen::MatrixXd dynamic_constraint_jacobian(const System& system, const Eigen::V
 MinimalChart::MinimalChart(const Scenario& scenario, const Eigen::VectorXd& q_star, double time)
     : system_(*scenario.system), q_star_(q_star), time_(time) {
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(q_star_.size());
-  apply_base_profiles(system_.model(), time_, q_star_, qd);
+  apply_prescribed_profiles(system_.model(), time_, q_star_, qd);
   const Eigen::MatrixXd J = dynamic_constraint_jacobian(system_, q_star_);
   const auto nd = static_cast<Eigen::Index>(system_.dynamic_coordinates().size());
   if (J.rows() == 0) {
@@ -59,7 +59,7 @@ bool MinimalChart::state(const Eigen::VectorXd& z, Eigen::VectorXd& q, Eigen::Ve
   const Eigen::Index k = size();
   q = q_star_;
   qd = Eigen::VectorXd::Zero(q_star_.size());
-  apply_base_profiles(system_.model(), time_, q, qd);
+  apply_prescribed_profiles(system_.model(), time_, q, qd);
   add_dynamic(system_, tangent_ * z.head(k), q);
   Eigen::VectorXd gap, rate;
   Eigen::MatrixXd J;

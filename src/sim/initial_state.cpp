@@ -45,6 +45,18 @@ void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen
   }
 }
 
+void apply_prescribed_profiles(const Model& model,
+                               double t,
+                               Eigen::VectorXd& q,
+                               Eigen::VectorXd& qd) {
+  for (const BaseCoordinate& b : model.base_coordinates()) {
+    if (b.spec.mode != BaseMode::Prescribed) continue;
+    const ProfileSample s = b.spec.profile.sample(t);
+    q[b.index] = s.value;
+    qd[b.index] = s.rate;
+  }
+}
+
 ConstraintResidual constraint_residual(const System& system,
                                        const Eigen::VectorXd& q,
                                        const Eigen::VectorXd& qd) {

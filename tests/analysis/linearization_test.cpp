@@ -116,6 +116,28 @@ TEST(Linearization, AFreePlatformsAngleIsANeutralMode) {
   }
 }
 
+// a sprung cart (base x dynamic) under case 1's stance on the spinning platform: the equilibrium
+// carries the cart outward until its spring holds the body's centrifugal load, which the feet
+// pass on as shear; and it is where the simulation settles
+TEST(Linearization, ADynamicBaseCoordinateKeepsItsEquilibriumValue) {
+  const double k = 5000;
+  const ScenarioFile f = example(1, {"base.x={mode: dynamic, inertia: 20, damping: 400, "
+                                     "stiffness: 5000, profile: {type: constant, value: 0}}"});
+  const Equilibrium eq = find_equilibrium(f.scenario, 0.0);
+  const Model& model = f.scenario.system->model();
+  const double xb = eq.q[model.base_coordinates()[0].index];
+  const double shear = eq.contact_force[0][0] + eq.contact_force[1][0];
+  EXPECT_GT(xb, 0.04);
+  EXPECT_NEAR(k * xb, -shear, 1e-8 * k * xb);  // the cart's balance
+  const SimulationResult r = run(f.scenario);  // 10 s from rest, 2 % settling in about 2 s
+  ASSERT_TRUE(r.completed) << r.error;
+  const std::size_t last = r.trajectory.num_rows() - 1;
+  for (const int c : f.scenario.system->dynamic_coordinates()) {  // the spin angle turns on
+    EXPECT_NEAR(r.trajectory.at(last, model.coordinates()[c].name), eq.q[c], 1e-7)
+        << model.coordinates()[c].name;
+  }
+}
+
 TEST(Linearization, PredictsTheNonlinearResponseToASmallPush) {
   ScenarioFile f = example(3, {"simulation.end_time=1", "simulation.output_interval=0.1",
                                "simulation.rtol=1e-12", "simulation.atol=1e-13"});

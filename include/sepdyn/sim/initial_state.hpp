@@ -38,4 +38,11 @@ void project_onto_constraints(const System& system, Eigen::VectorXd& q, Eigen::V
 /// starts on its servo's target).
 void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd);
 
+/// Sets only the prescribed base coordinates of (q, qd) from their profiles at time t: a
+/// dynamic base coordinate is part of the state and keeps its value.
+void apply_prescribed_profiles(const Model& model,
+                               double t,
+                               Eigen::VectorXd& q,
+                               Eigen::VectorXd& qd);
+
 }  // namespace sepdyn
