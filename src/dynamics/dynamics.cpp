@@ -57,7 +57,7 @@ const VectorN& bias_forces(const Model& model, Data& data) {
       w.x() -= m * betad * betad * rho;
       spin_row += 2.0 * betad * m * rho * k.com_velocity.x();
     }
-    h.noalias() += k.com_jacobian.transpose() * w;
+    for (const int i : bodies[b].dependencies) h[i] += k.com_jacobian.col(i).dot(w);
   }
   if (spin) h[model.spin_index()] += spin_row;
   for (const BaseCoordinate& c : model.base_coordinates()) {
