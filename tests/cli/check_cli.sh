@@ -42,6 +42,19 @@ for f in report.html timeseries.csv summary.json; do [ -s "$work/an/$f" ] || fai
 code=$?
 [ "$code" = 3 ] || fail "analyzing a body in free fall must exit 3 (no equilibrium), got $code"
 grep -q "no equilibrium found" "$work/drop.txt" || fail "the error must say why: $(cat "$work/drop.txt")"
+# a platform-speed kick: the sprung cart's rate as a basin axis, about the cart's equilibrium
+"$sepdyn" analyze "$src/examples/analysis/cart.yaml" -o "$work/cart" --basin-x q.th1=-0.3:0.3:5 \
+  --basin-y qd.xb=-1:1:5 > "$work/cart.txt" 2>&1 || fail "analyze cart: $(cat "$work/cart.txt")"
+grep -q 'xb = 0.04525' "$work/cart.txt" || fail "the cart's equilibrium: $(cat "$work/cart.txt")"
+grep -q 'basin map over q.th1 \[-0.3, 0.3\] rad x qd.xb \[-1, 1\] m/s' "$work/cart.txt" ||
+  fail "the cart's basin axes: $(cat "$work/cart.txt")"
+# a platform made to turn has no equilibrium at rest: exit 3, naming the coordinate
+"$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/turning" --set base.spin.mode=dynamic \
+  --set base.spin.inertia=200 > "$work/turning.txt" 2>&1
+code=$?
+[ "$code" = 3 ] || fail "a moving dynamic base must exit 3, got $code"
+grep -q "dynamic base coordinate 'beta' moves" "$work/turning.txt" ||
+  fail "the error must name the moving coordinate: $(cat "$work/turning.txt")"
 "$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" --basin-x q.th7=0:1:3 > "$work/bad.txt" 2>&1
 code=$?
 [ "$code" = 2 ] || fail "a bad --basin-x must exit 2, got $code"
