@@ -37,24 +37,29 @@ void active_constraint_rows(const System& system,
   for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
 }
 
-void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+namespace {
+
+void apply_profiles(
+    const Model& model, double t, bool prescribed_only, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
   for (const BaseCoordinate& b : model.base_coordinates()) {
+    if (prescribed_only && b.spec.mode != BaseMode::Prescribed) continue;
     const ProfileSample s = b.spec.profile.sample(t);
     q[b.index] = s.value;
     qd[b.index] = s.rate;
   }
 }
 
+}  // namespace
+
+void apply_base_profiles(const Model& model, double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+  apply_profiles(model, t, false, q, qd);
+}
+
 void apply_prescribed_profiles(const Model& model,
                                double t,
                                Eigen::VectorXd& q,
                                Eigen::VectorXd& qd) {
-  for (const BaseCoordinate& b : model.base_coordinates()) {
-    if (b.spec.mode != BaseMode::Prescribed) continue;
-    const ProfileSample s = b.spec.profile.sample(t);
-    q[b.index] = s.value;
-    qd[b.index] = s.rate;
-  }
+  apply_profiles(model, t, true, q, qd);
 }
 
 ConstraintResidual constraint_residual(const System& system,

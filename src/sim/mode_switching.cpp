@@ -208,10 +208,10 @@ std::vector<ContactEvent> switch_modes(const System& system,
   }
   // a contact closing on the surface within a hair of it lands together with the one that
   // triggered (a symmetric landing finds one root a few 1e-10 s before the other)
-  bool any_touchdown = false;
-  for (std::size_t c = 0; c < nc; ++c)
-    any_touchdown = any_touchdown || trigger[c] == EventKind::Touchdown;
-  if (any_touchdown) {
+  const auto triggered = [&trigger](EventKind kind) {
+    return std::find(trigger.begin(), trigger.end(), kind) != trigger.end();
+  };
+  if (triggered(EventKind::Touchdown)) {
     const Tolerances tol = tolerances(system);
     for (std::size_t c = 0; c < nc; ++c) {
       const ContactKinematics& k = ws.constrained.contacts[c];
@@ -228,10 +228,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
   // its own root may lie 1e-14 s later, and once its force starts at or below zero the root
   // finding cannot see it cross. If it must stay (its gap would close), the mode choice below
   // finds the proposal inconsistent and keeps it.
-  bool any_lift_off = false;
-  for (std::size_t c = 0; c < nc; ++c)
-    any_lift_off = any_lift_off || trigger[c] == EventKind::LiftOff;
-  if (any_lift_off) {
+  if (triggered(EventKind::LiftOff)) {
     const Tolerances tol = tolerances(system);
     for (std::size_t c = 0; c < nc; ++c) {
       if (contacts[c].spec.unilateral && before.mode[c] != ContactMode::Separated &&
@@ -261,8 +258,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
   // touchdown: plastic impact, stuck if the impulse lies in the friction cone, else sliding
   std::vector<Vector2> impulse(nc, Vector2::Zero());
   Eigen::VectorXd x_before_impact;
-  bool impact = false;
-  for (std::size_t c = 0; c < nc; ++c) impact = impact || trigger[c] == EventKind::Touchdown;
+  const bool impact = triggered(EventKind::Touchdown);
   if (impact) {
     // velocities the bodies arrive with
     ws.modes = before;
