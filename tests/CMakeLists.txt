@@ -44,6 +44,13 @@ foreach(source ${SEPDYN_TESTS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# the integrators' private parts, against SUNDIALS directly
+add_executable(erk_order_test sim/erk_order_test.cpp)
+target_include_directories(erk_order_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+target_link_libraries(erk_order_test PRIVATE sepdyn_test_support GTest::gtest_main
+                      SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+gtest_discover_tests(erk_order_test DISCOVERY_TIMEOUT 60)
+
 add_test(NAME cli_run_default COMMAND sepdyn_cli run -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_run_default PROPERTIES PASS_REGULAR_EXPRESSION "foot3: shear")
 

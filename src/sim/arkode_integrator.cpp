@@ -6,6 +6,30 @@
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn::detail {
+
+ARKodeButcherTable first_same_as_last(ARKodeButcherTable table) {
+  const int s = table->stages;
+  bool fsal = table->c[s - 1] == 1.0;
+  for (int j = 0; j < s && fsal; ++j) fsal = table->A[s - 1][j] == table->b[j];
+  if (fsal) return ARKodeButcherTable_Copy(table);
+  const bool embedded = table->d != nullptr;
+  ARKodeButcherTable out = ARKodeButcherTable_Alloc(s + 1, embedded ? SUNTRUE : SUNFALSE);
+  SEPDYN_DEMAND(out != nullptr);
+  for (int i = 0; i < s; ++i) {
+    for (int j = 0; j < s; ++j) out->A[i][j] = table->A[i][j];
+    out->c[i] = table->c[i];
+    out->b[i] = table->b[i];
+    if (embedded) out->d[i] = table->d[i];
+  }
+  for (int j = 0; j < s; ++j) out->A[s][j] = table->b[j];  // f(t + h, y_new), weight 0
+  out->c[s] = 1.0;
+  out->b[s] = 0.0;
+  if (embedded) out->d[s] = 0.0;
+  out->q = table->q;
+  out->p = table->p;
+  return out;
+}
+
 namespace {
 
 class ArkodeIntegrator final : public SundialsIntegrator {
@@ -17,7 +41,12 @@ class ArkodeIntegrator final : public SundialsIntegrator {
     ERKStepSetUserData(mem_, &context_);
     ERKStepSetErrHandlerFn(mem_, error_handler, &context_);
     ERKStepSStolerances(mem_, options.relative_tolerance, options.absolute_tolerance);
-    ERKStepSetTableNum(mem_, ARKODE_VERNER_8_5_6);
+    // Verner 6(5) is not FSAL; see first_same_as_last for why it gets a ninth stage
+    ARKodeButcherTable verner = ARKodeButcherTable_LoadERK(ARKODE_VERNER_8_5_6);
+    ARKodeButcherTable table = first_same_as_last(verner);
+    SEPDYN_DEMAND(ERKStepSetTable(mem_, table) == ARK_SUCCESS);  // ERKStep keeps a copy
+    ARKodeButcherTable_Free(table);
+    ARKodeButcherTable_Free(verner);
     ERKStepSetMaxNumSteps(mem_, options.max_steps);
     if (options.max_step > 0.0) ERKStepSetMaxStep(mem_, options.max_step);
     if (const int ne = system.num_events(); ne > 0) {

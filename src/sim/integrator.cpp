@@ -87,6 +87,27 @@ bool RhsContext::holds(double t, const double* x) const {
   return true;
 }
 
+RecentDerivatives::RecentDerivatives(Eigen::Index state_size)
+    : x_(state_size, kSize), xdot_(state_size, kSize) {}
+
+const double* RecentDerivatives::find(double t, const double* x) const {
+  const Eigen::Index n = x_.rows();
+  for (int k = 0; k < count_; ++k) {
+    if (t_[k] != t) continue;
+    if (std::equal(x, x + n, x_.col(k).data())) return xdot_.col(k).data();
+  }
+  return nullptr;
+}
+
+void RecentDerivatives::insert(double t, const double* x, const double* xdot) {
+  const Eigen::Index n = x_.rows();
+  t_[next_] = t;
+  std::copy_n(x, n, x_.col(next_).data());
+  std::copy_n(xdot, n, xdot_.col(next_).data());
+  next_ = (next_ + 1) % kSize;
+  count_ = std::min(count_ + 1, kSize);
+}
+
 bool evaluate_at(RhsContext& context, double t, const double* x) {
   if (context.holds(t, x)) return true;
   context.holds_evaluation = false;
@@ -118,8 +139,13 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   // a non-finite value in a trial step may be the step's fault; many within one output
   // interval are the model's (a solver would otherwise creep up to the bad time step by step)
   constexpr int kMaxRetries = 20;
+  if (const double* held = context.recent.find(t, x)) {
+    std::copy_n(held, context.scratch.size(), xdot);
+    return 0;
+  }
   if (evaluate_at(context, t, x)) {
     std::copy_n(context.scratch.data(), context.scratch.size(), xdot);
+    context.recent.insert(t, x, xdot);
     return 0;
   }
   context.failed_at = t;
@@ -150,6 +176,7 @@ void SundialsIntegrator::load(double t0, const Eigen::VectorXd& x0) {
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y_), n_) = x0;
   t_ = t0;
   context_.holds_evaluation = false;  // the modes may have changed
+  context_.recent.clear();
   context_.message.clear();
   context_.failures = 0;
 }

@@ -3,12 +3,32 @@
 
 #include <string>
 
+#include <arkode/arkode_butcher.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
 #include "sepdyn/sim/integrator.hpp"
 
 namespace sepdyn::detail {
+
+/// The last few right-hand sides the solver asked for, by (t, x). ARKODE's Hermite interpolant
+/// of degree 4 or 5 evaluates the right-hand side at two interior points of the step, and does
+/// so again for each output time and each root check in that step (measured: 8 evaluations per
+/// output with Verner 6(5)); these repeats are answered from here.
+class RecentDerivatives {
+ public:
+  explicit RecentDerivatives(Eigen::Index state_size);
+  /// x' held for exactly (t, x), or null.
+  const double* find(double t, const double* x) const;
+  void insert(double t, const double* x, const double* xdot);
+  void clear() { count_ = 0; }
+
+ private:
+  static constexpr int kSize = 4;
+  double t_[kSize] = {};
+  Eigen::MatrixXd x_, xdot_;  // one column per entry
+  int count_ = 0, next_ = 0;
+};
 
 /// The system and its scratch space, shared by the SUNDIALS callbacks.
 struct RhsContext {
@@ -17,6 +37,7 @@ struct RhsContext {
         workspace(s.make_workspace()),
         scratch(s.state_size()),
         evaluated_x(s.state_size()),
+        recent(s.state_size()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
   Workspace workspace;
@@ -27,6 +48,7 @@ struct RhsContext {
   bool holds_evaluation = false;
   double evaluated_t = 0.0;
   Eigen::VectorXd evaluated_x;
+  RecentDerivatives recent;  // earlier points, for the solver's right-hand-side calls
   bool holds(double t, const double* x) const;
   std::vector<int> events;  // roots found at the last event
   double failed_at = 0.0;
@@ -83,6 +105,15 @@ class SundialsIntegrator : public Integrator {
   N_Vector y_ = nullptr;
   double t_ = 0.0;
 };
+
+/// The table as ERKStep runs it correctly. SUNDIALS 6.4's ERKStep takes the last stage's
+/// right-hand side as the next step's first whenever the last node c_s is 1, which is right only
+/// for a "first same as last" table (last row of A = b). A table with c_s = 1 that is not FSAL
+/// (Verner 6(5), Fehlberg 7(8), ...) then drops to order 3. Such a table gets one more stage,
+/// f(t + h, y_new) with zero weights: it is the next step's first stage, so a step still costs
+/// s evaluations, and each method keeps its order (tests/sim/erk_order_test.cpp). The caller
+/// frees the result.
+ARKodeButcherTable first_same_as_last(ARKodeButcherTable table);
 
 std::unique_ptr<Integrator> make_cvode(const System& system, const IntegratorOptions& options);
 std::unique_ptr<Integrator> make_arkode(const System& system, const IntegratorOptions& options);

@@ -36,6 +36,32 @@ TEST(Integrators, AllMethodsAgreeWithATightReference) {
   EXPECT_NEAR(final_th1(IntegratorKind::Rk4, 0.0 + 1e-8, 1e-3), reference, 1e-7);
 }
 
+// Every angle at every sample, against CVODE Adams at 1e-13 (an independent method). A
+// Runge-Kutta table run below its order (as SUNDIALS 6.4 runs Verner 6(5) without the extra
+// stage of first_same_as_last) misses this by an order of magnitude: its error estimate is the
+// sixth-order pair's, its error the third-order one.
+TEST(Integrators, ArkodeErkMeetsItsToleranceAtEverySample) {
+  const auto trajectory = [](IntegratorKind kind, double tolerance) {
+    Scenario s = paper_double_support_case(2);
+    s.simulation.end_time = 4.0;
+    s.simulation.integrator.kind = kind;
+    s.simulation.integrator.relative_tolerance = tolerance;
+    s.simulation.integrator.absolute_tolerance = tolerance;
+    const SimulationResult r = run(s);
+    EXPECT_TRUE(r.completed) << r.error;
+    return r.trajectory;
+  };
+  const Trajectory reference = trajectory(IntegratorKind::CvodeAdams, 1e-13);
+  const Trajectory erk = trajectory(IntegratorKind::ArkodeErk, 1e-10);
+  ASSERT_EQ(erk.num_rows(), reference.num_rows());
+  double error = 0.0;
+  for (const char* c : {"th1", "th2", "th3"}) {
+    for (std::size_t i = 0; i < erk.num_rows(); ++i)
+      error = std::max(error, std::abs(erk.at(i, c) - reference.at(i, c)));
+  }
+  EXPECT_LT(error, 1e-9);
+}
+
 TEST(Integrators, Rk4ConvergesAtFourthOrder) {
   const double reference = final_th1(IntegratorKind::ArkodeErk, 1e-13);
   // steps that divide the output interval (0.05 s), so they are not shortened
