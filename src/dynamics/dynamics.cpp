@@ -5,31 +5,28 @@ namespace sepdyn {
 const MatrixN& mass_matrix(const Model& model, Data& data) {
   MatrixN& M = data.mass_matrix;
   M.setZero();
-  const int n = model.num_coordinates();
   const auto& bodies = model.bodies();
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     const Matrix2N& J = data.bodies[b].com_jacobian;
-    // upper triangle of M += m J^T J + I a a^T over the columns the body depends on (the
-    // others are zero; angle_terms are among them)
+    // M += m J^T J + I a a^T over the columns the body depends on (the others are zero;
+    // angle_terms are among them): each pair once, written to both triangles
     const auto& deps = body.dependencies;
     const std::size_t nd = deps.size();
     for (std::size_t a = 0; a < nd; ++a) {
       const int i = deps[a];
       const double a0 = body.mass * J(0, i), a1 = body.mass * J(1, i);
-      for (std::size_t c = a; c < nd; ++c) {
+      M(i, i) += a0 * J(0, i) + a1 * J(1, i);
+      for (std::size_t c = a + 1; c < nd; ++c) {
         const int j = deps[c];
-        M(i, j) += a0 * J(0, j) + a1 * J(1, j);
+        const double mij = a0 * J(0, j) + a1 * J(1, j);
+        M(i, j) += mij;
+        M(j, i) += mij;
       }
     }
     for (const auto& [i, ci] : body.angle_terms) {
-      for (const auto& [j, cj] : body.angle_terms) {
-        if (j >= i) M(i, j) += body.inertia * ci * cj;
-      }
+      for (const auto& [j, cj] : body.angle_terms) M(i, j) += body.inertia * ci * cj;
     }
-  }
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < i; ++j) M(i, j) = M(j, i);
   }
   for (const BaseCoordinate& c : model.base_coordinates()) M(c.index, c.index) += c.spec.inertia;
   if (model.has_spin()) {
