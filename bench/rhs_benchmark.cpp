@@ -15,17 +15,28 @@ namespace {
   return s.derivative(t, x, xdot, ws);
 }
 
-void run_rhs(benchmark::State& state, const System& system, const Eigen::VectorXd& q) {
+// moving: alternate between two states 1e-9 rad apart, so every body's angle changes between
+// calls (its sine and cosine are computed, as in an integration); still: the same state, the
+// time advancing (only the base's angle changes)
+void run_rhs(benchmark::State& state,
+             const System& system,
+             const Eigen::VectorXd& q,
+             bool moving = false) {
   Workspace ws = system.make_workspace();
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size());
   qd[2] = 0.3;
   qd[5] = 1.0;
   Eigen::VectorXd x = system.make_state(q, qd), xdot(x.size());
-  double t = 0.0;
+  const Eigen::VectorXd step = Eigen::VectorXd::Constant(x.size(), 1e-9);
+  double t = 0.0, sign = 1.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(rhs_call(system, t, x.data(), xdot.data(), ws));
     benchmark::DoNotOptimize(xdot.data());
     t += 1e-6;
+    if (moving) {
+      x += sign * step;
+      sign = -sign;
+    }
   }
 }
 
@@ -34,6 +45,12 @@ void BM_RhsDoubleSupport(benchmark::State& state) {
   run_rhs(state, *s.system, s.q0);
 }
 BENCHMARK(BM_RhsDoubleSupport);
+
+void BM_RhsDoubleSupportMoving(benchmark::State& state) {
+  const Scenario s = paper_double_support_case(2);
+  run_rhs(state, *s.system, s.q0, true);
+}
+BENCHMARK(BM_RhsDoubleSupportMoving);
 
 void BM_RhsSingleSupport(benchmark::State& state) {
   const PaperBipedParameters p;
