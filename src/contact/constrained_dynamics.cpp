@@ -16,6 +16,8 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
     (is_prescribed ? prescribed : dynamic).push_back(k);
   }
   const int nd = static_cast<int>(dynamic.size());
+  dynamic_first = true;
+  for (int i = 0; i < nd; ++i) dynamic_first = dynamic_first && dynamic[i] == i;
   SEPDYN_DEMAND(static_cast<int>(2 * num_contacts) <= kMaxConstraints);
   contacts.resize(num_contacts);
   for (auto& c : contacts) {
@@ -42,6 +44,27 @@ SolveStatus constrained_dynamics(const Model& model,
   const auto& d = out.dynamic;
   const auto& p = out.prescribed;
   const int nd = static_cast<int>(d.size());
+
+  // every contact stuck, small sizes: assembled and solved on compile-time sizes
+  bool all_stuck = true;
+  for (const ContactMode m : modes.mode) all_stuck = all_stuck && m == ContactMode::Stuck;
+  if (all_stuck) {
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      contact_kinematics(model, data, contacts[c], out.contacts[c]);
+    }
+    SolveStatus status = SolveStatus::Ok;
+    if (assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out, status)) {
+      out.symmetric = true;
+      out.num_rows = static_cast<int>(2 * contacts.size());
+      if (status != SolveStatus::Ok) return status;
+      for (std::size_t c = 0; c < contacts.size(); ++c) {
+        out.contact_force[c] = Vector2(out.lambda[2 * c], out.lambda[2 * c + 1]);
+      }
+      out.qdd = qdd_prescribed;
+      out.qdd.head(nd) = out.free_acceleration;
+      return SolveStatus::Ok;
+    }
+  }
 
   // f_d = tau_d - h_d - M_dp betadd; M_dd
   out.free_force.resize(nd);

@@ -10,9 +10,10 @@ namespace {
 // Small dense LDL^T (L unit lower) with compile-time sizes. Eigen's LLT, even on fixed-size
 // matrices, solves matrix right-hand sides through its blocked triangular kernels, whose set-up
 // dominates at N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll
-// completely. LDL^T rather than LL^T: a factorisation at these sizes is bound by the latency of
-// its chain of pivots, and LDL^T's chain has one division per pivot where LL^T's has a square
-// root and a division; the substitutions with a unit L divide nothing.
+// completely (GCC leaves triangular loops rolled unless told). LDL^T rather than LL^T: a
+// factorisation at these sizes is bound by the latency of its chain of pivots, and LDL^T's chain
+// has one division per pivot where LL^T's has a square root and a division; the substitutions with
+// a unit L divide nothing.
 template <int N>
 struct SmallLdlt {
   Eigen::Matrix<double, N, N> L;  // strictly lower triangle (unit diagonal implied)
@@ -22,8 +23,10 @@ struct SmallLdlt {
   bool factor(const Eigen::Matrix<double, N, N>& A) {
     L = A;
     Eigen::Matrix<double, N, 1> t = Eigen::Matrix<double, N, 1>::Zero();  // row j of L times D
+#pragma GCC unroll 8
     for (int j = 0; j < N; ++j) {
       double d = L(j, j);
+#pragma GCC unroll 8
       for (int k = 0; k < j; ++k) {
         t[k] = L(j, k) * pivot[k];
         d -= L(j, k) * t[k];
@@ -31,8 +34,10 @@ struct SmallLdlt {
       if (!(d > 0.0)) return false;
       pivot[j] = d;
       inverse_pivot[j] = 1.0 / d;
+#pragma GCC unroll 8
       for (int i = j + 1; i < N; ++i) {
         double v = L(i, j);
+#pragma GCC unroll 8
         for (int k = 0; k < j; ++k) v -= L(i, k) * t[k];
         L(i, j) = v * inverse_pivot[j];
       }
@@ -42,9 +47,12 @@ struct SmallLdlt {
   // b = L^-1 b, for each column
   template <int K>
   void forward(Eigen::Matrix<double, N, K>& b) const {
+#pragma GCC unroll 8
     for (int c = 0; c < K; ++c) {
+#pragma GCC unroll 8
       for (int i = 1; i < N; ++i) {
         double v = b(i, c);
+#pragma GCC unroll 8
         for (int k = 0; k < i; ++k) v -= L(i, k) * b(k, c);
         b(i, c) = v;
       }
@@ -52,8 +60,10 @@ struct SmallLdlt {
   }
   // b = L^-T D^-1 b
   void backward(Eigen::Matrix<double, N, 1>& b) const {
+#pragma GCC unroll 8
     for (int i = N - 1; i >= 0; --i) {
       double v = b[i] * inverse_pivot[i];
+#pragma GCC unroll 8
       for (int k = i + 1; k < N; ++k) v -= L(k, i) * b[k];
       b[i] = v;
     }
@@ -65,20 +75,22 @@ struct SmallLdlt {
 // accelerations M^-1 (f + J^T lambda) = L^-T D^-1 (g + V lambda): R + 1 forward substitutions
 // and one backward.
 template <int N, int R>
-SolveStatus solve_fixed(ConstrainedData& out) {
+SolveStatus solve_small(const Eigen::Matrix<double, N, N>& mass,
+                        const Eigen::Matrix<double, N, 1>& force,
+                        const Eigen::Matrix<double, R, N>& jacobian,
+                        const Eigen::Matrix<double, R, 1>& rhs,
+                        ConstrainedData& out) {
   SmallLdlt<N> M;
-  if (!M.factor(out.mass_dd.template topLeftCorner<N, N>())) {
-    return SolveStatus::MassMatrixNotPositiveDefinite;
-  }
-  Eigen::Matrix<double, N, 1> g = out.free_force.template head<N>();
+  if (!M.factor(mass)) return SolveStatus::MassMatrixNotPositiveDefinite;
+  Eigen::Matrix<double, N, 1> g = force;
   M.forward(g);
   if constexpr (R > 0) {
-    Eigen::Matrix<double, N, R> V = out.jacobian.template topLeftCorner<R, N>().transpose();
+    Eigen::Matrix<double, N, R> V = jacobian.transpose();
     M.forward(V);
     const Eigen::Matrix<double, N, R> DV = M.inverse_pivot.asDiagonal() * V;
     SmallLdlt<R> S;
     if (!S.factor(V.transpose() * DV)) return SolveStatus::ConstraintsSingular;
-    Eigen::Matrix<double, R, 1> lambda = -(DV.transpose() * g + out.rhs.template head<R>());
+    Eigen::Matrix<double, R, 1> lambda = -(DV.transpose() * g + rhs);
     S.forward(lambda);
     S.backward(lambda);
     g += V * lambda;
@@ -89,6 +101,52 @@ SolveStatus solve_fixed(ConstrainedData& out) {
   M.backward(g);
   out.free_acceleration = g;
   return SolveStatus::Ok;
+}
+
+template <int N, int R>
+SolveStatus solve_fixed(ConstrainedData& out) {
+  return solve_small<N, R>(
+      out.mass_dd.template topLeftCorner<N, N>(), out.free_force.template head<N>(),
+      out.jacobian.template topLeftCorner<R, N>(), out.rhs.template head<R>(), out);
+}
+
+// Assembly and solve in one, on compile-time sizes: N dynamic coordinates first in q (the
+// prescribed ones after them), R / 2 contacts, all stuck (rows 2c, 2c + 1 are contact c's).
+template <int N, int R>
+SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out) {
+  const MatrixN& M = *in.mass_matrix;
+  const int n = static_cast<int>(M.rows());
+  const Eigen::Matrix<double, N, N> mass = M.template topLeftCorner<N, N>();
+  Eigen::Matrix<double, N, 1> force = in.tau->template head<N>() - in.bias->template head<N>();
+  // the prescribed columns one by one: a general matrix-vector kernel's set-up dominates here
+  const VectorN& qdd = *in.qdd_prescribed;
+  for (int k = N; k < n; ++k) force -= M.col(k).template head<N>() * qdd[k];
+  Eigen::Matrix<double, R, N> jacobian;
+  Eigen::Matrix<double, R, 1> rhs;
+  const double a = in.baumgarte;
+  if constexpr (R > 0) {
+    for (int c = 0; c < R / 2; ++c) {
+      const ContactKinematics& ck = out.contacts[static_cast<std::size_t>(c)];
+      jacobian.template middleRows<2>(2 * c) = ck.jacobian.template leftCols<N>();
+      // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
+      const Vector2 gap(ck.gap[0] - in.modes->anchor[static_cast<std::size_t>(c)], ck.gap[1]);
+      Vector2 r = ck.bias + 2.0 * a * ck.gap_rate + a * a * gap;
+      for (int k = N; k < n; ++k) r += ck.jacobian.col(k) * qdd[k];
+      rhs.template segment<2>(2 * c) = r;
+    }
+  }
+  // kept for the mode logic (the impact map reads them)
+  out.mass_dd.resize(N, N);
+  out.mass_dd.template topLeftCorner<N, N>() = mass;
+  out.free_force.resize(N);
+  out.free_force.template head<N>() = force;
+  out.jacobian.resize(R, N);
+  out.jacobian.template topLeftCorner<R, N>() = jacobian;
+  out.force_directions.resize(R, N);
+  out.force_directions.template topLeftCorner<R, N>() = jacobian;
+  out.rhs.resize(R);
+  out.rhs.template head<R>() = rhs;
+  return solve_small<N, R>(mass, force, jacobian, rhs, out);
 }
 
 SolveStatus solve_dynamic(ConstrainedData& out) {
@@ -133,7 +191,32 @@ constexpr auto kernel_table(std::integer_sequence<int, N...>) {
 
 constexpr auto kKernels = kernel_table(std::make_integer_sequence<int, kFixedN>());
 
+using StuckKernel = SolveStatus (*)(const StuckSystem&, ConstrainedData&);
+
+template <int N, int... R>
+constexpr std::array<StuckKernel, sizeof...(R)> stuck_kernels_for(
+    std::integer_sequence<int, R...>) {
+  return {&assemble_and_solve_fixed<N, 2 * R>...};
+}
+
+template <int... N>
+constexpr auto stuck_kernel_table(std::integer_sequence<int, N...>) {
+  return std::array{
+      stuck_kernels_for<N + 1>(std::make_integer_sequence<int, kFixedR / 2 + 1>())...};
+}
+
+constexpr auto kStuckKernels = stuck_kernel_table(std::make_integer_sequence<int, kFixedN>());
+
 }  // namespace
+
+bool assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out, SolveStatus& status) {
+  const auto nd = static_cast<int>(out.dynamic.size());
+  const auto rows = static_cast<int>(2 * out.contacts.size());
+  if (!out.dynamic_first || nd < 1 || nd > kFixedN || rows > kFixedR) return false;
+  status =
+      kStuckKernels[static_cast<std::size_t>(nd - 1)][static_cast<std::size_t>(rows / 2)](in, out);
+  return true;
+}
 
 SolveStatus schur_solve(ConstrainedData& out) {
   const auto n = out.mass_dd.rows();

@@ -12,4 +12,19 @@ namespace sepdyn {
 /// fixed-capacity dynamic types.
 SolveStatus schur_solve(ConstrainedData& out);
 
+/// The inputs of Eq. 8 when every contact is stuck (out.contacts already computed).
+struct StuckSystem {
+  const MatrixN* mass_matrix;  ///< M (n x n)
+  const VectorN* bias;         ///< h
+  const VectorN* tau;
+  const VectorN* qdd_prescribed;
+  const ModeSet* modes;
+  double baumgarte;
+};
+
+/// Assembles M_dd, f_d, J_d and the rhs and solves them in one pass on compile-time sizes, when
+/// the dynamic coordinates come first in q and the sizes are small (false otherwise: nothing
+/// done). Fills the same outputs as the assembly in constrained_dynamics plus schur_solve.
+bool assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out, SolveStatus& status);
+
 }  // namespace sepdyn

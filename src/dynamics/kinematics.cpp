@@ -2,15 +2,97 @@
 
 #include <cmath>
 
+#include "../common/fixed_size.hpp"
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
 namespace {
 
+using detail::view;
+
 // adds the rotation part of d(R(alpha) v)/dq = S R(alpha) v (d alpha/dq) to jacobian
-void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Matrix2N& jacobian) {
+template <typename Jacobian>
+void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Jacobian&& jacobian) {
   const Vector2 s = perp(rotated);
   for (const auto& [k, coefficient] : frame.angle_terms) jacobian.col(k) += coefficient * s;
+}
+
+template <int N>
+void forward_kinematics_n(const Model& model, Data& data) {
+  const int n = model.num_coordinates();
+  const double* q = data.q.data();
+  const double* qd = data.qd.data();
+  const auto& bodies = model.bodies();
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    BodyKinematics& k = data.bodies[b];
+    // angle and angular velocity, linear in q
+    double angle = body.angle_offset, omega = 0.0;
+    for (const auto& [j, coefficient] : body.angle_terms) {
+      angle += coefficient * q[j];
+      omega += coefficient * qd[j];
+    }
+    k.omega = omega;
+    if (angle != k.angle) {  // a body whose angle has not changed (a still base) keeps its sincos
+      k.angle = angle;
+      k.cos = std::cos(angle);
+      k.sin = std::sin(angle);
+    }
+    // origin: parent's origin plus this joint's terms
+    auto origin_jacobian = view<N>(k.origin_jacobian);
+    if (body.parent >= 0) {
+      const BodyKinematics& p = data.bodies[body.parent];
+      k.origin = p.origin;
+      origin_jacobian = view<N>(p.origin_jacobian);
+      k.origin_bias = p.origin_bias;
+    } else {
+      k.origin.setZero();
+      origin_jacobian.setZero();
+      k.origin_bias.setZero();
+    }
+    for (const TranslationTerm& t : body.origin_terms) {
+      Vector2 v = t.constant;
+      if (t.coordinate >= 0) v += t.direction * q[t.coordinate];
+      if (t.frame < 0) {  // plane frame: no rotation
+        k.origin += v;
+        if (t.coordinate >= 0) origin_jacobian.col(t.coordinate) += t.direction;
+        continue;
+      }
+      const BodyKinematics& f = data.bodies[t.frame];
+      const Vector2 rv = f.rotate(v);
+      k.origin += rv;
+      add_rotation_jacobian(bodies[t.frame], rv, origin_jacobian);
+      // Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
+      k.origin_bias -= rv * (f.omega * f.omega);
+      if (t.coordinate >= 0) {
+        const Vector2 re = f.rotate(t.direction);
+        origin_jacobian.col(t.coordinate) += re;
+        k.origin_bias += 2.0 * f.omega * qd[t.coordinate] * perp(re);
+      }
+    }
+    // centre of mass
+    const Vector2 rc = k.rotate(body.com);
+    k.com = k.origin + rc;
+    auto com_jacobian = view<N>(k.com_jacobian);
+    com_jacobian = origin_jacobian;
+    add_rotation_jacobian(body, rc, com_jacobian);
+    k.com_bias = k.origin_bias - rc * (omega * omega);
+    k.com_velocity = com_jacobian * view<N>(qd, n);
+  }
+}
+
+template <int N>
+void point_kinematics_n(
+    const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out) {
+  const BodyKinematics& k = data.bodies[body];
+  const Vector2 rc = k.rotate(local);
+  out.position = k.origin + rc;
+  auto jacobian = view<N>(out.jacobian);
+  jacobian = view<N>(k.origin_jacobian);
+  add_rotation_jacobian(model.bodies()[body], rc, jacobian);
+  out.bias = k.origin_bias - rc * (k.omega * k.omega);
+  out.velocity = jacobian * view<N>(data.qd.data(), model.num_coordinates());
 }
 
 }  // namespace
@@ -31,72 +113,15 @@ void forward_kinematics(const Model& model,
   SEPDYN_DEMAND(q.size() == n && qd.size() == n);
   data.q = q;
   data.qd = qd;
-  const auto& bodies = model.bodies();
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const Body& body = bodies[b];
-    BodyKinematics& k = data.bodies[b];
-    // angle and angular velocity, linear in q
-    double angle = body.angle_offset, omega = 0.0;
-    for (const auto& [j, coefficient] : body.angle_terms) {
-      angle += coefficient * q[j];
-      omega += coefficient * qd[j];
-    }
-    k.omega = omega;
-    if (angle != k.angle) {  // a body whose angle has not changed (a still base) keeps its sincos
-      k.angle = angle;
-      k.cos = std::cos(angle);
-      k.sin = std::sin(angle);
-    }
-    // origin: parent's origin plus this joint's terms
-    if (body.parent >= 0) {
-      const BodyKinematics& p = data.bodies[body.parent];
-      k.origin = p.origin;
-      k.origin_jacobian = p.origin_jacobian;
-      k.origin_bias = p.origin_bias;
-    } else {
-      k.origin.setZero();
-      k.origin_jacobian.setZero(2, n);
-      k.origin_bias.setZero();
-    }
-    for (const TranslationTerm& t : body.origin_terms) {
-      Vector2 v = t.constant;
-      if (t.coordinate >= 0) v += t.direction * q[t.coordinate];
-      if (t.frame < 0) {  // plane frame: no rotation
-        k.origin += v;
-        if (t.coordinate >= 0) k.origin_jacobian.col(t.coordinate) += t.direction;
-        continue;
-      }
-      const BodyKinematics& f = data.bodies[t.frame];
-      const Vector2 rv = f.rotate(v);
-      k.origin += rv;
-      add_rotation_jacobian(bodies[t.frame], rv, k.origin_jacobian);
-      // Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
-      k.origin_bias -= rv * (f.omega * f.omega);
-      if (t.coordinate >= 0) {
-        const Vector2 re = f.rotate(t.direction);
-        k.origin_jacobian.col(t.coordinate) += re;
-        k.origin_bias += 2.0 * f.omega * qd[t.coordinate] * perp(re);
-      }
-    }
-    // centre of mass
-    const Vector2 rc = k.rotate(body.com);
-    k.com = k.origin + rc;
-    k.com_jacobian = k.origin_jacobian;
-    add_rotation_jacobian(body, rc, k.com_jacobian);
-    k.com_bias = k.origin_bias - rc * (omega * omega);
-    k.com_velocity = jacobian_times(body, k.com_jacobian, qd);
-  }
+  detail::with_size(n, [&](auto N) { forward_kinematics_n<decltype(N)::value>(model, data); });
 }
 
 void point_kinematics(
     const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out) {
-  const BodyKinematics& k = data.bodies[body];
-  const Vector2 rc = k.rotate(local);
-  out.position = k.origin + rc;
-  out.jacobian = k.origin_jacobian;
-  add_rotation_jacobian(model.bodies()[body], rc, out.jacobian);
-  out.bias = k.origin_bias - rc * (k.omega * k.omega);
-  out.velocity = jacobian_times(model.bodies()[body], out.jacobian, data.qd);
+  out.jacobian.resize(2, model.num_coordinates());  // fixed capacity: no allocation
+  detail::with_size(model.num_coordinates(), [&](auto N) {
+    point_kinematics_n<decltype(N)::value>(model, data, body, local, out);
+  });
 }
 
 Vector2 point_position(const Data& data, int body, const Vector2& local) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/model/paper_biped.hpp"
 
 namespace sepdyn {
 namespace {
@@ -80,6 +81,56 @@ TEST(ConstrainedDynamics, TheBaseFeelsTheOppositeForce) {
   const Vector2 f_B = base_rotation(data).transpose() * f_S;
   EXPECT_NEAR(generalized[model.coordinate_index("x")], f_B.x(), 1e-10);
   EXPECT_NEAR(generalized[model.coordinate_index("y")], f_B.y(), 1e-10);
+}
+
+// Every contact stuck takes the compile-time-sized assembly and solve (the biped on a cart
+// that tilts: 5 dynamic coordinates, then the prescribed xb and phib); one more contact,
+// separated, adds no rows but sends the same physics through the general assembly: the two
+// must agree, the base's accelerations entering both f_d (M_dp) and the constraint rows (J_p).
+TEST(ConstrainedDynamics, TheSmallKernelAndTheGeneralAssemblyAgree) {
+  const PaperBipedParameters p;
+  ModelBuilder builder = paper_biped_builder(p);
+  for (BaseAxis axis : {BaseAxis::X, BaseAxis::Tilt}) {
+    BaseCoordinateSpec c;
+    c.axis = axis;
+    c.mode = BaseMode::Prescribed;
+    c.profile = MotionProfile::sine(0.1, 2.0);
+    builder.add_base_coordinate(c);
+  }
+  const Model model = builder.build();
+  const int n = model.num_coordinates();
+  ASSERT_EQ(n, 7);
+  auto specs = paper_double_support(0.3);
+  const auto feet = compile_contacts(model, specs);
+  ContactSpec idle = specs[0];
+  idle.name = "idle";
+  specs.push_back(idle);
+  const auto with_idle = compile_contacts(model, specs);
+  Data data(model);
+  Eigen::VectorXd q = test::random_vector(n, 51, 0.01);
+  q.head(5) += paper_double_support_pose(p, 0.3, 0.1).head(5);
+  forward_kinematics(model, data, q, test::random_vector(n, 52, 1.0));
+  const VectorN tau = test::random_vector(n, 53, 5.0);
+  VectorN betadd = VectorN::Zero(n);
+  betadd[5] = 0.7;   // xb, m/s^2
+  betadd[6] = -0.4;  // phib, rad/s^2
+  ModeSet two{ContactMode::Stuck, ContactMode::Stuck};
+  two.anchor[0] = 0.02;
+  ModeSet three{ContactMode::Stuck, ContactMode::Stuck, ContactMode::Separated};
+  three.anchor[0] = 0.02;
+  ConstrainedData small(model, 2), general(model, 3);
+  ASSERT_EQ(constrained_dynamics(model, data, feet, two, tau, betadd, 3.0, small), SolveStatus::Ok);
+  ASSERT_EQ(constrained_dynamics(model, data, with_idle, three, tau, betadd, 3.0, general),
+            SolveStatus::Ok);
+  EXPECT_TRUE(MatrixNear(small.qdd, general.qdd, 1e-10));
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_TRUE(MatrixNear(small.contact_force[c], general.contact_force[c], 1e-9));
+  }
+  EXPECT_TRUE(MatrixNear(small.jacobian.topRows(4), general.jacobian.topRows(4), 0.0));
+  EXPECT_TRUE(MatrixNear(small.rhs.head(4), general.rhs.head(4), 1e-12));
+  EXPECT_TRUE(MatrixNear(small.mass_dd, general.mass_dd, 0.0));
+  EXPECT_TRUE(MatrixNear(small.free_force, general.free_force, 1e-12));
+  ASSERT_GT(small.contact_force[0].norm(), 1.0);
 }
 
 TEST(ConstrainedDynamics, SingularConstraintsAreReported) {

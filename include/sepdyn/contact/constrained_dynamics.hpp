@@ -39,6 +39,7 @@ struct ConstrainedData {
 
   std::vector<int> dynamic;                 ///< indices of the dynamic coordinates in q
   std::vector<int> prescribed;              ///< indices of the prescribed coordinates
+  bool dynamic_first = true;                ///< dynamic is 0, 1, ..., nd - 1
   std::vector<ContactKinematics> contacts;  ///< per contact, whatever its mode
   MatrixN mass_dd;
   Eigen::LLT<MatrixN> mass_llt;

@@ -10,8 +10,8 @@
 /// construction. lambda = [shear, normal] is the force of the base on the body in the contact
 /// frame (N).
 
-#include <initializer_list>
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <vector>
