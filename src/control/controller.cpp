@@ -31,15 +31,21 @@ LinearFeedback::LinearFeedback(const Model& model,
               "expected one entry per actuator (" + std::to_string(nu) + ")");
   check_input(kp_.allFinite() && kd_.allFinite() && reference_.allFinite() && offset_.allFinite(),
               "controller", "non-finite gain", "every gain and reference must be finite");
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < nu; ++i) {
+      if (kp_(i, j) != 0.0 || kd_(i, j) != 0.0) {
+        gains_.push_back({static_cast<int>(i), static_cast<int>(j), kp_(i, j), kd_(i, j)});
+      }
+    }
+  }
 }
 
 void LinearFeedback::compute(const ControlInput& in, VectorU& u) const {
-  // plain loops: a few actuators by a few coordinates, where a general kernel's set-up
-  // dominates; column by column (the gains are column-major)
+  // the non-zero gains only: a hip controller leaves the root and base columns empty
   u = offset_;
-  for (Eigen::Index j = 0; j < kp_.cols(); ++j) {
-    const double e = in.data.q[j] - reference_[j], v = in.data.qd[j];
-    for (Eigen::Index i = 0; i < kp_.rows(); ++i) u[i] -= kp_(i, j) * e + kd_(i, j) * v;
+  for (const Gain& g : gains_) {
+    u[g.actuator] -= g.kp * (in.data.q[g.coordinate] - reference_[g.coordinate]) +
+                     g.kd * in.data.qd[g.coordinate];
   }
 }
 

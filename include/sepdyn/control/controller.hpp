@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sepdyn/dynamics/data.hpp"
 
@@ -56,6 +57,11 @@ class LinearFeedback final : public Controller {
  private:
   Eigen::MatrixXd kp_, kd_;
   Eigen::VectorXd reference_, offset_;
+  struct Gain {
+    int actuator, coordinate;
+    double kp, kd;
+  };
+  std::vector<Gain> gains_;  // the non-zero entries of kp and kd, coordinate by coordinate
 };
 
 }  // namespace sepdyn
