@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "../common/fixed_size.hpp"
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
@@ -65,16 +67,22 @@ Matrix2 base_rotation(const Data& data) {
   return r;
 }
 
-void contact_kinematics(const Model& model,
-                        const Data& data,
-                        const Contact& contact,
-                        ContactKinematics& out) {
+namespace {
+
+template <int N>
+void contact_kinematics_n(const Model& model,
+                          const Data& data,
+                          const Contact& contact,
+                          ContactKinematics& out) {
+  using detail::view;
+  const int n = model.num_coordinates();
   point_kinematics(model, data, contact.body, contact.local, out.point);
   const BodyKinematics& base = data.bodies[0];
   const Body& base_body = model.bodies()[0];
+  const auto base_jacobian = view<N>(base.origin_jacobian);
   // relative position d = p_P - o_B and velocity in S
   const Vector2 d = out.point.position - base.origin;
-  const Vector2 dv = out.point.velocity - jacobian_times(base_body, base.origin_jacobian, data.qd);
+  const Vector2 dv = out.point.velocity - base_jacobian * view<N>(data.qd.data(), n);
   const double w = base.omega;
   // contact frame axes in S: rows of E = [t n]^T R_B^T
   Eigen::Matrix2d E;
@@ -84,13 +92,26 @@ void contact_kinematics(const Model& model,
                        contact.normal.dot(contact.spec.base_point));
   out.gap = E * d - q_base;
   // J = E [(J_P - J_OB) - S d a_B^T]
-  Matrix2N rel = out.point.jacobian - base.origin_jacobian;
+  Eigen::Matrix<double, 2, N, 0, 2, (N > 0 ? N : kMaxCoordinates)> rel =
+      view<N>(out.point.jacobian) - base_jacobian;
   const Vector2 sd = perp(d);
   for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
-  out.jacobian.noalias() = E * rel;
+  out.jacobian.resize(2, n);  // fixed capacity: no allocation
+  view<N>(out.jacobian).noalias() = E * rel;
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
   out.gap_rate = E * (dv - w * sd);
   out.bias = E * ((out.point.bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
+}
+
+}  // namespace
+
+void contact_kinematics(const Model& model,
+                        const Data& data,
+                        const Contact& contact,
+                        ContactKinematics& out) {
+  detail::with_size(model.num_coordinates(), [&](auto N) {
+    contact_kinematics_n<decltype(N)::value>(model, data, contact, out);
+  });
 }
 
 }  // namespace sepdyn
