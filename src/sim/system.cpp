@@ -122,6 +122,14 @@ System::System(Model model,
       dynamic_.push_back(k);
     }
   }
+  const Eigen::MatrixXd& map = model_.actuator_map();
+  for (Eigen::Index a = 0; a < map.cols(); ++a) {
+    for (Eigen::Index k = 0; k < map.rows(); ++k) {
+      if (map(k, a) != 0.0) {
+        actuator_map_.push_back({static_cast<int>(k), static_cast<int>(a), map(k, a)});
+      }
+    }
+  }
   const int nd = static_cast<int>(dynamic_.size());
   for (int k : dynamic_) {
     const Coordinate& c = model_.coordinates()[k];
@@ -167,13 +175,9 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   forward_kinematics(model_, ws.data, ws.q, ws.qd);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
   ws.u += ws.u_offset;
-  // tau = actuator_map u, column by column: at these sizes a general kernel's set-up dominates
-  const Eigen::MatrixXd& map = model_.actuator_map();
+  // tau = actuator_map u over the map's non-zero entries (E of the hip torques has 6 of 18)
   ws.tau.setZero();
-  for (Eigen::Index a = 0; a < map.cols(); ++a) {
-    const double ua = ws.u[a];
-    for (Eigen::Index k = 0; k < map.rows(); ++k) ws.tau[k] += map(k, a) * ua;
-  }
+  for (const MapEntry& e : actuator_map_) ws.tau[e.coordinate] += e.gain * ws.u[e.actuator];
   // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
   for (const Servo& s : servos_) {
     const ProfileSample target = s.base->spec.profile.sample(t);

@@ -100,6 +100,11 @@ class System {
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
+  struct MapEntry {
+    int coordinate, actuator;
+    double gain;
+  };
+  std::vector<MapEntry> actuator_map_;  // the non-zero entries of model.actuator_map()
 };
 
 }  // namespace sepdyn
