@@ -23,9 +23,13 @@ double max_angle_error(const Trajectory& a, const Trajectory& b) {
   return e;
 }
 
-Scenario scenario(int paper_case, IntegratorKind kind, double tolerance_or_step) {
+Scenario scenario(int paper_case,
+                  IntegratorKind kind,
+                  double tolerance_or_step,
+                  ErkMethod method = ErkMethod::Verner65) {
   Scenario s = paper_double_support_case(paper_case);
   s.simulation.integrator.kind = kind;
+  s.simulation.integrator.erk_method = method;
   if (kind == IntegratorKind::Rk4) {
     s.simulation.integrator.fixed_step = tolerance_or_step;
   } else {
@@ -43,17 +47,20 @@ const Trajectory& reference(int paper_case) {
   return refs[paper_case];
 }
 
-void BM_Simulate10s(benchmark::State& state, int paper_case, IntegratorKind kind) {
+void BM_Simulate10s(benchmark::State& state,
+                    int paper_case,
+                    IntegratorKind kind,
+                    ErkMethod method = ErkMethod::Verner65) {
   const Trajectory& ref = reference(paper_case);
   // loosest setting that meets the accuracy: tolerances 1e-5, 1e-6, ...; RK4 steps 0.01/2^k
   double setting = kind == IntegratorKind::Rk4 ? 0.01 : 1e-5;
   double error = INFINITY;
   for (int i = 0; i < 12; ++i) {
-    error = max_angle_error(run(scenario(paper_case, kind, setting)).trajectory, ref);
+    error = max_angle_error(run(scenario(paper_case, kind, setting, method)).trajectory, ref);
     if (error <= kAccuracy) break;
     setting *= kind == IntegratorKind::Rk4 ? 0.5 : 0.1;
   }
-  const Scenario s = scenario(paper_case, kind, setting);
+  const Scenario s = scenario(paper_case, kind, setting, method);
   SimulationResult r;
   for (auto _ : state) {
     r = run(s);
@@ -68,12 +75,18 @@ void BM_Simulate10s(benchmark::State& state, int paper_case, IntegratorKind kind
 
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_arkode_erk, 1, IntegratorKind::ArkodeErk)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_Simulate10s, case1_arkode_dp54, 1, IntegratorKind::ArkodeErk, ErkMethod::DormandPrince54)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_adams, 1, IntegratorKind::CvodeAdams)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_bdf, 1, IntegratorKind::CvodeBdf)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_rk4, 1, IntegratorKind::Rk4)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_arkode_erk, 2, IntegratorKind::ArkodeErk)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_Simulate10s, case2_arkode_dp54, 2, IntegratorKind::ArkodeErk, ErkMethod::DormandPrince54)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_cvode_adams, 2, IntegratorKind::CvodeAdams)
     ->Unit(benchmark::kMillisecond);

@@ -256,7 +256,8 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
     if (c.has("extent")) {
       s.extent = c.vector2("extent");
       if (!(s.extent[0] < s.extent[1] && s.extent[0] <= 0.0 && s.extent[1] >= 0.0))
-        c.fail("extent", "[" + std::to_string(s.extent[0]) + ", " + std::to_string(s.extent[1]) + "]",
+        c.fail("extent",
+               "[" + std::to_string(s.extent[0]) + ", " + std::to_string(s.extent[1]) + "]",
                "[start, end] with start < end and start <= 0 <= end (m along the surface from "
                "'at')");
     }
@@ -379,7 +380,7 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   const auto s = root.optional_child("simulation");
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
-                  "max_step", "step", "max_steps", "baumgarte"});
+                  "max_step", "step", "max_steps", "baumgarte", "erk_method"});
   o.start_time = s->number("start_time", 0.0);
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
@@ -388,6 +389,9 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
       s->choice("integrator", {"cvode-bdf", "cvode-adams", "arkode-erk", "rk4"}, "cvode-bdf"), "");
   o.integrator.relative_tolerance = s->number("rtol", 1e-8, positive, "must be > 0");
   o.integrator.absolute_tolerance = s->number("atol", 1e-10, positive, "must be > 0");
+  o.integrator.erk_method = erk_method_from_string(
+      s->choice("erk_method", {"verner-6-5", "dormand-prince-5-4", "fehlberg-7-8"}, "verner-6-5"),
+      "");
   o.integrator.max_step = s->number("max_step", 0.0, non_negative, "must be >= 0 (0: no limit)");
   o.integrator.fixed_step = s->number("step", 1e-3, positive, "must be > 0 (s)");
   o.integrator.max_steps = static_cast<long>(s->number(

@@ -79,6 +79,9 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
                  {"rhs_evaluations", result.stats.rhs_evaluations},
                  {"error_test_failures", result.stats.error_test_failures},
                  {"wall_time_s", result.wall_time}};
+  if (file.scenario.simulation.integrator.kind == IntegratorKind::ArkodeErk) {
+    s["solver"]["erk_method"] = to_string(file.scenario.simulation.integrator.erk_method);
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const ContactEvent& e : result.events) {
     events.push_back({{"time", e.time},

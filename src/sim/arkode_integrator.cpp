@@ -1,4 +1,4 @@
-// ARKODE ERKStep (SUNDIALS) with the Verner 8-stage 6(5) embedded pair.
+// ARKODE ERKStep (SUNDIALS) with one of its embedded explicit pairs (ErkMethod).
 
 #include "integrators.hpp"
 #include <arkode/arkode_erkstep.h>
@@ -32,6 +32,18 @@ ARKodeButcherTable first_same_as_last(ARKodeButcherTable table) {
 
 namespace {
 
+ARKODE_ERKTableID table_id(ErkMethod method) {
+  switch (method) {
+    case ErkMethod::Verner65:
+      return ARKODE_VERNER_8_5_6;
+    case ErkMethod::DormandPrince54:
+      return ARKODE_DORMAND_PRINCE_7_4_5;
+    case ErkMethod::Fehlberg78:
+      return ARKODE_FEHLBERG_13_7_8;
+  }
+  return ARKODE_VERNER_8_5_6;
+}
+
 class ArkodeIntegrator final : public SundialsIntegrator {
  public:
   ArkodeIntegrator(const System& system, const IntegratorOptions& options)
@@ -41,12 +53,12 @@ class ArkodeIntegrator final : public SundialsIntegrator {
     ERKStepSetUserData(mem_, &context_);
     ERKStepSetErrHandlerFn(mem_, error_handler, &context_);
     ERKStepSStolerances(mem_, options.relative_tolerance, options.absolute_tolerance);
-    // Verner 6(5) is not FSAL; see first_same_as_last for why it gets a ninth stage
-    ARKodeButcherTable verner = ARKodeButcherTable_LoadERK(ARKODE_VERNER_8_5_6);
-    ARKodeButcherTable table = first_same_as_last(verner);
+    // Verner 6(5) and Fehlberg 7(8) are not FSAL: first_same_as_last says why they get a stage
+    ARKodeButcherTable original = ARKodeButcherTable_LoadERK(table_id(options.erk_method));
+    ARKodeButcherTable table = first_same_as_last(original);
     SEPDYN_DEMAND(ERKStepSetTable(mem_, table) == ARK_SUCCESS);  // ERKStep keeps a copy
     ARKodeButcherTable_Free(table);
-    ARKodeButcherTable_Free(verner);
+    ARKodeButcherTable_Free(original);
     ERKStepSetMaxNumSteps(mem_, options.max_steps);
     if (options.max_step > 0.0) ERKStepSetMaxStep(mem_, options.max_step);
     if (const int ne = system.num_events(); ne > 0) {

@@ -33,6 +33,26 @@ IntegratorKind integrator_from_string(const std::string& name, const std::string
       field, "'" + name + "'", "expected one of cvode-bdf, cvode-adams, arkode-erk, rk4"));
 }
 
+const char* to_string(ErkMethod method) {
+  switch (method) {
+    case ErkMethod::Verner65:
+      return "verner-6-5";
+    case ErkMethod::DormandPrince54:
+      return "dormand-prince-5-4";
+    case ErkMethod::Fehlberg78:
+      return "fehlberg-7-8";
+  }
+  return "?";
+}
+
+ErkMethod erk_method_from_string(const std::string& name, const std::string& field) {
+  for (ErkMethod m : {ErkMethod::Verner65, ErkMethod::DormandPrince54, ErkMethod::Fehlberg78}) {
+    if (name == to_string(m)) return m;
+  }
+  throw InputError(detail::field_message(
+      field, "'" + name + "'", "expected one of verner-6-5, dormand-prince-5-4, fehlberg-7-8"));
+}
+
 std::unique_ptr<Integrator> make_integrator(const System& system,
                                             const IntegratorOptions& options) {
   const auto& o = options;

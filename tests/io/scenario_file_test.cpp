@@ -63,6 +63,20 @@ TEST(ScenarioFile, BuildsThePaperCase) {
   EXPECT_DOUBLE_EQ(f.resolved["controller"]["kp"].get<double>(), 400.0);
 }
 
+TEST(ScenarioFile, ChoosesTheExplicitRungeKuttaTable) {
+  const ScenarioFile d = parse_scenario(kCase1, "case.yaml", {"simulation.integrator=arkode-erk"});
+  EXPECT_EQ(d.scenario.simulation.integrator.erk_method, ErkMethod::Verner65);
+  EXPECT_EQ(d.resolved["simulation"]["erk_method"], "verner-6-5");
+  const ScenarioFile f = parse_scenario(
+      kCase1, "case.yaml",
+      {"simulation.integrator=arkode-erk", "simulation.erk_method=dormand-prince-5-4"});
+  EXPECT_EQ(f.scenario.simulation.integrator.erk_method, ErkMethod::DormandPrince54);
+  expect_error(kCase1,
+               "simulation.erk_method = 'rk45': expected one of: verner-6-5, dormand-prince-5-4, "
+               "fehlberg-7-8",
+               {"simulation.erk_method=rk45"});
+}
+
 TEST(ScenarioFile, OverridesChangeFields) {
   const ScenarioFile f =
       parse_scenario(kCase1, "case.yaml", {"controller.kp=600", "simulation.end_time=2"});

@@ -62,6 +62,37 @@ TEST(Integrators, ArkodeErkMeetsItsToleranceAtEverySample) {
   EXPECT_LT(error, 1e-9);
 }
 
+// Each table at tolerance 1e-10 on 2 s of case 2, against CVODE Adams at 1e-13: every angle
+// at every sample (Fehlberg's samples between its long steps come from a degree-5
+// interpolant, so it is held to what that reaches), and the work each needs.
+TEST(Integrators, EveryExplicitTableMeetsItsAccuracy) {
+  const auto run_with = [](IntegratorKind kind, ErkMethod method, double tolerance) {
+    Scenario s = paper_double_support_case(2);
+    s.simulation.end_time = 2.0;
+    s.simulation.integrator.kind = kind;
+    s.simulation.integrator.erk_method = method;
+    s.simulation.integrator.relative_tolerance = tolerance;
+    s.simulation.integrator.absolute_tolerance = tolerance;
+    const SimulationResult r = run(s);
+    EXPECT_TRUE(r.completed) << r.error;
+    return r;
+  };
+  const SimulationResult reference =
+      run_with(IntegratorKind::CvodeAdams, ErkMethod::Verner65, 1e-13);
+  for (const auto& [method, accuracy] :
+       {std::pair{ErkMethod::Verner65, 1e-9}, std::pair{ErkMethod::DormandPrince54, 1e-9},
+        std::pair{ErkMethod::Fehlberg78, 1e-7}}) {
+    const SimulationResult r = run_with(IntegratorKind::ArkodeErk, method, 1e-10);
+    double error = 0.0;
+    for (const char* c : {"th1", "th2", "th3"}) {
+      for (std::size_t i = 0; i < r.trajectory.num_rows(); ++i)
+        error = std::max(error, std::abs(r.trajectory.at(i, c) - reference.trajectory.at(i, c)));
+    }
+    EXPECT_LT(error, accuracy) << to_string(method);
+    EXPECT_GT(r.stats.steps, 0) << to_string(method);
+  }
+}
+
 TEST(Integrators, Rk4ConvergesAtFourthOrder) {
   const double reference = final_th1(IntegratorKind::ArkodeErk, 1e-13);
   // steps that divide the output interval (0.05 s), so they are not shortened

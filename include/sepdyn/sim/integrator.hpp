@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Time integrators of a System: SUNDIALS CVODE (Adams for non-stiff, BDF for stiff problems,
-/// adaptive), SUNDIALS ARKODE explicit Runge-Kutta (Verner 6(5), adaptive), and a fixed-step RK4
+/// adaptive), SUNDIALS ARKODE explicit Runge-Kutta (Verner 6(5), Dormand-Prince 5(4) or
+/// Fehlberg 7(8), adaptive), and a fixed-step RK4
 /// for sweeps where a fixed cost per run matters more than adaptivity.
 
 #include <memory>
@@ -17,14 +18,27 @@ namespace sepdyn {
 enum class IntegratorKind {
   CvodeBdf,    ///< CVODE, BDF orders 1-5, Newton iteration with a dense Jacobian (stiff)
   CvodeAdams,  ///< CVODE, Adams-Moulton orders 1-12, fixed-point iteration (non-stiff)
-  ArkodeErk,   ///< ARKODE ERKStep, Verner 8-stage 6(5) pair (non-stiff, high accuracy)
+  ArkodeErk,   ///< ARKODE ERKStep, an explicit embedded pair (ErkMethod; non-stiff)
   Rk4,         ///< classical fixed-step Runge-Kutta 4
+};
+
+/// The Butcher table of ArkodeErk (all SUNDIALS' own, run at their order: docs/simulation.md).
+enum class ErkMethod {
+  Verner65,         ///< Verner 8-stage 6(5): fewest steps at tight tolerances
+  DormandPrince54,  ///< Dormand-Prince 7-stage 5(4), FSAL: cheapest dense output
+  Fehlberg78,       ///< Fehlberg 13-stage 7(8): largest steps, but its dense output (a
+                    ///< degree-5 Hermite interpolant) limits what samples between steps reach
 };
 
 /// Name used in scenario files and summaries: cvode-bdf, cvode-adams, arkode-erk, rk4.
 const char* to_string(IntegratorKind kind);
 /// Parses a name; throws InputError naming `field` for an unknown one.
 IntegratorKind integrator_from_string(const std::string& name, const std::string& field);
+
+/// Name used in scenario files: verner-6-5, dormand-prince-5-4, fehlberg-7-8.
+const char* to_string(ErkMethod method);
+/// Parses a name; throws InputError naming `field` for an unknown one.
+ErkMethod erk_method_from_string(const std::string& name, const std::string& field);
 
 /// Integrator settings.
 struct IntegratorOptions {
@@ -34,6 +48,7 @@ struct IntegratorOptions {
   double max_step = 0.0;              ///< adaptive methods; 0: no limit, s
   double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
   long max_steps = 100000;            ///< adaptive methods: steps allowed between two outputs
+  ErkMethod erk_method = ErkMethod::Verner65;  ///< ArkodeErk's table
 };
 
 /// Counters since reset().
