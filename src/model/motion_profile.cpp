@@ -35,7 +35,7 @@ Derivs eval(const MotionProfile::Sine& p, double t) {
   const double s = std::sin(arg), c = std::cos(arg);
   // integral_0^t A sin(w s + phi) ds = A/w (cos phi - cos(w t + phi)); A t sin(phi) when w = 0
   const double integral =
-      w == 0.0 ? p.amplitude * t * std::sin(p.phase) : p.amplitude / w * (std::cos(p.phase) - c);
+      w == 0.0 ? p.amplitude * t * p.sin_phase : p.amplitude / w * (p.cos_phase - c);
   return {integral, p.amplitude * s, p.amplitude * w * c, -p.amplitude * w * w * s};
 }
 
@@ -108,7 +108,7 @@ MotionProfile MotionProfile::sine(double amplitude,
                                   double phase,
                                   double offset) {
   MotionProfile p;
-  p.terms_.push_back(Sine{amplitude, angular_frequency, phase});
+  p.terms_.push_back(Sine{amplitude, angular_frequency, phase, std::cos(phase), std::sin(phase)});
   if (offset != 0.0) p.terms_.push_back(Polynomial{{offset}});
   return p;
 }

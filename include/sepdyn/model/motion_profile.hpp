@@ -30,6 +30,7 @@ class MotionProfile {
   /// amplitude * sin(angular_frequency t + phase).
   struct Sine {
     double amplitude = 0.0, angular_frequency = 0.0, phase = 0.0;
+    double cos_phase = 1.0, sin_phase = 0.0;  ///< of `phase`, for the integral (set by sine())
   };
   /// From `from` to `to` over [start, start + duration] along the C2 quintic smoothstep
   /// s(u) = 10u^3 - 15u^4 + 6u^5; constant outside.
