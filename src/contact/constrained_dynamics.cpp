@@ -45,13 +45,15 @@ SolveStatus constrained_dynamics(const Model& model,
   const auto& p = out.prescribed;
   const int nd = static_cast<int>(d.size());
 
+  // every contact's kinematics, whatever its mode (the mode logic reads them all)
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    contact_kinematics(model, data, contacts[c], out.contacts[c]);
+  }
+
   // every contact stuck, small sizes: assembled and solved on compile-time sizes
   bool all_stuck = true;
   for (const ContactMode m : modes.mode) all_stuck = all_stuck && m == ContactMode::Stuck;
   if (all_stuck) {
-    for (std::size_t c = 0; c < contacts.size(); ++c) {
-      contact_kinematics(model, data, contacts[c], out.contacts[c]);
-    }
     SolveStatus status = SolveStatus::Ok;
     if (assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out, status)) {
       out.symmetric = true;
@@ -81,7 +83,6 @@ SolveStatus constrained_dynamics(const Model& model,
   out.symmetric = true;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     out.contact_force[c].setZero();
-    contact_kinematics(model, data, contacts[c], out.contacts[c]);
     const ContactMode m = modes.mode[c];
     if (m != ContactMode::Separated) rows += m == ContactMode::Stuck ? 2 : 1;
     if (m == ContactMode::Sliding) out.symmetric = false;
