@@ -1,5 +1,7 @@
 #include "sepdyn/contact/constrained_dynamics.hpp"
 
+#include <optional>
+
 #include "schur_solve.hpp"
 
 #include "sepdyn/common/error.hpp"
@@ -31,43 +33,20 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
   contact_force.assign(num_contacts, Vector2::Zero());
 }
 
-SolveStatus constrained_dynamics(const Model& model,
-                                 Data& data,
-                                 const std::vector<Contact>& contacts,
-                                 const ModeSet& modes,
-                                 const VectorN& tau,
-                                 const VectorN& qdd_prescribed,
-                                 double baumgarte,
-                                 ConstrainedData& out) {
-  const MatrixN& M = mass_matrix(model, data);
-  const VectorN& h = bias_forces(model, data);
+namespace {
+
+// The general assembly of Eq. 8 (any modes, any order of the coordinates), then schur_solve.
+SolveStatus assemble_and_solve(const std::vector<Contact>& contacts,
+                               const ModeSet& modes,
+                               const MatrixN& M,
+                               const VectorN& h,
+                               const VectorN& tau,
+                               const VectorN& qdd_prescribed,
+                               double baumgarte,
+                               ConstrainedData& out) {
   const auto& d = out.dynamic;
   const auto& p = out.prescribed;
   const int nd = static_cast<int>(d.size());
-
-  // every contact's kinematics, whatever its mode (the mode logic reads them all)
-  for (std::size_t c = 0; c < contacts.size(); ++c) {
-    contact_kinematics(model, data, contacts[c], out.contacts[c]);
-  }
-
-  // every contact stuck, small sizes: assembled and solved on compile-time sizes
-  bool all_stuck = true;
-  for (const ContactMode m : modes.mode) all_stuck = all_stuck && m == ContactMode::Stuck;
-  if (all_stuck) {
-    SolveStatus status = SolveStatus::Ok;
-    if (assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out, status)) {
-      out.symmetric = true;
-      out.num_rows = static_cast<int>(2 * contacts.size());
-      if (status != SolveStatus::Ok) return status;
-      for (std::size_t c = 0; c < contacts.size(); ++c) {
-        out.contact_force[c] = Vector2(out.lambda[2 * c], out.lambda[2 * c + 1]);
-      }
-      out.qdd = qdd_prescribed;
-      out.qdd.head(nd) = out.free_acceleration;
-      return SolveStatus::Ok;
-    }
-  }
-
   // f_d = tau_d - h_d - M_dp betadd; M_dd
   out.free_force.resize(nd);
   out.mass_dd.resize(nd, nd);
@@ -82,7 +61,6 @@ SolveStatus constrained_dynamics(const Model& model,
   int rows = 0;
   out.symmetric = true;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    out.contact_force[c].setZero();
     const ContactMode m = modes.mode[c];
     if (m != ContactMode::Separated) rows += m == ContactMode::Stuck ? 2 : 1;
     if (m == ContactMode::Sliding) out.symmetric = false;
@@ -113,9 +91,43 @@ SolveStatus constrained_dynamics(const Model& model,
     }
   }
 
-  const SolveStatus status = schur_solve(out);
-  if (status != SolveStatus::Ok) return status;
-  r = 0;
+  return schur_solve(out);
+}
+
+}  // namespace
+
+SolveStatus constrained_dynamics(const Model& model,
+                                 Data& data,
+                                 const std::vector<Contact>& contacts,
+                                 const ModeSet& modes,
+                                 const VectorN& tau,
+                                 const VectorN& qdd_prescribed,
+                                 double baumgarte,
+                                 ConstrainedData& out) {
+  const MatrixN& M = mass_matrix(model, data);
+  const VectorN& h = bias_forces(model, data);
+  const auto& d = out.dynamic;
+  const int nd = static_cast<int>(d.size());
+
+  // every contact's kinematics, whatever its mode (the mode logic reads them all)
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    out.contact_force[c].setZero();
+    contact_kinematics(model, data, contacts[c], out.contacts[c]);
+  }
+
+  // every contact stuck, small sizes: assembled and solved on compile-time sizes; otherwise
+  // the general assembly and schur_solve
+  bool all_stuck = true;
+  for (const ContactMode m : modes.mode) all_stuck = all_stuck && m == ContactMode::Stuck;
+  std::optional<SolveStatus> solved;
+  if (all_stuck) {
+    solved = assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out);
+  }
+  if (!solved) {
+    solved = assemble_and_solve(contacts, modes, M, h, tau, qdd_prescribed, baumgarte, out);
+  }
+  if (*solved != SolveStatus::Ok) return *solved;
+  int r = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const ContactMode m = modes.mode[c];
     if (m == ContactMode::Stuck) {

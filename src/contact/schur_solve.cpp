@@ -175,13 +175,18 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
   return SolveStatus::Ok;
 }
 
-using Kernel = SolveStatus (*)(ConstrainedData&);
 constexpr int kFixedN = 8;  // up to 8 dynamic coordinates
 constexpr int kFixedR = 4;  // and 0, 2 or 4 rows (one or two stuck contacts)
 
+// the two kernels of one size: the solve of an assembled system, and assembly and solve in one
+struct Kernels {
+  SolveStatus (*solve)(ConstrainedData&);
+  SolveStatus (*assemble_and_solve)(const StuckSystem&, ConstrainedData&);
+};
+
 template <int N, int... R>
-constexpr std::array<Kernel, sizeof...(R)> kernels_for(std::integer_sequence<int, R...>) {
-  return {&solve_fixed<N, 2 * R>...};
+constexpr std::array<Kernels, sizeof...(R)> kernels_for(std::integer_sequence<int, R...>) {
+  return {Kernels{&solve_fixed<N, 2 * R>, &assemble_and_solve_fixed<N, 2 * R>}...};
 }
 
 template <int... N>
@@ -191,38 +196,23 @@ constexpr auto kernel_table(std::integer_sequence<int, N...>) {
 
 constexpr auto kKernels = kernel_table(std::make_integer_sequence<int, kFixedN>());
 
-using StuckKernel = SolveStatus (*)(const StuckSystem&, ConstrainedData&);
-
-template <int N, int... R>
-constexpr std::array<StuckKernel, sizeof...(R)> stuck_kernels_for(
-    std::integer_sequence<int, R...>) {
-  return {&assemble_and_solve_fixed<N, 2 * R>...};
-}
-
-template <int... N>
-constexpr auto stuck_kernel_table(std::integer_sequence<int, N...>) {
-  return std::array{
-      stuck_kernels_for<N + 1>(std::make_integer_sequence<int, kFixedR / 2 + 1>())...};
-}
-
-constexpr auto kStuckKernels = stuck_kernel_table(std::make_integer_sequence<int, kFixedN>());
-
 }  // namespace
 
-bool assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out, SolveStatus& status) {
+std::optional<SolveStatus> assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out) {
   const auto nd = static_cast<int>(out.dynamic.size());
   const auto rows = static_cast<int>(2 * out.contacts.size());
-  if (!out.dynamic_first || nd < 1 || nd > kFixedN || rows > kFixedR) return false;
-  status =
-      kStuckKernels[static_cast<std::size_t>(nd - 1)][static_cast<std::size_t>(rows / 2)](in, out);
-  return true;
+  if (!out.dynamic_first || nd < 1 || nd > kFixedN || rows > kFixedR) return std::nullopt;
+  out.num_rows = rows;
+  out.symmetric = true;
+  return kKernels[static_cast<std::size_t>(nd - 1)][static_cast<std::size_t>(rows / 2)]
+      .assemble_and_solve(in, out);
 }
 
 SolveStatus schur_solve(ConstrainedData& out) {
   const auto n = out.mass_dd.rows();
   const int rows = out.num_rows;
   if (out.symmetric && n >= 1 && n <= kFixedN && rows <= kFixedR && rows % 2 == 0) {
-    return kKernels[n - 1][rows / 2](out);
+    return kKernels[n - 1][rows / 2].solve(out);
   }
   return solve_dynamic(out);
 }

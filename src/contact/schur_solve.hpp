@@ -1,6 +1,8 @@
 #pragma once
 // Private: the linear algebra of Eq. 8 on assembled M_dd, f_d, J_d and the constraint rhs.
 
+#include <optional>
+
 #include "sepdyn/contact/constrained_dynamics.hpp"
 
 namespace sepdyn {
@@ -23,8 +25,8 @@ struct StuckSystem {
 };
 
 /// Assembles M_dd, f_d, J_d and the rhs and solves them in one pass on compile-time sizes, when
-/// the dynamic coordinates come first in q and the sizes are small (false otherwise: nothing
+/// the dynamic coordinates come first in q and the sizes are small (nullopt otherwise: nothing
 /// done). Fills the same outputs as the assembly in constrained_dynamics plus schur_solve.
-bool assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out, SolveStatus& status);
+std::optional<SolveStatus> assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out);
 
 }  // namespace sepdyn
