@@ -97,14 +97,6 @@ void point_kinematics_n(
 
 }  // namespace
 
-Vector2 jacobian_times(const Body& body,
-                       const Matrix2N& jacobian,
-                       const Eigen::Ref<const Eigen::VectorXd>& v) {
-  Vector2 out = Vector2::Zero();
-  for (int k : body.dependencies) out += jacobian.col(k) * v[k];
-  return out;
-}
-
 void forward_kinematics(const Model& model,
                         Data& data,
                         const Eigen::Ref<const Eigen::VectorXd>& q,

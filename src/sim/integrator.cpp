@@ -99,12 +99,17 @@ std::string describe_failure(const RhsContext& context, double t) {
   return out.str();
 }
 
+namespace {
+
+// exactly the point (t2, x2), state size n
+bool same_point(double t, const double* x, double t2, const double* x2, Eigen::Index n) {
+  return t == t2 && std::equal(x, x + n, x2);
+}
+
+}  // namespace
+
 bool RhsContext::holds(double t, const double* x) const {
-  if (!holds_evaluation || t != evaluated_t) return false;
-  for (Eigen::Index i = 0; i < evaluated_x.size(); ++i) {
-    if (x[i] != evaluated_x[i]) return false;
-  }
-  return true;
+  return holds_evaluation && same_point(t, x, evaluated_t, evaluated_x.data(), evaluated_x.size());
 }
 
 RecentDerivatives::RecentDerivatives(Eigen::Index state_size)
@@ -113,8 +118,7 @@ RecentDerivatives::RecentDerivatives(Eigen::Index state_size)
 const double* RecentDerivatives::find(double t, const double* x) const {
   const Eigen::Index n = x_.rows();
   for (int k = 0; k < count_; ++k) {
-    if (t_[k] != t) continue;
-    if (std::equal(x, x + n, x_.col(k).data())) return xdot_.col(k).data();
+    if (same_point(t, x, t_[k], x_.col(k).data(), n)) return xdot_.col(k).data();
   }
   return nullptr;
 }

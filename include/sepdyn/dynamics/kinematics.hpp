@@ -32,11 +32,6 @@ void forward_kinematics(const Model& model,
 void point_kinematics(
     const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out);
 
-/// J v for a Jacobian of a point of `body` (its non-zero columns are body.dependencies).
-Vector2 jacobian_times(const Body& body,
-                       const Matrix2N& jacobian,
-                       const Eigen::Ref<const Eigen::VectorXd>& v);
-
 /// Position in S of the point `local` of body `body`; needs forward_kinematics first.
 Vector2 point_position(const Data& data, int body, const Vector2& local);
 
