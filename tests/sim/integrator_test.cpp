@@ -36,39 +36,16 @@ TEST(Integrators, AllMethodsAgreeWithATightReference) {
   EXPECT_NEAR(final_th1(IntegratorKind::Rk4, 0.0 + 1e-8, 1e-3), reference, 1e-7);
 }
 
-// Every angle at every sample, against CVODE Adams at 1e-13 (an independent method). A
-// Runge-Kutta table run below its order (as SUNDIALS 6.4 runs Verner 6(5) without the extra
-// stage of first_same_as_last) misses this by an order of magnitude: its error estimate is the
-// sixth-order pair's, its error the third-order one.
-TEST(Integrators, ArkodeErkMeetsItsToleranceAtEverySample) {
-  const auto trajectory = [](IntegratorKind kind, double tolerance) {
-    Scenario s = paper_double_support_case(2);
-    s.simulation.end_time = 4.0;
-    s.simulation.integrator.kind = kind;
-    s.simulation.integrator.relative_tolerance = tolerance;
-    s.simulation.integrator.absolute_tolerance = tolerance;
-    const SimulationResult r = run(s);
-    EXPECT_TRUE(r.completed) << r.error;
-    return r.trajectory;
-  };
-  const Trajectory reference = trajectory(IntegratorKind::CvodeAdams, 1e-13);
-  const Trajectory erk = trajectory(IntegratorKind::ArkodeErk, 1e-10);
-  ASSERT_EQ(erk.num_rows(), reference.num_rows());
-  double error = 0.0;
-  for (const char* c : {"th1", "th2", "th3"}) {
-    for (std::size_t i = 0; i < erk.num_rows(); ++i)
-      error = std::max(error, std::abs(erk.at(i, c) - reference.at(i, c)));
-  }
-  EXPECT_LT(error, 1e-9);
-}
-
-// Each table at tolerance 1e-10 on 2 s of case 2, against CVODE Adams at 1e-13: every angle
-// at every sample (Fehlberg's samples between its long steps come from a degree-5
-// interpolant, so it is held to what that reaches), and the work each needs.
-TEST(Integrators, EveryExplicitTableMeetsItsAccuracy) {
+// Each table at tolerance 1e-10 on 4 s of case 2: every angle at every sample, against CVODE
+// Adams at 1e-13 (an independent method). A Runge-Kutta table run below its order (as
+// SUNDIALS 6.4 runs Verner 6(5) without the extra stage of first_same_as_last) misses this by
+// an order of magnitude: its error estimate is the sixth-order pair's, its error the
+// third-order one. Fehlberg's samples between its long steps come from a degree-5
+// interpolant, so it is held to what that reaches.
+TEST(Integrators, EveryExplicitTableMeetsItsAccuracyAtEverySample) {
   const auto run_with = [](IntegratorKind kind, ErkMethod method, double tolerance) {
     Scenario s = paper_double_support_case(2);
-    s.simulation.end_time = 2.0;
+    s.simulation.end_time = 4.0;
     s.simulation.integrator.kind = kind;
     s.simulation.integrator.erk_method = method;
     s.simulation.integrator.relative_tolerance = tolerance;
@@ -83,6 +60,7 @@ TEST(Integrators, EveryExplicitTableMeetsItsAccuracy) {
        {std::pair{ErkMethod::Verner65, 1e-9}, std::pair{ErkMethod::DormandPrince54, 1e-9},
         std::pair{ErkMethod::Fehlberg78, 1e-7}}) {
     const SimulationResult r = run_with(IntegratorKind::ArkodeErk, method, 1e-10);
+    ASSERT_EQ(r.trajectory.num_rows(), reference.trajectory.num_rows()) << to_string(method);
     double error = 0.0;
     for (const char* c : {"th1", "th2", "th3"}) {
       for (std::size_t i = 0; i < r.trajectory.num_rows(); ++i)
