@@ -44,6 +44,14 @@ ARKODE_ERKTableID table_id(ErkMethod method) {
   return ARKODE_VERNER_8_5_6;
 }
 
+// Degree of the Hermite interpolant between steps. Degree 5 evaluates the right-hand side at two
+// interior points of every step that holds an output time, degree 4 at one; for Verner 6(5) the
+// samples of paper case 2 at tolerance 1e-8 stay within 1e-8 rad with either (docs/simulation.md),
+// so degree 4. Fehlberg 7(8)'s long steps need degree 5; Dormand-Prince gets 4 by default.
+int interpolant_degree(ErkMethod method) {
+  return method == ErkMethod::Fehlberg78 ? 5 : 4;
+}
+
 class ArkodeIntegrator final : public SundialsIntegrator {
  public:
   ArkodeIntegrator(const System& system, const IntegratorOptions& options)
@@ -59,6 +67,8 @@ class ArkodeIntegrator final : public SundialsIntegrator {
     SEPDYN_DEMAND(ERKStepSetTable(mem_, table) == ARK_SUCCESS);  // ERKStep keeps a copy
     ARKodeButcherTable_Free(table);
     ARKodeButcherTable_Free(original);
+    SEPDYN_DEMAND(ERKStepSetInterpolantDegree(mem_, interpolant_degree(options.erk_method)) ==
+                  ARK_SUCCESS);
     ERKStepSetMaxNumSteps(mem_, options.max_steps);
     if (options.max_step > 0.0) ERKStepSetMaxStep(mem_, options.max_step);
     if (const int ne = system.num_events(); ne > 0) {
