@@ -37,6 +37,7 @@ add_library(sepdyn
   control/ankle.cpp
   sim/system.cpp
   sim/integrator.cpp
+  sim/vector_ops.cpp
   sim/cvode_integrator.cpp
   sim/arkode_integrator.cpp
   sim/rk4_integrator.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "integrators.hpp"
+#include "vector_ops.hpp"
 
 #include "sepdyn/common/error.hpp"
 
@@ -187,6 +188,7 @@ SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOpt
   // (their own bookkeeping is a third of a run at these sizes); the solvers' vectors are
   // clones of this one and inherit the setting
   N_VEnableFusedOps_Serial(y_, SUNTRUE);
+  use_compiled_vector_ops(y_);
   N_VConst(0.0, y_);
 }
 
