@@ -38,6 +38,7 @@ add_library(sepdyn
   sim/system.cpp
   sim/integrator.cpp
   sim/vector_ops.cpp
+  sim/dense_lu_solver.cpp
   sim/cvode_integrator.cpp
   sim/arkode_integrator.cpp
   sim/rk4_integrator.cpp
@@ -69,5 +70,5 @@ target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE $
 target_link_libraries(sepdyn
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE sepdyn_options SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
+          SUNDIALS::sunmatrixdense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER ${SLICOT_LIBRARY})

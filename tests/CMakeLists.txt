@@ -50,11 +50,21 @@ target_include_directories(erk_order_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
 target_link_libraries(erk_order_test PRIVATE sepdyn_test_support GTest::gtest_main
                       SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 gtest_discover_tests(erk_order_test DISCOVERY_TIMEOUT 60)
-add_executable(vector_ops_test sim/vector_ops_test.cpp)
+add_executable(vector_ops_test sim/vector_ops_test.cpp $<TARGET_OBJECTS:sepdyn_alloc_counter>)
 target_include_directories(vector_ops_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
 target_link_libraries(vector_ops_test PRIVATE sepdyn_test_support GTest::gtest_main
                       SUNDIALS::nvecserial_shared)
 gtest_discover_tests(vector_ops_test DISCOVERY_TIMEOUT 60)
+add_executable(dense_lu_solver_test sim/dense_lu_solver_test.cpp
+               $<TARGET_OBJECTS:sepdyn_alloc_counter>)
+target_include_directories(dense_lu_solver_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+target_link_libraries(dense_lu_solver_test PRIVATE sepdyn_test_support GTest::gtest_main
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+                      SUNDIALS::sunmatrixdense_shared)
+gtest_discover_tests(dense_lu_solver_test DISCOVERY_TIMEOUT 60)
+foreach(name vector_ops_test dense_lu_solver_test)
+  target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+endforeach()
 
 add_test(NAME cli_run_default COMMAND sepdyn_cli run -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_run_default PROPERTIES PASS_REGULAR_EXPRESSION "foot3: shear")

@@ -1,8 +1,9 @@
-// CVODE (SUNDIALS): Adams with fixed-point iteration, or BDF with Newton and a dense Jacobian.
+// CVODE (SUNDIALS): Adams with fixed-point iteration, or BDF with Newton and a dense Jacobian
+// (difference quotients; factored by Eigen, dense_lu_solver.hpp).
 
+#include "dense_lu_solver.hpp"
 #include "integrators.hpp"
 #include <cvode/cvode.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -32,7 +33,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
     }
     if (bdf) {
       matrix_ = SUNDenseMatrix(n_, n_, sun_);
-      linear_ = SUNLinSol_Dense(y_, matrix_, sun_);
+      linear_ = make_dense_lu_solver(n_, sun_);  // SUNLinSol_Dense, but optimised
       SEPDYN_DEMAND(CVodeSetLinearSolver(mem_, linear_, matrix_) == CV_SUCCESS);
     } else {
       nonlinear_ = SUNNonlinSol_FixedPoint(y_, 0, sun_);

@@ -1,7 +1,7 @@
 // sepdyn's serial vector operations (src/sim/vector_ops.hpp) against SUNDIALS' own: the same
 // results on random vectors of several lengths, in place and out of place, and a clone carries
-// them. They do the same arithmetic in the same order, so the agreement is to the last bit but
-// for the norm (Eigen sums its squares in another order).
+// them, and they allocate nothing. They do the same arithmetic in the same order, so the agreement
+// is to the last bit but for the norm (Eigen sums its squares in another order).
 
 #include "vector_ops.hpp"
 
@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "support/alloc_counter.hpp"
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 
@@ -141,6 +143,24 @@ TEST_P(VectorOps, ScaleAddMultiAgreesWithSundials) {
   N_VScaleAddMulti(3, a, x, Y.data(), Y.data());
   N_VScaleAddMulti_Serial(3, a, x, Y_ref.data(), Y_ref.data());
   for (int i = 0; i < 3; ++i) expect_equal(Y[i], Y_ref[i]);
+}
+
+TEST_P(VectorOps, AllocateNothing) {
+  N_Vector x = random(), y = random(), z = random();
+  N_Vector X[] = {x, y, z};
+  double c[] = {0.5, 0.25, -1.0};
+  test::AllocationCounter counter;
+  N_VLinearSum(1.0, x, 2.0, y, z);
+  N_VLinearCombination(3, c, X, z);
+  N_VScaleAddMulti(2, c, x, X + 1, X + 1);
+  EXPECT_GT(N_VWrmsNorm(x, y), 0.0);
+  const long during = counter.count();
+  // the counter is live for what these could allocate: Eigen's storage (SUNDIALS' own mallocs,
+  // inside its shared libraries, are outside its reach)
+  Eigen::VectorXd probe(64);
+  probe.setZero();
+  EXPECT_EQ(during, 0);
+  EXPECT_GE(counter.count(), 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, VectorOps, ::testing::Values(1, 10, 13, 37));

@@ -1,0 +1,123 @@
+// The dense direct solver CVODE's BDF uses (src/sim/dense_lu_solver.hpp) against SUNDIALS' own
+// SUNLinSol_Dense: the same solutions of random well-conditioned systems, in place and out of
+// place, repeated solves after one set-up, a recoverable failure on a singular matrix, and no
+// heap allocation in set-up or solve.
+
+#include "dense_lu_solver.hpp"
+
+#include <random>
+
+#include "support/alloc_counter.hpp"
+#include <gtest/gtest.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace sepdyn::detail {
+namespace {
+
+class DenseLuSolver : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override {
+    SUNContext_Create(nullptr, &context_);
+    const int n = GetParam();
+    x_ = N_VNew_Serial(n, context_);
+    b_ = N_VNew_Serial(n, context_);
+    reference_x_ = N_VNew_Serial(n, context_);
+    A_ = SUNDenseMatrix(n, n, context_);
+    A_copy_ = SUNDenseMatrix(n, n, context_);
+    ours_ = make_dense_lu_solver(n, context_);
+    theirs_ = SUNLinSol_Dense(x_, A_copy_, context_);
+  }
+  void TearDown() override {
+    SUNLinSolFree(ours_);
+    SUNLinSolFree(theirs_);
+    SUNMatDestroy(A_);
+    SUNMatDestroy(A_copy_);
+    N_VDestroy(x_);
+    N_VDestroy(b_);
+    N_VDestroy(reference_x_);
+    SUNContext_Free(&context_);
+  }
+  // I - gamma J as CVODE forms it, J random: non-symmetric, pivoting needed for large gamma
+  void random_matrix(double gamma) {
+    const int n = GetParam();
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) SM_ELEMENT_D(A_, i, j) = (i == j ? 1.0 : 0.0) - gamma * u(rng_);
+    }
+    SUNMatCopy(A_, A_copy_);  // SUNLinSol_Dense factors in place
+  }
+  void random_rhs() {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < GetParam(); ++i) NV_Ith_S(b_, i) = u(rng_);
+  }
+  SUNContext context_ = nullptr;
+  N_Vector x_ = nullptr, b_ = nullptr, reference_x_ = nullptr;
+  SUNMatrix A_ = nullptr, A_copy_ = nullptr;
+  SUNLinearSolver ours_ = nullptr, theirs_ = nullptr;
+  std::mt19937 rng_{3};
+};
+
+TEST_P(DenseLuSolver, SolvesAsSundialsDenseSolverDoes) {
+  const int n = GetParam();
+  EXPECT_EQ(SUNLinSolGetType(ours_), SUNLINEARSOLVER_DIRECT);
+  for (const double gamma : {0.01, 0.5, 10.0}) {
+    random_matrix(gamma);
+    ASSERT_EQ(SUNLinSolSetup(ours_, A_), SUNLS_SUCCESS);
+    ASSERT_EQ(SUNLinSolSetup(theirs_, A_copy_), SUNLS_SUCCESS);
+    for (int repeat = 0; repeat < 3; ++repeat) {  // one set-up, several Newton iterations
+      random_rhs();
+      ASSERT_EQ(SUNLinSolSolve(ours_, A_, x_, b_, 0.0), SUNLS_SUCCESS);
+      N_VScale(1.0, b_, reference_x_);
+      ASSERT_EQ(SUNLinSolSolve(theirs_, A_copy_, reference_x_, reference_x_, 0.0), SUNLS_SUCCESS);
+      const double scale = N_VMaxNorm(reference_x_);
+      for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(NV_Ith_S(x_, i), NV_Ith_S(reference_x_, i), 1e-13 * scale) << i;
+      // the residual, against the matrix as CVODE left it (ours does not overwrite it)
+      for (int i = 0; i < n; ++i) {
+        double r = -NV_Ith_S(b_, i);
+        for (int j = 0; j < n; ++j) r += SM_ELEMENT_D(A_, i, j) * NV_Ith_S(x_, j);
+        EXPECT_NEAR(r, 0.0, 1e-13 * (1.0 + gamma) * scale);
+      }
+      // in place: x = b on entry
+      N_VScale(1.0, b_, x_);
+      ASSERT_EQ(SUNLinSolSolve(ours_, A_, x_, x_, 0.0), SUNLS_SUCCESS);
+      for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(NV_Ith_S(x_, i), NV_Ith_S(reference_x_, i), 1e-13 * scale) << i;
+    }
+  }
+}
+
+TEST_P(DenseLuSolver, ASingularMatrixFailsRecoverably) {
+  const int n = GetParam();
+  random_matrix(0.5);
+  for (int i = 0; i < n; ++i) SM_ELEMENT_D(A_, i, n - 1) = 0.0;  // a zero column
+  EXPECT_EQ(SUNLinSolSetup(ours_, A_), SUNLS_LUFACT_FAIL);  // > 0: CVODE retries a smaller step
+  EXPECT_EQ(SUNLinSolLastFlag(ours_), n);
+  random_matrix(0.5);
+  EXPECT_EQ(SUNLinSolSetup(ours_, A_), SUNLS_SUCCESS);
+  EXPECT_EQ(SUNLinSolLastFlag(ours_), 0);
+}
+
+TEST_P(DenseLuSolver, SetUpAndSolveAllocateNothing) {
+  random_matrix(0.5);
+  random_rhs();
+  test::AllocationCounter counter;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(SUNLinSolSetup(ours_, A_), SUNLS_SUCCESS);
+    ASSERT_EQ(SUNLinSolSolve(ours_, A_, x_, b_, 0.0), SUNLS_SUCCESS);
+    ASSERT_EQ(SUNLinSolSolve(ours_, A_, x_, x_, 0.0), SUNLS_SUCCESS);
+  }
+  const long during = counter.count();
+  // the counter is live for what this could allocate: Eigen's storage
+  SUNLinearSolver another = make_dense_lu_solver(GetParam(), context_);
+  EXPECT_EQ(during, 0);
+  EXPECT_GE(counter.count(), 1);
+  SUNLinSolFree(another);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, DenseLuSolver, ::testing::Values(1, 10, 13, 40));
+
+}  // namespace
+}  // namespace sepdyn::detail
