@@ -113,22 +113,25 @@ bool RhsContext::holds(double t, const double* x) const {
   return holds_evaluation && same_point(t, x, evaluated_t, evaluated_x.data(), evaluated_x.size());
 }
 
-RecentDerivatives::RecentDerivatives(Eigen::Index state_size)
-    : x_(state_size, kSize), xdot_(state_size, kSize) {}
+RecentDerivatives::RecentDerivatives(Eigen::Index state_size, Eigen::Index num_events)
+    : x_(state_size, kSize), xdot_(state_size, kSize), events_(num_events, kSize) {}
 
-const double* RecentDerivatives::find(double t, const double* x) const {
+int RecentDerivatives::find(double t, const double* x) const {
   const Eigen::Index n = x_.rows();
   for (int k = 0; k < count_; ++k) {
-    if (same_point(t, x, t_[k], x_.col(k).data(), n)) return xdot_.col(k).data();
+    if (same_point(t, x, t_[k], x_.col(k).data(), n)) return k;
   }
-  return nullptr;
+  return -1;
 }
 
-void RecentDerivatives::insert(double t, const double* x, const double* xdot) {
-  const Eigen::Index n = x_.rows();
+void RecentDerivatives::insert(double t,
+                               const double* x,
+                               const double* xdot,
+                               const double* events) {
   t_[next_] = t;
-  std::copy_n(x, n, x_.col(next_).data());
-  std::copy_n(xdot, n, xdot_.col(next_).data());
+  std::copy_n(x, x_.rows(), x_.col(next_).data());
+  std::copy_n(xdot, xdot_.rows(), xdot_.col(next_).data());
+  std::copy_n(events, events_.rows(), events_.col(next_).data());
   next_ = (next_ + 1) % kSize;
   count_ = std::min(count_ + 1, kSize);
 }
@@ -144,6 +147,12 @@ bool evaluate_at(RhsContext& context, double t, const double* x) {
 }
 
 int evaluate_events(RhsContext& context, double t, const double* x, double* g) {
+  if (!context.holds(t, x)) {
+    if (const int k = context.recent.find(t, x); k >= 0) {
+      std::copy_n(context.recent.events(k), context.event_values.size(), g);
+      return 0;
+    }
+  }
   if (!evaluate_at(context, t, x)) {
     context.message = describe_failure(context, t);
     return -1;
@@ -164,13 +173,15 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   // a non-finite value in a trial step may be the step's fault; many within one output
   // interval are the model's (a solver would otherwise creep up to the bad time step by step)
   constexpr int kMaxRetries = 20;
-  if (const double* held = context.recent.find(t, x)) {
-    std::copy_n(held, context.scratch.size(), xdot);
+  if (const int k = context.recent.find(t, x); k >= 0) {
+    std::copy_n(context.recent.derivative(k), context.scratch.size(), xdot);
     return 0;
   }
   if (evaluate_at(context, t, x)) {
     std::copy_n(context.scratch.data(), context.scratch.size(), xdot);
-    context.recent.insert(t, x, xdot);
+    if (context.event_values.size() > 0)  // no unilateral contact: no event functions
+      context.system.events(context.workspace, context.event_values.data());
+    context.recent.insert(t, x, xdot, context.event_values.data());
     return 0;
   }
   context.failed_at = t;

@@ -11,22 +11,26 @@
 
 namespace sepdyn::detail {
 
-/// The last few right-hand sides the solver asked for, by (t, x). ARKODE's Hermite interpolant
-/// of degree 4 or 5 evaluates the right-hand side at two interior points of the step, and does
-/// so again for each output time and each root check in that step (measured: 8 evaluations per
-/// output with Verner 6(5)); these repeats are answered from here.
+/// The last few right-hand sides the solver asked for, by (t, x), with the event functions there.
+/// ARKODE's Hermite interpolant of degree 4 or 5 evaluates the right-hand side at interior points
+/// of the step, and does so again for each output time and each root check in that step
+/// (measured: 8 evaluations per output with Verner 6(5)); these repeats are answered from here.
+/// So are the event checks at the end of a step, whose point is its last stage's
+/// (vector_ops.cpp, linear_combination).
 class RecentDerivatives {
  public:
-  explicit RecentDerivatives(Eigen::Index state_size);
-  /// x' held for exactly (t, x), or null.
-  const double* find(double t, const double* x) const;
-  void insert(double t, const double* x, const double* xdot);
+  RecentDerivatives(Eigen::Index state_size, Eigen::Index num_events);
+  /// The entry held for exactly (t, x), or -1.
+  int find(double t, const double* x) const;
+  const double* derivative(int entry) const { return xdot_.col(entry).data(); }
+  const double* events(int entry) const { return events_.col(entry).data(); }
+  void insert(double t, const double* x, const double* xdot, const double* events);
   void clear() { count_ = 0; }
 
  private:
   static constexpr int kSize = 4;
   double t_[kSize] = {};
-  Eigen::MatrixXd x_, xdot_;  // one column per entry
+  Eigen::MatrixXd x_, xdot_, events_;  // one column per entry
   int count_ = 0, next_ = 0;
 };
 
@@ -37,7 +41,8 @@ struct RhsContext {
         workspace(s.make_workspace()),
         scratch(s.state_size()),
         evaluated_x(s.state_size()),
-        recent(s.state_size()),
+        event_values(s.num_events()),
+        recent(s.state_size(), s.num_events()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
   Workspace workspace;
@@ -48,7 +53,8 @@ struct RhsContext {
   bool holds_evaluation = false;
   double evaluated_t = 0.0;
   Eigen::VectorXd evaluated_x;
-  RecentDerivatives recent;  // earlier points, for the solver's right-hand-side calls
+  Eigen::VectorXd event_values;  // the event functions of the last evaluation, for `recent`
+  RecentDerivatives recent;      // earlier points, for the solver's right-hand-side and event calls
   bool holds(double t, const double* x) const;
   std::vector<int> events;  // roots found at the last event
   double failed_at = 0.0;

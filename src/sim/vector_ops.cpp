@@ -43,7 +43,11 @@ double weighted_rms_norm(N_Vector x, N_Vector w) {
 }
 
 // z = sum c_i X_i. The solvers update in place (z is one of the X_i, so far always X_0): the
-// terms in z are applied first, as one scaling, and the others added after.
+// terms in z are applied first, as one scaling, and the others added after. Out of place, a term
+// with coefficient 1 is taken first, then the others in order: ERKStep forms its last stage as
+// y_n + h sum a_sj F_j and the step's solution as h sum b_j F_j + y_n, and with a last row
+// a_s = b (first same as last) this makes the two equal to the bit, so the event functions at
+// the step's end find the stage's evaluation and are not evaluated again.
 int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
   Map zd = data(z);
   bool in_place = false;
@@ -54,15 +58,21 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
       c_z += c[i];
     }
   }
-  int i = 0;
+  int first = -1;  // the term already in z
   if (in_place) {
     if (c_z != 1.0) zd *= c_z;
   } else {
-    zd = c[0] * data(X[0]);
-    i = 1;
+    first = 0;
+    for (int i = 0; i < nvec; ++i) {
+      if (c[i] == 1.0) {
+        first = i;
+        break;
+      }
+    }
+    zd = c[first] * data(X[first]);
   }
-  for (; i < nvec; ++i) {
-    if (NV_DATA_S(X[i]) != zd.data()) zd += c[i] * data(X[i]);
+  for (int i = 0; i < nvec; ++i) {
+    if (i != first && NV_DATA_S(X[i]) != zd.data()) zd += c[i] * data(X[i]);
   }
   return 0;
 }

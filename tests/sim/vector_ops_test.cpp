@@ -1,7 +1,8 @@
 // sepdyn's serial vector operations (src/sim/vector_ops.hpp) against SUNDIALS' own: the same
 // results on random vectors of several lengths, in place and out of place, and a clone carries
 // them, and they allocate nothing. They do the same arithmetic in the same order, so the agreement
-// is to the last bit but for the norm (Eigen sums its squares in another order).
+// is to the last bit, but for the norm (Eigen sums its squares in another order) and a linear
+// combination with a coefficient 1 after its first term (taken first, on purpose).
 
 #include "vector_ops.hpp"
 
@@ -118,6 +119,36 @@ TEST_P(VectorOps, LinearCombinationsAgreeWithSundials) {
       expect_equal(X[0], X_ref[0]);
     }
   }
+}
+
+TEST_P(VectorOps, ATermWithCoefficientOneIsTakenFirst) {
+  // ERKStep's last stage y_n + h sum b_j F_j and its solution h sum b_j F_j + 0 F_s + y_n (a
+  // first-same-as-last table): equal to the bit, so the event check at the step's end finds the
+  // stage's evaluation (SUNDIALS' own order gives a different rounding)
+  const double h = 0.0271828;
+  std::vector<double> b = {0.1, 0.35, -0.2, 0.45, 0.3};
+  std::vector<N_Vector> F;
+  for (int j = 0; j < 5; ++j) F.push_back(random());
+  N_Vector y = random(), F_last = random(), stage = random(), solution = random();
+  std::vector<double> c_stage = {1.0}, c_solution;
+  std::vector<N_Vector> X_stage = {y}, X_solution;
+  for (int j = 0; j < 5; ++j) {
+    c_stage.push_back(h * b[j]);
+    X_stage.push_back(F[j]);
+    c_solution.push_back(h * b[j]);
+    X_solution.push_back(F[j]);
+  }
+  c_solution.push_back(0.0);
+  X_solution.push_back(F_last);
+  c_solution.push_back(1.0);
+  X_solution.push_back(y);
+  N_VLinearCombination(6, c_stage.data(), X_stage.data(), stage);
+  N_VLinearCombination(7, c_solution.data(), X_solution.data(), solution);
+  expect_equal(solution, stage);
+  // against SUNDIALS' order, to rounding
+  N_Vector reference = random();
+  N_VLinearCombination_Serial(7, c_solution.data(), X_solution.data(), reference);
+  expect_equal(solution, reference, 1e-15 * N_VMaxNorm(reference));
 }
 
 TEST_P(VectorOps, ALinearCombinationIntoAnyOfItsTermsIsExact) {
