@@ -147,7 +147,7 @@ bool evaluate_at(RhsContext& context, double t, const double* x) {
 }
 
 int evaluate_events(RhsContext& context, double t, const double* x, double* g) {
-  if (!context.holds(t, x)) {
+  if (context.event_values.size() > 0 && !context.holds(t, x)) {
     if (const int k = context.recent.find(t, x); k >= 0) {
       std::copy_n(context.recent.events(k), context.event_values.size(), g);
       return 0;
@@ -179,7 +179,7 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   }
   if (evaluate_at(context, t, x)) {
     std::copy_n(context.scratch.data(), context.scratch.size(), xdot);
-    if (context.event_values.size() > 0)  // no unilateral contact: no event functions
+    if (context.event_values.size() > 0)  // remembered only where they are asked for again
       context.system.events(context.workspace, context.event_values.data());
     context.recent.insert(t, x, xdot, context.event_values.data());
     return 0;
@@ -192,7 +192,9 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
 }
 
 SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOptions& options)
-    : context_(system), options_(options), n_(system.state_size()) {
+    : context_(system, options.kind == IntegratorKind::ArkodeErk),
+      options_(options),
+      n_(system.state_size()) {
   SEPDYN_DEMAND(SUNContext_Create(nullptr, &sun_) == 0);
   y_ = N_VNew_Serial(n_, sun_);
   // fused vector operations: one pass for what the solvers otherwise do in several calls

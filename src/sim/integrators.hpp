@@ -36,13 +36,16 @@ class RecentDerivatives {
 
 /// The system and its scratch space, shared by the SUNDIALS callbacks.
 struct RhsContext {
-  RhsContext(const System& s)
+  /// remember_events: keep the event functions with each remembered right-hand side (ARKODE,
+  /// whose event check at a step's end is the point of the step's last stage; the other
+  /// solvers never ask for a remembered point's events, so they do not pay for them).
+  RhsContext(const System& s, bool remember_events)
       : system(s),
         workspace(s.make_workspace()),
         scratch(s.state_size()),
         evaluated_x(s.state_size()),
-        event_values(s.num_events()),
-        recent(s.state_size(), s.num_events()),
+        event_values(remember_events ? s.num_events() : 0),
+        recent(s.state_size(), event_values.size()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
   Workspace workspace;
@@ -53,7 +56,7 @@ struct RhsContext {
   bool holds_evaluation = false;
   double evaluated_t = 0.0;
   Eigen::VectorXd evaluated_x;
-  Eigen::VectorXd event_values;  // the event functions of the last evaluation, for `recent`
+  Eigen::VectorXd event_values;  // the last evaluation's event functions, for `recent` (or empty)
   RecentDerivatives recent;      // earlier points, for the solver's right-hand-side and event calls
   bool holds(double t, const double* x) const;
   std::vector<int> events;  // roots found at the last event

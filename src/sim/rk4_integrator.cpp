@@ -17,7 +17,7 @@ constexpr int kBisections = 60;
 class Rk4Integrator final : public Integrator {
  public:
   Rk4Integrator(const System& system, const IntegratorOptions& options)
-      : context_(system), step_(options.fixed_step) {
+      : context_(system, false), step_(options.fixed_step) {
     const auto n = system.state_size();
     for (auto* v : {&x_, &k1_, &k2_, &k3_, &k4_, &tmp_, &trial_}) v->setZero(n);
     const auto ne = system.num_events();
