@@ -7,73 +7,73 @@
 namespace sepdyn {
 namespace {
 
-// Small dense LDL^T (L unit lower) with compile-time sizes. Eigen's LLT, even on fixed-size
-// matrices, solves matrix right-hand sides through its blocked triangular kernels, whose set-up
-// dominates at N <= 8 (measured: 0.45 us of a 0.9 us right-hand side); these loops unroll
-// completely (GCC leaves triangular loops rolled unless told). LDL^T rather than LL^T: a
-// factorisation at these sizes is bound by the latency of its chain of pivots, and LDL^T's chain
-// has one division per pivot where LL^T's has a square root and a division; the substitutions with
-// a unit L divide nothing.
+// Small dense LDL^T (L unit lower) with compile-time sizes, in scalar loops on plain arrays.
+// Eigen's LLT, even on fixed-size matrices, solves matrix right-hand sides through its blocked
+// triangular kernels, whose set-up dominates at N <= 8 (measured: 0.45 us of a 0.9 us right-hand
+// side), and its fixed-size products form whole matrices where Eq. 8 needs one triangle; these
+// loops unroll completely (GCC leaves triangular loops rolled unless told). LDL^T rather than
+// LL^T: one division per pivot instead of a square root and a division, and the substitutions
+// with a unit L divide nothing.
 template <int N>
 struct SmallLdlt {
-  Eigen::Matrix<double, N, N> L;  // strictly lower triangle (unit diagonal implied)
-  Eigen::Matrix<double, N, 1> pivot, inverse_pivot;  // D and D^-1
+  double l[N][N];  // l[i][k], k < i: the strictly lower triangle, by rows
+  double inverse_pivot[N];
 
-  // false unless every pivot is positive (A symmetric positive definite)
-  bool factor(const Eigen::Matrix<double, N, N>& A) {
-    L = A;
-    Eigen::Matrix<double, N, 1> t = Eigen::Matrix<double, N, 1>::Zero();  // row j of L times D
+  // a(i, j) for j <= i: the lower triangle of a symmetric matrix. false unless every pivot is
+  // positive (the matrix is positive definite)
+  template <typename Lower>
+  bool factor(const Lower& a) {
+    double t[N];  // row j of L times D
 #pragma GCC unroll 8
     for (int j = 0; j < N; ++j) {
-      double d = L(j, j);
+      double d = a(j, j);
 #pragma GCC unroll 8
       for (int k = 0; k < j; ++k) {
-        t[k] = L(j, k) * pivot[k];
-        d -= L(j, k) * t[k];
+        t[k] = l[j][k] * pivot[k];
+        d -= l[j][k] * t[k];
       }
       if (!(d > 0.0)) return false;
       pivot[j] = d;
       inverse_pivot[j] = 1.0 / d;
 #pragma GCC unroll 8
       for (int i = j + 1; i < N; ++i) {
-        double v = L(i, j);
+        double v = a(i, j);
 #pragma GCC unroll 8
-        for (int k = 0; k < j; ++k) v -= L(i, k) * t[k];
-        L(i, j) = v * inverse_pivot[j];
+        for (int k = 0; k < j; ++k) v -= l[i][k] * t[k];
+        l[i][j] = v * inverse_pivot[j];
       }
     }
     return true;
   }
-  // b = L^-1 b, for each column
-  template <int K>
-  void forward(Eigen::Matrix<double, N, K>& b) const {
+  // b = L^-1 b
+  void forward(double* b) const {
 #pragma GCC unroll 8
-    for (int c = 0; c < K; ++c) {
+    for (int i = 1; i < N; ++i) {
+      double v = b[i];
 #pragma GCC unroll 8
-      for (int i = 1; i < N; ++i) {
-        double v = b(i, c);
-#pragma GCC unroll 8
-        for (int k = 0; k < i; ++k) v -= L(i, k) * b(k, c);
-        b(i, c) = v;
-      }
+      for (int k = 0; k < i; ++k) v -= l[i][k] * b[k];
+      b[i] = v;
     }
   }
   // b = L^-T D^-1 b
-  void backward(Eigen::Matrix<double, N, 1>& b) const {
+  void backward(double* b) const {
 #pragma GCC unroll 8
     for (int i = N - 1; i >= 0; --i) {
       double v = b[i] * inverse_pivot[i];
 #pragma GCC unroll 8
-      for (int k = i + 1; k < N; ++k) v -= L(k, i) * b[k];
+      for (int k = i + 1; k < N; ++k) v -= l[k][i] * b[k];
       b[i] = v;
     }
   }
+
+ private:
+  double pivot[N];
 };
 
 // fixed sizes: N dynamic coordinates, R constraint rows. With M = L D L^T, V = L^-1 J^T and
-// g = L^-1 f: the Schur complement J M^-1 J^T = V^T D^-1 V, J M^-1 f = V^T D^-1 g, and the
-// accelerations M^-1 (f + J^T lambda) = L^-T D^-1 (g + V lambda): R + 1 forward substitutions
-// and one backward.
+// g = L^-1 f: the Schur complement J M^-1 J^T = V^T D^-1 V (one triangle formed), J M^-1 f =
+// V^T D^-1 g, and the accelerations M^-1 (f + J^T lambda) = L^-T D^-1 (g + V lambda): R + 1
+// forward substitutions and one backward.
 template <int N, int R>
 SolveStatus solve_small(const Eigen::Matrix<double, N, N>& mass,
                         const Eigen::Matrix<double, N, 1>& force,
@@ -81,25 +81,54 @@ SolveStatus solve_small(const Eigen::Matrix<double, N, N>& mass,
                         const Eigen::Matrix<double, R, 1>& rhs,
                         ConstrainedData& out) {
   SmallLdlt<N> M;
-  if (!M.factor(mass)) return SolveStatus::MassMatrixNotPositiveDefinite;
-  Eigen::Matrix<double, N, 1> g = force;
+  if (!M.factor([&](int i, int j) { return mass(i, j); })) {
+    return SolveStatus::MassMatrixNotPositiveDefinite;
+  }
+  double g[N];
+#pragma GCC unroll 8
+  for (int i = 0; i < N; ++i) g[i] = force[i];
   M.forward(g);
+  out.lambda.resize(R);
   if constexpr (R > 0) {
-    Eigen::Matrix<double, N, R> V = jacobian.transpose();
-    M.forward(V);
-    const Eigen::Matrix<double, N, R> DV = M.inverse_pivot.asDiagonal() * V;
+    double v[R][N];   // column r of V, i.e. L^-1 times row r of J
+    double dv[R][N];  // D^-1 V
+#pragma GCC unroll 8
+    for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 8
+      for (int i = 0; i < N; ++i) v[r][i] = jacobian(r, i);
+      M.forward(v[r]);
+#pragma GCC unroll 8
+      for (int i = 0; i < N; ++i) dv[r][i] = M.inverse_pivot[i] * v[r][i];
+    }
+    double lambda[R];
+#pragma GCC unroll 8
+    for (int r = 0; r < R; ++r) {
+      double b = rhs[r];
+#pragma GCC unroll 8
+      for (int i = 0; i < N; ++i) b += dv[r][i] * g[i];
+      lambda[r] = -b;
+    }
     SmallLdlt<R> S;
-    if (!S.factor(V.transpose() * DV)) return SolveStatus::ConstraintsSingular;
-    Eigen::Matrix<double, R, 1> lambda = -(DV.transpose() * g + rhs);
+    const auto schur = [&](int r, int c) {
+      double s = 0.0;
+#pragma GCC unroll 8
+      for (int i = 0; i < N; ++i) s += v[r][i] * dv[c][i];
+      return s;
+    };
+    if (!S.factor(schur)) return SolveStatus::ConstraintsSingular;
     S.forward(lambda);
     S.backward(lambda);
-    g += V * lambda;
-    out.lambda = lambda;
-  } else {
-    out.lambda.resize(0);
+#pragma GCC unroll 8
+    for (int r = 0; r < R; ++r) {
+      out.lambda[r] = lambda[r];
+#pragma GCC unroll 8
+      for (int i = 0; i < N; ++i) g[i] += v[r][i] * lambda[r];
+    }
   }
   M.backward(g);
-  out.free_acceleration = g;
+  out.free_acceleration.resize(N);
+#pragma GCC unroll 8
+  for (int i = 0; i < N; ++i) out.free_acceleration[i] = g[i];
   return SolveStatus::Ok;
 }
 
