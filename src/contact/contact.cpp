@@ -82,8 +82,6 @@ void contact_kinematics_n(const Model& model,
   const auto base_jacobian = view<N>(base.origin_jacobian);
   // relative position d = p_P - o_B and velocity in S
   const Vector2 d = out.point.position - base.origin;
-  const Vector2 dv = out.point.velocity - base_jacobian * view<N>(data.qd.data(), n);
-  const double w = base.omega;
   // contact frame axes in S: rows of E = [t n]^T R_B^T
   Eigen::Matrix2d E;
   E.row(0) = base.rotate(contact.tangent).transpose();
@@ -91,12 +89,22 @@ void contact_kinematics_n(const Model& model,
   const Vector2 q_base(contact.tangent.dot(contact.spec.base_point),
                        contact.normal.dot(contact.spec.base_point));
   out.gap = E * d - q_base;
+  out.jacobian.resize(2, n);  // fixed capacity: no allocation
+  if (base_body.dependencies.empty()) {
+    // a base that does not move in the plane (still, or only spinning about the vertical): its
+    // origin's Jacobian, bias and angular velocity are zero, and so are their terms below
+    view<N>(out.jacobian).noalias() = E * view<N>(out.point.jacobian);
+    out.gap_rate = E * out.point.velocity;
+    out.bias = E * out.point.bias;
+    return;
+  }
+  const Vector2 dv = out.point.velocity - base_jacobian * view<N>(data.qd.data(), n);
+  const double w = base.omega;
   // J = E [(J_P - J_OB) - S d a_B^T]
   Eigen::Matrix<double, 2, N, 0, 2, (N > 0 ? N : kMaxCoordinates)> rel =
       view<N>(out.point.jacobian) - base_jacobian;
   const Vector2 sd = perp(d);
   for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
-  out.jacobian.resize(2, n);  // fixed capacity: no allocation
   view<N>(out.jacobian).noalias() = E * rel;
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
   out.gap_rate = E * (dv - w * sd);

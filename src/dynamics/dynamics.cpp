@@ -1,33 +1,45 @@
 #include "sepdyn/dynamics/dynamics.hpp"
 
+#include "../common/fixed_size.hpp"
+
 namespace sepdyn {
+
+namespace {
+
+// M's strictly upper triangle from its lower one, at a compile-time size (unrolled)
+template <int N>
+void mirror_lower(MatrixN& M) {
+  Eigen::Map<Eigen::Matrix<double, N, N>> m(M.data(), M.rows(), M.cols());
+  for (int c = 0; c < m.cols(); ++c) {
+    for (int r = c + 1; r < m.rows(); ++r) m(c, r) = m(r, c);
+  }
+}
+
+}  // namespace
 
 const MatrixN& mass_matrix(const Model& model, Data& data) {
   MatrixN& M = data.mass_matrix;
   M.setZero();
+  const auto n = M.rows();
+  double* lower = M.data();  // M(r, c) = lower[r + n c]; the lower triangle, mirrored at the end
   const auto& bodies = model.bodies();
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
-    const Matrix2N& J = data.bodies[b].com_jacobian;
-    // M += m J^T J + I a a^T over the columns the body depends on (the others are zero;
-    // angle_terms are among them): each pair once, written to both triangles
-    const auto& deps = body.dependencies;
-    const std::size_t nd = deps.size();
-    for (std::size_t a = 0; a < nd; ++a) {
-      const int i = deps[a];
-      const double a0 = body.mass * J(0, i), a1 = body.mass * J(1, i);
-      M(i, i) += a0 * J(0, i) + a1 * J(1, i);
-      for (std::size_t c = a + 1; c < nd; ++c) {
-        const int j = deps[c];
-        const double mij = a0 * J(0, j) + a1 * J(1, j);
-        M(i, j) += mij;
-        M(j, i) += mij;
-      }
+    // m J^T J over the pairs of columns the body depends on (the others are zero), from a
+    // list of offsets made once with the model: loops over the dependencies cost more in
+    // index arithmetic than in products
+    const double* J = data.bodies[b].com_jacobian.data();
+    const double m = body.mass;
+    for (const MassPair& p : body.mass_pairs) {
+      lower[p.entry] += m * (J[p.column_i] * J[p.column_j] + J[p.column_i + 1] * J[p.column_j + 1]);
     }
     for (const auto& [i, ci] : body.angle_terms) {
-      for (const auto& [j, cj] : body.angle_terms) M(i, j) += body.inertia * ci * cj;
+      for (const auto& [j, cj] : body.angle_terms) {
+        if (i >= j) M(i, j) += body.inertia * ci * cj;
+      }
     }
   }
+  detail::with_size(static_cast<int>(n), [&](auto N) { mirror_lower<decltype(N)::value>(M); });
   for (const BaseCoordinate& c : model.base_coordinates()) M(c.index, c.index) += c.spec.inertia;
   if (model.has_spin()) {
     M(model.spin_index(), model.spin_index()) += spin_moment_of_inertia(model, data);

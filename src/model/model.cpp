@@ -359,6 +359,10 @@ Model ModelBuilder::build() const {
       }
     }
     body.dependencies.assign(deps.begin(), deps.end());
+    for (auto i = deps.begin(); i != deps.end(); ++i) {
+      for (auto j = i; j != deps.end(); ++j)
+        body.mass_pairs.push_back({2 * *i, 2 * *j, *j + n * *i});
+    }
   }
 
   // points

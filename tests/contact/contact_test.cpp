@@ -1,4 +1,5 @@
-// Contact gap kinematics against finite differences, on a base that translates and tilts.
+// Contact gap kinematics against finite differences, on a base that translates and tilts and
+// on one that only spins.
 
 #include "sepdyn/contact/contact.hpp"
 
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/model/paper_biped.hpp"
 
 namespace sepdyn {
 namespace {
@@ -35,9 +37,8 @@ void gap(const Model& model,
   contact_kinematics(model, data, c, out);
 }
 
-TEST(ContactKinematics, GapDerivativesMatchFiniteDifferences) {
-  const Model model = test::feature_model();
-  const Contact c = compile_contacts(model, {tip_contact()}).front();
+// the gap's Jacobian and Jdot qd against central differences, its rate against J qd
+void expect_gap_derivatives_match_finite_differences(const Model& model, const Contact& c) {
   const int n = model.num_coordinates();
   const Eigen::VectorXd q = test::random_vector(n, 5, 1.0);
   const Eigen::VectorXd qd = test::random_vector(n, 6, 1.5);
@@ -67,6 +68,26 @@ TEST(ContactKinematics, GapDerivativesMatchFiniteDifferences) {
   EXPECT_TRUE(MatrixNear(k.jacobian, J_fd, 1e-8));
   EXPECT_TRUE(MatrixNear(k.bias, bias_fd, 1e-8));
   EXPECT_TRUE(MatrixNear(k.gap_rate, k.jacobian * qd, 1e-12));
+}
+
+TEST(ContactKinematics, GapDerivativesMatchFiniteDifferences) {
+  const Model model = test::feature_model();
+  ASSERT_FALSE(model.bodies()[0].dependencies.empty());  // the base moves in the plane
+  expect_gap_derivatives_match_finite_differences(model,
+                                                  compile_contacts(model, {tip_contact()}).front());
+}
+
+// a base that only spins about the vertical does not move in the plane: contact_kinematics
+// then skips the base's terms, which must not change the result
+TEST(ContactKinematics, GapDerivativesOnAStillBaseMatchFiniteDifferences) {
+  const Model model = paper_biped();
+  ASSERT_TRUE(model.bodies()[0].dependencies.empty());
+  ContactSpec s;
+  s.name = "foot2";
+  s.point = "foot2";
+  s.base_point = {0.3, -0.2};
+  s.normal = {0.2, 1.0};
+  expect_gap_derivatives_match_finite_differences(model, compile_contacts(model, {s}).front());
 }
 
 TEST(ContactKinematics, GapIsMeasuredInTheContactFrame) {

@@ -112,6 +112,12 @@ struct TranslationTerm {
 };
 
 /// A compiled body. Body 0 is the base; every other body's parent has a lower index.
+/// A pair of coordinates i <= j that a body's mass couples, as offsets into the storage of a
+/// 2 x n Jacobian (column-major: 2 i and 2 j) and of the n x n mass matrix (M(j, i): j + n i).
+struct MassPair {
+  int column_i = 0, column_j = 0, entry = 0;
+};
+
 struct Body {
   std::string name;
   double mass = 0.0, inertia = 0.0, inertia_vertical = 0.0;
@@ -126,6 +132,8 @@ struct Body {
   /// The coordinates the body's position and angle depend on, ascending: the only columns of
   /// its Jacobians that can be non-zero (the algorithms loop over these, not over all of q).
   std::vector<int> dependencies;
+  /// Every pair i <= j of dependencies, as offsets: the entries of M the body adds to.
+  std::vector<MassPair> mass_pairs;
 };
 
 /// A named point fixed on a body.
