@@ -52,13 +52,15 @@ void BM_Simulate10s(benchmark::State& state,
                     IntegratorKind kind,
                     ErkMethod method = ErkMethod::Verner65) {
   const Trajectory& ref = reference(paper_case);
-  // loosest setting that meets the accuracy: tolerances 1e-5, 1e-6, ...; RK4 steps 0.01/2^k
-  double setting = kind == IntegratorKind::Rk4 ? 0.01 : 1e-5;
+  // loosest setting that meets the accuracy: tolerances 1e-5, 3.2e-6, 1e-6, ... (two a decade:
+  // a decade's steps overstate the work by up to a third); RK4 steps 0.01/2^k
+  const bool rk4 = kind == IntegratorKind::Rk4;
+  double setting = rk4 ? 0.01 : 1e-5;
   double error = INFINITY;
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 1; i <= 24; ++i) {
     error = max_angle_error(run(scenario(paper_case, kind, setting, method)).trajectory, ref);
     if (error <= kAccuracy) break;
-    setting *= kind == IntegratorKind::Rk4 ? 0.5 : 0.1;
+    setting = rk4 ? 0.01 * std::pow(0.5, i) : 1e-5 * std::pow(10.0, -0.5 * i);
   }
   const Scenario s = scenario(paper_case, kind, setting, method);
   SimulationResult r;
@@ -67,7 +69,7 @@ void BM_Simulate10s(benchmark::State& state,
     benchmark::DoNotOptimize(r.trajectory.num_rows());
   }
   state.counters["max_err_rad"] = error;
-  state.counters[kind == IntegratorKind::Rk4 ? "step_s" : "tolerance"] = setting;
+  state.counters[rk4 ? "step_s" : "tolerance"] = setting;
   state.counters["steps"] = static_cast<double>(r.stats.steps);
   state.counters["rhs_evals"] = static_cast<double>(r.stats.rhs_evaluations);
   state.counters["samples"] = static_cast<double>(r.trajectory.num_rows());
