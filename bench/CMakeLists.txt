@@ -5,3 +5,6 @@ target_compile_definitions(sepdyn_bench PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOU
 
 add_executable(sepdyn_case2_once case2_once.cpp)
 target_link_libraries(sepdyn_case2_once PRIVATE sepdyn sepdyn_options)
+
+add_executable(sepdyn_rhs_calls rhs_calls.cpp)
+target_link_libraries(sepdyn_rhs_calls PRIVATE sepdyn sepdyn_options)
