@@ -111,13 +111,13 @@ struct TranslationTerm {
   Vector2 direction = Vector2::Zero();
 };
 
-/// A compiled body. Body 0 is the base; every other body's parent has a lower index.
 /// A pair of coordinates i <= j that a body's mass couples, as offsets into the storage of a
 /// 2 x n Jacobian (column-major: 2 i and 2 j) and of the n x n mass matrix (M(j, i): j + n i).
 struct MassPair {
   int column_i = 0, column_j = 0, entry = 0;
 };
 
+/// A compiled body. Body 0 is the base; every other body's parent has a lower index.
 struct Body {
   std::string name;
   double mass = 0.0, inertia = 0.0, inertia_vertical = 0.0;
