@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "rhs_states.hpp"
 #include <benchmark/benchmark.h>
 
 #include "sepdyn/sim/paper_cases.hpp"
@@ -9,34 +10,19 @@
 namespace sepdyn {
 namespace {
 
-// keeps the call from being folded into the loop
-[[gnu::noinline]] bool rhs_call(
-    const System& s, double t, const double* x, double* xdot, Workspace& ws) {
-  return s.derivative(t, x, xdot, ws);
-}
-
-// moving: alternate between two states 1e-9 rad apart, so every body's angle changes between
-// calls (its sine and cosine are computed, as in an integration); still: the same state, the
-// time advancing (only the base's angle changes)
+// moving: every angle changes between calls (bench::advance); still: the same state, the time
+// advancing (only the base's angle changes, and the bodies keep their sines and cosines)
 void run_rhs(benchmark::State& state,
              const System& system,
              const Eigen::VectorXd& q,
              bool moving = false) {
   Workspace ws = system.make_workspace();
-  Eigen::VectorXd qd = Eigen::VectorXd::Zero(q.size());
-  qd[2] = 0.3;
-  qd[5] = 1.0;
-  Eigen::VectorXd x = system.make_state(q, qd), xdot(x.size());
-  const Eigen::VectorXd step = Eigen::VectorXd::Constant(x.size(), 1e-9);
+  Eigen::VectorXd x = bench::rhs_state(system, q), xdot(x.size());
   double t = 0.0, sign = 1.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(rhs_call(system, t, x.data(), xdot.data(), ws));
+    benchmark::DoNotOptimize(bench::rhs_call(system, t, x.data(), xdot.data(), ws));
     benchmark::DoNotOptimize(xdot.data());
-    t += 1e-6;
-    if (moving) {
-      x += sign * step;
-      sign = -sign;
-    }
+    bench::advance(t, x, sign, moving);
   }
 }
 
