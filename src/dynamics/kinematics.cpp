@@ -27,6 +27,10 @@ void forward_kinematics_n(const Model& model, Data& data) {
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
     BodyKinematics& k = data.bodies[b];
+    // a body that depends on no coordinate (a still or only spinning base) never moves: its
+    // kinematics, computed on the first call, stand
+    if (body.dependencies.empty() && k.constant) continue;
+    k.constant = body.dependencies.empty();
     // angle and angular velocity, linear in q
     double angle = body.angle_offset, omega = 0.0;
     for (const auto& [j, coefficient] : body.angle_terms) {
@@ -105,7 +109,13 @@ void forward_kinematics(const Model& model,
   SEPDYN_DEMAND(q.size() == n && qd.size() == n);
   data.q = q;
   data.qd = qd;
-  detail::with_size(n, [&](auto N) { forward_kinematics_n<decltype(N)::value>(model, data); });
+  forward_kinematics(model, data);
+}
+
+void forward_kinematics(const Model& model, Data& data) {
+  SEPDYN_DEMAND(data.q.size() == model.num_coordinates() && data.qd.size() == data.q.size());
+  detail::with_size(model.num_coordinates(),
+                    [&](auto N) { forward_kinematics_n<decltype(N)::value>(model, data); });
 }
 
 void point_kinematics(

@@ -65,8 +65,8 @@ void append_sample(const System& system, double t, const Workspace& ws, Trajecto
     *out++ = v;
   };
   put(t);
-  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.q[k]);
-  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.qd[k]);
+  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.data.q[k]);
+  for (int k = 0; k < m.num_coordinates(); ++k) put(ws.data.qd[k]);
   for (int a = 0; a < m.num_actuators(); ++a) put(ws.u[a]);
   const auto& cd = ws.constrained;
   double drift_p = 0.0, drift_v = 0.0, normal_sum = 0.0, normal_moment = 0.0;

@@ -10,8 +10,6 @@ namespace sepdyn {
 Workspace::Workspace(const Model& model, std::size_t num_contacts)
     : data(model), constrained(model, num_contacts) {
   const int n = model.num_coordinates();
-  q = VectorN::Zero(n);
-  qd = VectorN::Zero(n);
   qdd_prescribed = VectorN::Zero(n);
   tau = VectorN::Zero(n);
   u = VectorU::Zero(model.num_actuators());
@@ -157,14 +155,16 @@ Eigen::VectorXd System::make_state(const Eigen::VectorXd& q, const Eigen::Vector
 
 void System::expand(double t, const double* x, Workspace& ws) const {
   const int nd = static_cast<int>(dynamic_.size());
+  double* q = ws.data.q.data();
+  double* qd = ws.data.qd.data();
   for (int i = 0; i < nd; ++i) {
-    ws.q[dynamic_[i]] = x[i];
-    ws.qd[dynamic_[i]] = x[nd + i];
+    q[dynamic_[i]] = x[i];
+    qd[dynamic_[i]] = x[nd + i];
   }
   for (const BaseCoordinate* b : prescribed_) {
     const ProfileSample s = b->spec.profile.sample(t);
-    ws.q[b->index] = s.value;
-    ws.qd[b->index] = s.rate;
+    q[b->index] = s.value;
+    qd[b->index] = s.rate;
     ws.qdd_prescribed[b->index] = s.acceleration;
   }
 }
@@ -172,7 +172,7 @@ void System::expand(double t, const double* x, Workspace& ws) const {
 bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) const {
   const int nd = static_cast<int>(dynamic_.size());
   expand(t, x, ws);
-  forward_kinematics(model_, ws.data, ws.q, ws.qd);
+  forward_kinematics(model_, ws.data);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
   ws.u += ws.u_offset;
   // tau = actuator_map u over the map's non-zero entries (E of the hip torques has 6 of 18)
@@ -182,8 +182,8 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   for (const Servo& s : servos_) {
     const ProfileSample target = s.base->spec.profile.sample(t);
     const ServoSpec& g = s.base->spec.servo;
-    const double e = target.value - ws.q[s.coordinate];
-    const double ed = target.rate - ws.qd[s.coordinate];
+    const double e = target.value - ws.data.q[s.coordinate];
+    const double ed = target.rate - ws.data.qd[s.coordinate];
     ws.tau[s.coordinate] += g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
     xdot[s.state] = e;
   }

@@ -22,6 +22,8 @@ struct BodyKinematics {
   Matrix2N com_jacobian;                   ///< d com / dq (2 x n)
   Vector2 com_bias = Vector2::Zero();      ///< Jdot qd of the centre of mass
   Vector2 com_velocity = Vector2::Zero();  ///< m/s
+  /// Set once computed for a body that depends on no coordinate: it is then not recomputed.
+  bool constant = false;
   /// R(angle) v
   Vector2 rotate(const Vector2& v) const {
     return Vector2(cos * v.x() - sin * v.y(), sin * v.x() + cos * v.y());
@@ -34,7 +36,7 @@ class Data {
   explicit Data(const Model& model);
 
   int num_coordinates = 0;
-  VectorN q;   ///< coordinates of the last forward_kinematics call (dim n)
+  VectorN q;   ///< coordinates (dim n): those of the last forward_kinematics call
   VectorN qd;  ///< their rates
   std::vector<BodyKinematics> bodies;
   MatrixN mass_matrix;  ///< M(q) (n x n), from mass_matrix()

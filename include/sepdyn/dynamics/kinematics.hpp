@@ -28,6 +28,10 @@ void forward_kinematics(const Model& model,
                         const Eigen::Ref<const Eigen::VectorXd>& q,
                         const Eigen::Ref<const Eigen::VectorXd>& qd);
 
+/// The same from the coordinates and rates already in `data.q`, `data.qd` (the simulation
+/// writes its state there, saving a copy per evaluation).
+void forward_kinematics(const Model& model, Data& data);
+
 /// Kinematics of the point `local` (body frame) of body `body`; needs forward_kinematics first.
 void point_kinematics(
     const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out);

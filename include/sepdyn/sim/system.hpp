@@ -25,9 +25,9 @@ struct SystemOptions {
 /// Scratch space of one evaluation; one per thread.
 struct Workspace {
   explicit Workspace(const Model& model, std::size_t num_contacts);
-  Data data;
+  Data data;  ///< data.q, data.qd: the full coordinates and rates (from expand())
   ConstrainedData constrained;
-  VectorN q, qd, qdd_prescribed, tau;
+  VectorN qdd_prescribed, tau;
   VectorU u;
   /// Added to the controller's inputs (zero unless set): for linearising with respect to them.
   VectorU u_offset;
@@ -79,7 +79,8 @@ class System {
   /// integrals start at 0).
   Eigen::VectorXd make_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
 
-  /// Full q, qd (prescribed coordinates from their profiles) and the prescribed accelerations.
+  /// Full q, qd into ws.data (prescribed coordinates from their profiles) and the prescribed
+  /// accelerations.
   void expand(double t, const double* x, Workspace& ws) const;
 
   /// x' = f(t, x). Returns false if the evaluation failed (status in ws.status) or produced a
