@@ -33,17 +33,15 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
   contact_force.assign(num_contacts, Vector2::Zero());
 }
 
-namespace {
-
-// The general assembly of Eq. 8 (any modes, any order of the coordinates), then schur_solve.
-SolveStatus assemble_and_solve(const std::vector<Contact>& contacts,
-                               const ModeSet& modes,
-                               const MatrixN& M,
-                               const VectorN& h,
-                               const VectorN& tau,
-                               const VectorN& qdd_prescribed,
-                               double baumgarte,
-                               ConstrainedData& out) {
+void assemble_constrained_system(const std::vector<Contact>& contacts,
+                                 const ModeSet& modes,
+                                 const Data& data,
+                                 const VectorN& tau,
+                                 const VectorN& qdd_prescribed,
+                                 double baumgarte,
+                                 ConstrainedData& out) {
+  const MatrixN& M = data.mass_matrix;
+  const VectorN& h = data.bias;
   const auto& d = out.dynamic;
   const auto& p = out.prescribed;
   const int nd = static_cast<int>(d.size());
@@ -56,7 +54,6 @@ SolveStatus assemble_and_solve(const std::vector<Contact>& contacts,
     out.free_force[i] = f;
     for (int j = 0; j < nd; ++j) out.mass_dd(i, j) = M(d[i], d[j]);
   }
-
   // active constraint rows: stuck (tangent, normal), sliding (normal, force along J_n - mu s J_t)
   int rows = 0;
   out.symmetric = true;
@@ -90,11 +87,8 @@ SolveStatus assemble_and_solve(const std::vector<Contact>& contacts,
       out.rhs[r] = rhs;
     }
   }
-
-  return schur_solve(out);
+  out.assembled = true;
 }
-
-}  // namespace
 
 SolveStatus constrained_dynamics(const Model& model,
                                  Data& data,
@@ -106,6 +100,7 @@ SolveStatus constrained_dynamics(const Model& model,
                                  ConstrainedData& out) {
   const MatrixN& M = mass_matrix(model, data);
   const VectorN& h = bias_forces(model, data);
+  out.assembled = false;
   const auto& d = out.dynamic;
   const int nd = static_cast<int>(d.size());
 
@@ -124,7 +119,8 @@ SolveStatus constrained_dynamics(const Model& model,
     solved = assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out);
   }
   if (!solved) {
-    solved = assemble_and_solve(contacts, modes, M, h, tau, qdd_prescribed, baumgarte, out);
+    assemble_constrained_system(contacts, modes, data, tau, qdd_prescribed, baumgarte, out);
+    solved = schur_solve(out);
   }
   if (*solved != SolveStatus::Ok) return *solved;
   int r = 0;

@@ -73,17 +73,17 @@ struct SmallLdlt {
 // fixed sizes: N dynamic coordinates, R constraint rows. With M = L D L^T, V = L^-1 J^T and
 // g = L^-1 f: the Schur complement J M^-1 J^T = V^T D^-1 V (one triangle formed), J M^-1 f =
 // V^T D^-1 g, and the accelerations M^-1 (f + J^T lambda) = L^-T D^-1 (g + V lambda): R + 1
-// forward substitutions and one backward.
-template <int N, int R>
-SolveStatus solve_small(const Eigen::Matrix<double, N, N>& mass,
-                        const Eigen::Matrix<double, N, 1>& force,
-                        const Eigen::Matrix<double, R, N>& jacobian,
-                        const Eigen::Matrix<double, R, 1>& rhs,
+// forward substitutions and one backward. The inputs are read through accessors, mass(i, j)
+// (j <= i), jacobian(r, i), and the arrays force[N], rhs[R], so that nothing is copied to
+// hand them over.
+template <int N, int R, typename Mass, typename Jacobian>
+SolveStatus solve_small(const Mass& mass,
+                        const double* force,
+                        const Jacobian& jacobian,
+                        const double* rhs,
                         ConstrainedData& out) {
   SmallLdlt<N> M;
-  if (!M.factor([&](int i, int j) { return mass(i, j); })) {
-    return SolveStatus::MassMatrixNotPositiveDefinite;
-  }
+  if (!M.factor(mass)) return SolveStatus::MassMatrixNotPositiveDefinite;
   double g[N];
 #pragma GCC unroll 8
   for (int i = 0; i < N; ++i) g[i] = force[i];
@@ -132,50 +132,50 @@ SolveStatus solve_small(const Eigen::Matrix<double, N, N>& mass,
   return SolveStatus::Ok;
 }
 
+// the assembled system in out (the general path)
 template <int N, int R>
 SolveStatus solve_fixed(ConstrainedData& out) {
-  return solve_small<N, R>(
-      out.mass_dd.template topLeftCorner<N, N>(), out.free_force.template head<N>(),
-      out.jacobian.template topLeftCorner<R, N>(), out.rhs.template head<R>(), out);
+  const MatrixN& mass = out.mass_dd;
+  const MatrixCN& jacobian = out.jacobian;
+  return solve_small<N, R>([&](int i, int j) { return mass(i, j); }, out.free_force.data(),
+                           [&](int r, int i) { return jacobian(r, i); }, out.rhs.data(), out);
 }
 
 // Assembly and solve in one, on compile-time sizes: N dynamic coordinates first in q (the
 // prescribed ones after them), R / 2 contacts, all stuck (rows 2c, 2c + 1 are contact c's).
+// M and the contacts' Jacobians are read where they are; only f_d and the rows' right-hand
+// side are formed.
 template <int N, int R>
 SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out) {
   const MatrixN& M = *in.mass_matrix;
   const int n = static_cast<int>(M.rows());
-  const Eigen::Matrix<double, N, N> mass = M.template topLeftCorner<N, N>();
-  Eigen::Matrix<double, N, 1> force = in.tau->template head<N>() - in.bias->template head<N>();
+  const double* tau = in.tau->data();
+  const double* h = in.bias->data();
+  const double* qdd = in.qdd_prescribed->data();
+  double force[N];
+#pragma GCC unroll 8
+  for (int i = 0; i < N; ++i) force[i] = tau[i] - h[i];
   // the prescribed columns one by one: a general matrix-vector kernel's set-up dominates here
-  const VectorN& qdd = *in.qdd_prescribed;
-  for (int k = N; k < n; ++k) force -= M.col(k).template head<N>() * qdd[k];
-  Eigen::Matrix<double, R, N> jacobian;
-  Eigen::Matrix<double, R, 1> rhs;
-  const double a = in.baumgarte;
-  if constexpr (R > 0) {
-    for (int c = 0; c < R / 2; ++c) {
-      const ContactKinematics& ck = out.contacts[static_cast<std::size_t>(c)];
-      jacobian.template middleRows<2>(2 * c) = ck.jacobian.template leftCols<N>();
-      // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
-      const Vector2 gap(ck.gap[0] - in.modes->anchor[static_cast<std::size_t>(c)], ck.gap[1]);
-      Vector2 r = ck.bias + 2.0 * a * ck.gap_rate + a * a * gap;
-      for (int k = N; k < n; ++k) r += ck.jacobian.col(k) * qdd[k];
-      rhs.template segment<2>(2 * c) = r;
-    }
+  for (int k = N; k < n; ++k) {
+    if (qdd[k] == 0.0) continue;
+#pragma GCC unroll 8
+    for (int i = 0; i < N; ++i) force[i] -= M(i, k) * qdd[k];
   }
-  // kept for the mode logic (the impact map reads them)
-  out.mass_dd.resize(N, N);
-  out.mass_dd.template topLeftCorner<N, N>() = mass;
-  out.free_force.resize(N);
-  out.free_force.template head<N>() = force;
-  out.jacobian.resize(R, N);
-  out.jacobian.template topLeftCorner<R, N>() = jacobian;
-  out.force_directions.resize(R, N);
-  out.force_directions.template topLeftCorner<R, N>() = jacobian;
-  out.rhs.resize(R);
-  out.rhs.template head<R>() = rhs;
-  return solve_small<N, R>(mass, force, jacobian, rhs, out);
+  double rhs[R > 0 ? R : 1];
+  const double a = in.baumgarte;
+  for (int c = 0; c < R / 2; ++c) {
+    const ContactKinematics& ck = out.contacts[static_cast<std::size_t>(c)];
+    // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
+    const Vector2 gap(ck.gap[0] - in.modes->anchor[static_cast<std::size_t>(c)], ck.gap[1]);
+    Vector2 r = ck.bias + 2.0 * a * ck.gap_rate + a * a * gap;
+    for (int k = N; k < n; ++k) r += ck.jacobian.col(k) * qdd[k];
+    rhs[2 * c] = r[0];
+    rhs[2 * c + 1] = r[1];
+  }
+  const auto jacobian = [&](int r, int i) {
+    return out.contacts[static_cast<std::size_t>(r / 2)].jacobian(r % 2, i);
+  };
+  return solve_small<N, R>([&](int i, int j) { return M(i, j); }, force, jacobian, rhs, out);
 }
 
 SolveStatus solve_dynamic(ConstrainedData& out) {

@@ -10,8 +10,8 @@ namespace sepdyn {
 /// From out.mass_dd, out.free_force, out.jacobian, out.rhs (num_rows rows), computes
 /// out.free_acceleration (the dynamic accelerations) and out.lambda:
 ///   M a0 = f,  (J M^-1 J^T) lambda = -(J a0 + rhs),  a = a0 + M^-1 J^T lambda.
-/// Small sizes run on fixed-size Eigen types (unrolled at compile time), the rest on the
-/// fixed-capacity dynamic types.
+/// Small sizes run in loops unrolled at compile time, the rest on Eigen's fixed-capacity
+/// dynamic types.
 SolveStatus schur_solve(ConstrainedData& out);
 
 /// The inputs of Eq. 8 when every contact is stuck (out.contacts already computed).
@@ -26,7 +26,8 @@ struct StuckSystem {
 
 /// Assembles M_dd, f_d, J_d and the rhs and solves them in one pass on compile-time sizes, when
 /// the dynamic coordinates come first in q and the sizes are small (nullopt otherwise: nothing
-/// done). Fills the same outputs as the assembly in constrained_dynamics plus schur_solve.
+/// done). Fills the outputs of schur_solve (free_acceleration, lambda) and num_rows, symmetric,
+/// but not the assembled system (out.assembled stays false).
 std::optional<SolveStatus> assemble_and_solve_stuck(const StuckSystem& in, ConstrainedData& out);
 
 }  // namespace sepdyn

@@ -42,6 +42,14 @@ void evaluate(const System& system, Workspace& ws, double t, const Eigen::Vector
   }
 }
 
+// ws's last evaluation with its assembled system of Eq. 8 (M_dd, J, W) stored
+void evaluate_assembled(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
+  evaluate(system, ws, t, x);
+  if (ws.constrained.assembled) return;
+  assemble_constrained_system(system.contacts(), ws.modes, ws.data, ws.tau, ws.qdd_prescribed,
+                              system.options().baumgarte, ws.constrained);
+}
+
 // acceleration of a contact's gap along axis (0 tangent, 1 normal) at ws's last evaluation
 double gap_acceleration(const Workspace& ws, std::size_t c, int axis) {
   const ContactKinematics& k = ws.constrained.contacts[c];
@@ -116,7 +124,7 @@ bool modes_consistent(
 std::vector<Vector2> plastic_impact(
     const System& system, Workspace& ws, double t, Eigen::VectorXd& x, const ModeSet& modes) {
   ws.modes = modes;
-  evaluate(system, ws, t, x);  // fills the active rows J, W and M_dd at (t, x)
+  evaluate_assembled(system, ws, t, x);  // the active rows J, W and M_dd at (t, x)
   const ConstrainedData& cd = ws.constrained;
   const auto nd = static_cast<Eigen::Index>(cd.dynamic.size());
   const Eigen::MatrixXd M = cd.mass_dd.topLeftCorner(nd, nd);
@@ -359,7 +367,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
     }
   }
   ws.modes = chosen;
-  evaluate(system, ws, t, x);
+  evaluate_assembled(system, ws, t, x);
   // energy the impact dissipates (Kelvin): 1/2 dv' M dv over the dynamic coordinates; with a
   // still base this is the kinetic energy lost, with a moving prescribed base the base's work
   // during the impact makes the two differ

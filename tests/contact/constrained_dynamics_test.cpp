@@ -126,6 +126,10 @@ TEST(ConstrainedDynamics, TheSmallKernelAndTheGeneralAssemblyAgree) {
   for (std::size_t c = 0; c < 2; ++c) {
     EXPECT_TRUE(MatrixNear(small.contact_force[c], general.contact_force[c], 1e-9));
   }
+  // the fast path solves without storing the system; stored on request, it is the general one
+  EXPECT_FALSE(small.assembled);
+  EXPECT_TRUE(general.assembled);
+  assemble_constrained_system(feet, two, data, tau, betadd, 3.0, small);
   EXPECT_TRUE(MatrixNear(small.jacobian.topRows(4), general.jacobian.topRows(4), 0.0));
   EXPECT_TRUE(MatrixNear(small.rhs.head(4), general.rhs.head(4), 1e-12));
   EXPECT_TRUE(MatrixNear(small.mass_dd, general.mass_dd, 0.0));

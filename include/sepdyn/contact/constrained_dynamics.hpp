@@ -41,6 +41,12 @@ struct ConstrainedData {
   std::vector<int> prescribed;              ///< indices of the prescribed coordinates
   bool dynamic_first = true;                ///< dynamic is 0, 1, ..., nd - 1
   std::vector<ContactKinematics> contacts;  ///< per contact, whatever its mode
+
+  /// The assembled system of Eq. 8: M_dd, f_d, the active rows J_d, W_d and their right-hand
+  /// side. Filled when `assembled` is true: by the general path, or on request by
+  /// assemble_constrained_system. The fast path (every contact stuck, small sizes) solves
+  /// without storing them, as only the impact map needs them.
+  bool assembled = false;
   MatrixN mass_dd;
   Eigen::LLT<MatrixN> mass_llt;
   MatrixCN jacobian;  ///< active constraint rows x dynamic coordinates
@@ -61,6 +67,17 @@ struct ConstrainedData {
   VectorN qdd;                         ///< every coordinate's acceleration (dim n)
   std::vector<Vector2> contact_force;  ///< [shear, normal] of the base on the body, N
 };
+
+/// Stores the assembled system of Eq. 8 (mass_dd, free_force, jacobian, force_directions, rhs,
+/// num_rows, symmetric) of the last constrained_dynamics call on `data` and `out`, with the same
+/// arguments; sets out.assembled.
+void assemble_constrained_system(const std::vector<Contact>& contacts,
+                                 const ModeSet& modes,
+                                 const Data& data,
+                                 const VectorN& tau,
+                                 const VectorN& qdd_prescribed,
+                                 double baumgarte,
+                                 ConstrainedData& out);
 
 /// Solves for the accelerations and contact forces.
 /// \param[in] tau   generalized forces of the actuators and servos (dim n)
