@@ -24,7 +24,6 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
   contacts.resize(num_contacts);
   for (auto& c : contacts) {
     c.jacobian = Matrix2N::Zero(2, n);
-    c.point.jacobian = Matrix2N::Zero(2, n);
   }
   mass_dd = MatrixN::Zero(nd, nd);
   free_force = VectorN::Zero(nd);

@@ -76,12 +76,14 @@ void contact_kinematics_n(const Model& model,
                           ContactKinematics& out) {
   using detail::view;
   const int n = model.num_coordinates();
-  point_kinematics(model, data, contact.body, contact.local, out.point);
   const BodyKinematics& base = data.bodies[0];
   const Body& base_body = model.bodies()[0];
-  const auto base_jacobian = view<N>(base.origin_jacobian);
-  // relative position d = p_P - o_B and velocity in S
-  const Vector2 d = out.point.position - base.origin;
+  const BodyKinematics& body = data.bodies[contact.body];
+  const Body& body_model = model.bodies()[contact.body];
+  // P = o + R c: its position relative to the base's origin, d = p_P - o_B
+  const Vector2 rc = body.rotate(contact.local);
+  out.point_position = body.origin + rc;
+  const Vector2 d = out.point_position - base.origin;
   // contact frame axes in S: rows of E = [t n]^T R_B^T
   Eigen::Matrix2d E;
   E.row(0) = base.rotate(contact.tangent).transpose();
@@ -90,25 +92,37 @@ void contact_kinematics_n(const Model& model,
                        contact.normal.dot(contact.spec.base_point));
   out.gap = E * d - q_base;
   out.jacobian.resize(2, n);  // fixed capacity: no allocation
+  auto jacobian = view<N>(out.jacobian);
+  const auto qd = view<N>(data.qd.data(), n);
+  // P's Jacobian J_P = J_o + S R c a^T and Jdot qd b_P = b_o - R c w^2
+  const Vector2 src = perp(rc);
+  const Vector2 point_bias = body.origin_bias - rc * (body.omega * body.omega);
   if (base_body.dependencies.empty()) {
     // a base that does not move in the plane (still, or only spinning about the vertical): its
-    // origin's Jacobian, bias and angular velocity are zero, and so are their terms below
-    view<N>(out.jacobian).noalias() = E * view<N>(out.point.jacobian);
-    out.gap_rate = E * out.point.velocity;
-    out.bias = E * out.point.bias;
+    // origin's Jacobian, bias and angular velocity are zero, and so are their terms. J = E J_P
+    // is formed in place, column by column, without J_P
+    jacobian.noalias() = E * view<N>(body.origin_jacobian);
+    const Vector2 e_src = E * src;
+    for (const auto& [k, coefficient] : body_model.angle_terms) {
+      jacobian.col(k) += coefficient * e_src;
+    }
+    out.gap_rate = jacobian * qd;
+    out.bias = E * point_bias;
     return;
   }
-  const Vector2 dv = out.point.velocity - base_jacobian * view<N>(data.qd.data(), n);
-  const double w = base.omega;
   // J = E [(J_P - J_OB) - S d a_B^T]
   Eigen::Matrix<double, 2, N, 0, 2, (N > 0 ? N : kMaxCoordinates)> rel =
-      view<N>(out.point.jacobian) - base_jacobian;
+      view<N>(body.origin_jacobian) - view<N>(base.origin_jacobian);
+  for (const auto& [k, coefficient] : body_model.angle_terms) rel.col(k) += coefficient * src;
   const Vector2 sd = perp(d);
   for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
-  view<N>(out.jacobian).noalias() = E * rel;
+  // the velocity relative to the base's origin, dv = (J_P - J_OB) qd
+  const Vector2 dv = rel * qd + sd * base.omega;
+  jacobian.noalias() = E * rel;
+  const double w = base.omega;
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
   out.gap_rate = E * (dv - w * sd);
-  out.bias = E * ((out.point.bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
+  out.bias = E * ((point_bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
 }
 
 }  // namespace

@@ -106,7 +106,7 @@ TEST(ContactKinematics, GapIsMeasuredInTheContactFrame) {
   contact_kinematics(model, data, c, k);
   const Matrix2 R = base_rotation(data);
   const Vector2 expected =
-      R.transpose() * (k.point.position - data.bodies[0].origin) - s.base_point;
+      R.transpose() * (k.point_position - data.bodies[0].origin) - s.base_point;
   EXPECT_NEAR((k.gap - expected).norm(), 0.0, 1e-14);
 }
 

@@ -84,11 +84,11 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
 /// Gap, gap rate and their Jacobian for one contact, in the contact frame (row 0 tangent,
 /// row 1 normal).
 struct ContactKinematics {
-  Vector2 gap = Vector2::Zero();       ///< m
-  Vector2 gap_rate = Vector2::Zero();  ///< m/s
-  Matrix2N jacobian;                   ///< d gap / dq (2 x n)
-  Vector2 bias = Vector2::Zero();      ///< Jdot qd, m/s^2
-  PointKinematics point;               ///< kinematics of P in S
+  Vector2 gap = Vector2::Zero();             ///< m
+  Vector2 gap_rate = Vector2::Zero();        ///< m/s
+  Matrix2N jacobian;                         ///< d gap / dq (2 x n)
+  Vector2 bias = Vector2::Zero();            ///< Jdot qd, m/s^2
+  Vector2 point_position = Vector2::Zero();  ///< P in S, m
 };
 
 /// Gap kinematics of `contact`; needs forward_kinematics on `data` first. Allocation-free.
