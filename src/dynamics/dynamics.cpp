@@ -19,28 +19,22 @@ void mirror_lower(MatrixN& M) {
 
 const MatrixN& mass_matrix(const Model& model, Data& data) {
   MatrixN& M = data.mass_matrix;
-  M.setZero();
+  M = model.constant_mass();
   const auto n = M.rows();
   double* lower = M.data();  // M(r, c) = lower[r + n c]; the lower triangle, mirrored at the end
   const auto& bodies = model.bodies();
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const Body& body = bodies[b];
-    // m J^T J over the pairs of columns the body depends on (the others are zero), from a
-    // list of offsets made once with the model: loops over the dependencies cost more in
-    // index arithmetic than in products
+    // m J^T J over the pairs of columns that change with q (the others are zero or in
+    // constant_mass), from a list of offsets made once with the model: loops over the
+    // dependencies cost more in index arithmetic than in products
     const double* J = data.bodies[b].com_jacobian.data();
     const double m = body.mass;
     for (const MassPair& p : body.mass_pairs) {
       lower[p.entry] += m * (J[p.column_i] * J[p.column_j] + J[p.column_i + 1] * J[p.column_j + 1]);
     }
-    for (const auto& [i, ci] : body.angle_terms) {
-      for (const auto& [j, cj] : body.angle_terms) {
-        if (i >= j) M(i, j) += body.inertia * ci * cj;
-      }
-    }
   }
   detail::with_size(static_cast<int>(n), [&](auto N) { mirror_lower<decltype(N)::value>(M); });
-  for (const BaseCoordinate& c : model.base_coordinates()) M(c.index, c.index) += c.spec.inertia;
   if (model.has_spin()) {
     M(model.spin_index(), model.spin_index()) += spin_moment_of_inertia(model, data);
   }

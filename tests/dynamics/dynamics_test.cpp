@@ -84,15 +84,18 @@ Eigen::VectorXd momentum(const Model& model, const Eigen::VectorXd& q, const Eig
   return p;
 }
 
-class DynamicsTest : public ::testing::TestWithParam<unsigned> {
+// (base tilts, seed): with a tilting base every Jacobian column changes with q; without, the
+// translations' columns are constant and M's constant part comes from Model::constant_mass
+class DynamicsTest : public ::testing::TestWithParam<std::tuple<bool, unsigned>> {
  protected:
   void SetUp() override {
     const int n = model.num_coordinates();
-    q = test::random_vector(n, GetParam(), 1.0);
-    qd = test::random_vector(n, GetParam() + 50, 1.5);
+    const unsigned seed = std::get<1>(GetParam());
+    q = test::random_vector(n, seed, 1.0);
+    qd = test::random_vector(n, seed + 50, 1.5);
     forward_kinematics(model, data, q, qd);
   }
-  Model model = test::feature_model();
+  Model model = test::feature_model(std::get<0>(GetParam()));
   Data data{model};
   Eigen::VectorXd q, qd;
 };
@@ -156,7 +159,9 @@ TEST_P(DynamicsTest, CentreOfMassVelocityIsTheRateOfTheCentreOfMass) {
   EXPECT_TRUE(MatrixNear(v, v_fd, 1e-9));
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomStates, DynamicsTest, ::testing::Values(11u, 12u, 13u));
+INSTANTIATE_TEST_SUITE_P(RandomStates,
+                         DynamicsTest,
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(11u, 12u, 13u)));
 
 TEST(Dynamics, CentrifugalForceOfAPointMassOnAStillArm) {
   // a point mass m at rest at distance rho from the axis feels m betad^2 rho outward: h_x = -that

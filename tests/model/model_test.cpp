@@ -105,5 +105,32 @@ TEST(Model, CoordinatesAreBodyFirstThenBase) {
   EXPECT_DOUBLE_EQ(m.body_mass(), 7.0 + 2.0 + 1.5 + 0.8);
 }
 
+TEST(Model, ConstantMassHoldsThePairsThatDoNotChangeWithQ) {
+  // without tilt the base frame never turns: the root's x and y move every body by the same
+  // constant column, so M's x-y block is the total mass and leaves the per-q pairs
+  const Model still = test::feature_model(false);
+  const MatrixN& C = still.constant_mass();
+  const double mass = still.body_mass();
+  EXPECT_DOUBLE_EQ(C(0, 0), mass);
+  EXPECT_DOUBLE_EQ(C(1, 1), mass);
+  EXPECT_DOUBLE_EQ(C(1, 0), 0.0);
+  EXPECT_DOUBLE_EQ(C(6, 0), mass);         // the base's xb moves every body along x too
+  EXPECT_DOUBLE_EQ(C(6, 6), mass + 20.0);  // and has its own inertia
+  // th turns the root and its relative child a: their rotational inertias (th's pairs vary)
+  EXPECT_DOUBLE_EQ(C(2, 2), 0.9 + 0.3);
+  EXPECT_TRUE(C.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().isZero(0.0));
+  for (std::size_t b = 1; b < still.bodies().size(); ++b) {
+    const Body& body = still.bodies()[b];
+    const auto d = static_cast<int>(body.dependencies.size());
+    // x, y, xb, yb: 4 translations, 10 constant pairs of the d (d + 1) / 2
+    EXPECT_EQ(static_cast<int>(body.mass_pairs.size()), d * (d + 1) / 2 - 10) << body.name;
+  }
+  // a tilting base turns every translation: nothing but inertias is constant
+  const Model tilting = test::feature_model(true);
+  EXPECT_DOUBLE_EQ(tilting.constant_mass()(1, 0), 0.0);
+  EXPECT_DOUBLE_EQ(tilting.constant_mass()(0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(tilting.constant_mass()(2, 2), 0.9 + 0.3);
+}
+
 }  // namespace
 }  // namespace sepdyn

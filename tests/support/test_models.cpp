@@ -5,7 +5,7 @@
 
 namespace sepdyn::test {
 
-Model feature_model() {
+Model feature_model(bool tilt) {
   ModelBuilder b("feature-model", "base");
   b.set_gravity(9.81).set_spin_radius(1.7);
   b.add_body(
@@ -26,6 +26,7 @@ Model feature_model() {
   b.add_actuator({"ta", "a", "root", AngleSense::CounterClockwise});
   b.add_actuator({"tc", "c", "", AngleSense::Clockwise});
   for (BaseAxis axis : {BaseAxis::X, BaseAxis::Y, BaseAxis::Tilt, BaseAxis::Spin}) {
+    if (axis == BaseAxis::Tilt && !tilt) continue;
     BaseCoordinateSpec c;
     c.axis = axis;
     c.mode = BaseMode::Dynamic;

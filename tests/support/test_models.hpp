@@ -12,7 +12,9 @@ namespace sepdyn::test {
 /// A model that exercises every kinematic feature: a floating root (clockwise absolute angle),
 /// a relative counter-clockwise child, an absolute child with an angle offset, a three-link
 /// chain, and a base with x, y, tilt and spin (all dynamic, so every row of M and h counts).
-Model feature_model();
+/// Without `tilt` the base frame never turns, so the columns of the root's x and y (and the
+/// base's) in every Jacobian are constant: the part of M that Model::constant_mass holds.
+Model feature_model(bool tilt = true);
 
 /// A pendulum: one link pinned to the base at `pivot` (base frame), centre of mass `length`
 /// below the pivot at angle 0 (counter-clockwise from hanging down), inertia `inertia` about the

@@ -132,7 +132,8 @@ struct Body {
   /// The coordinates the body's position and angle depend on, ascending: the only columns of
   /// its Jacobians that can be non-zero (the algorithms loop over these, not over all of q).
   std::vector<int> dependencies;
-  /// Every pair i <= j of dependencies, as offsets: the entries of M the body adds to.
+  /// The pairs i <= j of dependencies whose product J_i' J_j changes with q, as offsets: the
+  /// entries of M the body adds to at each q (the constant pairs are in Model::constant_mass).
   std::vector<MassPair> mass_pairs;
 };
 
@@ -171,6 +172,10 @@ class Model {
   const std::vector<BaseCoordinate>& base_coordinates() const { return base_; }
   /// Generalized force of unit actuator inputs: tau = actuator_map * u (dim n x num_actuators).
   const Eigen::MatrixXd& actuator_map() const { return actuator_map_; }
+  /// The part of M that does not depend on q, in its lower triangle (the upper is zero): the
+  /// bodies' rotational inertias, the base's inertias and the constant pairs of Jacobian
+  /// columns. mass_matrix starts from it and adds each body's mass_pairs.
+  const MatrixN& constant_mass() const { return constant_mass_; }
   double gravity() const { return gravity_; }  ///< m/s^2, along -y
   bool has_spin() const { return spin_index_ >= 0; }
   int spin_index() const { return spin_index_; }       ///< index of beta in q, -1 without spin
@@ -198,6 +203,7 @@ class Model {
   std::vector<ActuatorSpec> actuators_;
   std::vector<BaseCoordinate> base_;
   Eigen::MatrixXd actuator_map_;
+  MatrixN constant_mass_;
   double gravity_ = 9.81;
   int spin_index_ = -1;
   double spin_radius_ = 0.0;
