@@ -341,6 +341,18 @@ Model ModelBuilder::build() const {
     }
   }
 
+  // a translation in the frame of a body that never turns (a base that does not tilt) is one in
+  // the plane frame, rotated once here: the kinematics then skip its rotation terms
+  for (Body& body : m.bodies_) {
+    for (TranslationTerm& t : body.origin_terms) {
+      if (t.frame < 0) continue;
+      const Body& frame = m.bodies_[static_cast<std::size_t>(t.frame)];
+      if (!frame.angle_terms.empty()) continue;
+      const Matrix2 r = rotation(frame.angle_offset);
+      t = {-1, r * t.constant, t.coordinate, r * t.direction};
+    }
+  }
+
   // what each body's Jacobians depend on: its parent's, its angle's and its origin terms'
   for (std::size_t b = 0; b < m.bodies_.size(); ++b) {
     Body& body = m.bodies_[b];
