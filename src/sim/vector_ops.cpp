@@ -4,42 +4,60 @@
 
 #include <cmath>
 
-#include <Eigen/Core>
-
 namespace sepdyn::detail {
 namespace {
 
-using Map = Eigen::Map<Eigen::VectorXd>;
-
-Map data(N_Vector v) {
-  return {NV_DATA_S(v), NV_LENGTH_S(v)};
+// Plain loops over the raw arrays: at the solvers' sizes (10 for the biped) an Eigen map's
+// set-up (alignment peeling, tails) cost as much as the arithmetic (80 instructions for a
+// linear sum of 10, 630 for a linear combination of 13). z may be x or y: element-wise.
+double* data(N_Vector v) {
+  return NV_DATA_S(v);
+}
+sunindextype size(N_Vector v) {
+  return NV_LENGTH_S(v);
 }
 
 void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
-  data(z) = a * data(x) + b * data(y);  // coefficient-wise: z may be x or y
+  const double *xd = data(x), *yd = data(y);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
 void scale(double c, N_Vector x, N_Vector z) {
-  data(z) = c * data(x);
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c * xd[i];
 }
 
 // the error weights, 1 / (rtol |y| + atol), each step
 void absolute(N_Vector x, N_Vector z) {
-  data(z) = data(x).cwiseAbs();
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 void inverse(N_Vector x, N_Vector z) {
-  data(z) = data(x).cwiseInverse();
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 void add_constant(N_Vector x, double b, N_Vector z) {
-  data(z) = data(x).array() + b;
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = xd[i] + b;
 }
 
 double weighted_square_sum(N_Vector x, N_Vector w) {
-  return data(x).cwiseProduct(data(w)).squaredNorm();
+  const double *xd = data(x), *wd = data(w);
+  double sum = 0.0;
+  for (sunindextype i = 0, n = size(x); i < n; ++i) {
+    const double p = xd[i] * wd[i];
+    sum += p * p;
+  }
+  return sum;
 }
 
 double weighted_rms_norm(N_Vector x, N_Vector w) {
-  return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(NV_LENGTH_S(x)));
+  return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(size(x)));
 }
 
 // z = sum c_i X_i. The solvers update in place (z is one of the X_i, so far always X_0): the
@@ -49,18 +67,21 @@ double weighted_rms_norm(N_Vector x, N_Vector w) {
 // a_s = b (first same as last) this makes the two equal to the bit, so the event functions at
 // the step's end find the stage's evaluation and are not evaluated again.
 int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
-  Map zd = data(z);
+  double* zd = data(z);
+  const sunindextype n = size(z);
   bool in_place = false;
   double c_z = 0.0;
   for (int i = 0; i < nvec; ++i) {
-    if (NV_DATA_S(X[i]) == zd.data()) {
+    if (data(X[i]) == zd) {
       in_place = true;
       c_z += c[i];
     }
   }
   int first = -1;  // the term already in z
   if (in_place) {
-    if (c_z != 1.0) zd *= c_z;
+    if (c_z != 1.0) {
+      for (sunindextype k = 0; k < n; ++k) zd[k] *= c_z;
+    }
   } else {
     first = 0;
     for (int i = 0; i < nvec; ++i) {
@@ -69,18 +90,29 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
         break;
       }
     }
-    zd = c[first] * data(X[first]);
+    const double* xd = data(X[first]);
+    const double cf = c[first];
+    for (sunindextype k = 0; k < n; ++k) zd[k] = cf * xd[k];
   }
   for (int i = 0; i < nvec; ++i) {
-    if (i != first && NV_DATA_S(X[i]) != zd.data()) zd += c[i] * data(X[i]);
+    const double* xd = data(X[i]);
+    if (i == first || xd == zd) continue;
+    const double ci = c[i];
+    for (sunindextype k = 0; k < n; ++k) zd[k] += ci * xd[k];
   }
   return 0;
 }
 
 // Z_i = a_i x + Y_i (Z_i may be Y_i)
 int scale_add_multi(int nvec, double* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
-  const Map xd = data(x);
-  for (int i = 0; i < nvec; ++i) data(Z[i]) = a[i] * xd + data(Y[i]);
+  const double* xd = data(x);
+  const sunindextype n = size(x);
+  for (int i = 0; i < nvec; ++i) {
+    const double* yd = data(Y[i]);
+    double* zd = data(Z[i]);
+    const double ai = a[i];
+    for (sunindextype k = 0; k < n; ++k) zd[k] = ai * xd[k] + yd[k];
+  }
   return 0;
 }
 

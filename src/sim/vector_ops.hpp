@@ -6,8 +6,8 @@
 // element and vector). On paper case 2 that one operation was two thirds of
 // ARKODE's own work. SUNDIALS reaches a vector's operations through its table of function
 // pointers, the interface it offers for user vectors; sepdyn points the operations its solvers
-// use per step at these, which do the same arithmetic with Eigen, in the same order but for one
-// deliberate change (linear_combination takes a unit-coefficient term first).
+// use per step at these, which do the same arithmetic in plain loops, in the same order but for
+// one deliberate change (linear_combination takes a unit-coefficient term first).
 
 #include <nvector/nvector_serial.h>
 

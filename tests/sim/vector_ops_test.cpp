@@ -1,7 +1,7 @@
 // sepdyn's serial vector operations (src/sim/vector_ops.hpp) against SUNDIALS' own: the same
 // results on random vectors of several lengths, in place and out of place, and a clone carries
 // them, and they allocate nothing. They do the same arithmetic in the same order, so the agreement
-// is to the last bit, but for the norm (Eigen sums its squares in another order) and a linear
+// is to the last bit, but for the norm (compared to 1e-15, as a sum may be reordered) and a linear
 // combination with a coefficient 1 after its first term (taken first, on purpose).
 
 #include "vector_ops.hpp"
