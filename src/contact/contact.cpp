@@ -93,9 +93,9 @@ void contact_kinematics_n(const Model& model,
   out.gap = E * d - q_base;
   out.jacobian.resize(2, n);  // fixed capacity: no allocation
   auto jacobian = view<N>(out.jacobian);
-  const auto qd = view<N>(data.qd.data(), n);
-  // P's Jacobian J_P = J_o + S R c a^T and Jdot qd b_P = b_o - R c w^2
+  // P's Jacobian J_P = J_o + S R c a^T, velocity v_P = v_o + w S R c, Jdot qd b_P = b_o - R c w^2
   const Vector2 src = perp(rc);
+  const Vector2 point_velocity = body.origin_velocity + body.omega * src;
   const Vector2 point_bias = body.origin_bias - rc * (body.omega * body.omega);
   if (base_body.dependencies.empty()) {
     // a base that does not move in the plane (still, or only spinning about the vertical): its
@@ -106,7 +106,7 @@ void contact_kinematics_n(const Model& model,
     for (const auto& [k, coefficient] : body_model.angle_terms) {
       jacobian.col(k) += coefficient * e_src;
     }
-    out.gap_rate = jacobian * qd;
+    out.gap_rate = E * point_velocity;
     out.bias = E * point_bias;
     return;
   }
@@ -116,8 +116,8 @@ void contact_kinematics_n(const Model& model,
   for (const auto& [k, coefficient] : body_model.angle_terms) rel.col(k) += coefficient * src;
   const Vector2 sd = perp(d);
   for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
-  // the velocity relative to the base's origin, dv = (J_P - J_OB) qd
-  const Vector2 dv = rel * qd + sd * base.omega;
+  // the velocity relative to the base's origin
+  const Vector2 dv = point_velocity - base.origin_velocity;
   jacobian.noalias() = E * rel;
   const double w = base.omega;
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]

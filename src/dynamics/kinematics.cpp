@@ -20,7 +20,6 @@ void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Jacobian&&
 
 template <int N>
 void forward_kinematics_n(const Model& model, Data& data) {
-  const int n = model.num_coordinates();
   const double* q = data.q.data();
   const double* qd = data.qd.data();
   const auto& bodies = model.bodies();
@@ -49,10 +48,12 @@ void forward_kinematics_n(const Model& model, Data& data) {
       const BodyKinematics& p = data.bodies[body.parent];
       k.origin = p.origin;
       origin_jacobian = view<N>(p.origin_jacobian);
+      k.origin_velocity = p.origin_velocity;
       k.origin_bias = p.origin_bias;
     } else {
       k.origin.setZero();
       origin_jacobian.setZero();
+      k.origin_velocity.setZero();
       k.origin_bias.setZero();
     }
     for (const TranslationTerm& t : body.origin_terms) {
@@ -60,18 +61,23 @@ void forward_kinematics_n(const Model& model, Data& data) {
       if (t.coordinate >= 0) v += t.direction * q[t.coordinate];
       if (t.frame < 0) {  // plane frame: no rotation
         k.origin += v;
-        if (t.coordinate >= 0) origin_jacobian.col(t.coordinate) += t.direction;
+        if (t.coordinate >= 0) {
+          origin_jacobian.col(t.coordinate) += t.direction;
+          k.origin_velocity += t.direction * qd[t.coordinate];
+        }
         continue;
       }
       const BodyKinematics& f = data.bodies[t.frame];
       const Vector2 rv = f.rotate(v);
       k.origin += rv;
       add_rotation_jacobian(bodies[t.frame], rv, origin_jacobian);
-      // Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
+      // velocity w S R v (+ R e qd_j); Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
+      k.origin_velocity += f.omega * perp(rv);
       k.origin_bias -= rv * (f.omega * f.omega);
       if (t.coordinate >= 0) {
         const Vector2 re = f.rotate(t.direction);
         origin_jacobian.col(t.coordinate) += re;
+        k.origin_velocity += re * qd[t.coordinate];
         k.origin_bias += 2.0 * f.omega * qd[t.coordinate] * perp(re);
       }
     }
@@ -82,7 +88,8 @@ void forward_kinematics_n(const Model& model, Data& data) {
     com_jacobian = origin_jacobian;
     add_rotation_jacobian(body, rc, com_jacobian);
     k.com_bias = k.origin_bias - rc * (omega * omega);
-    k.com_velocity = com_jacobian * view<N>(qd, n);
+    // J qd, from the terms' rates as they were added (cheaper than the product over every column)
+    k.com_velocity = k.origin_velocity + omega * perp(rc);
   }
 }
 
@@ -96,7 +103,7 @@ void point_kinematics_n(
   jacobian = view<N>(k.origin_jacobian);
   add_rotation_jacobian(model.bodies()[body], rc, jacobian);
   out.bias = k.origin_bias - rc * (k.omega * k.omega);
-  out.velocity = jacobian * view<N>(data.qd.data(), model.num_coordinates());
+  out.velocity = k.origin_velocity + k.omega * perp(rc);
 }
 
 }  // namespace

@@ -15,13 +15,14 @@ struct BodyKinematics {
   double angle = 0.0;  ///< counter-clockwise angle in S, rad
   double omega = 0.0;  ///< angular velocity, rad/s
   double cos = 1.0, sin = 0.0;
-  Vector2 origin = Vector2::Zero();        ///< body-frame origin, m
-  Matrix2N origin_jacobian;                ///< d origin / dq (2 x n)
-  Vector2 origin_bias = Vector2::Zero();   ///< Jdot qd of the origin, m/s^2
-  Vector2 com = Vector2::Zero();           ///< centre of mass, m
-  Matrix2N com_jacobian;                   ///< d com / dq (2 x n)
-  Vector2 com_bias = Vector2::Zero();      ///< Jdot qd of the centre of mass
-  Vector2 com_velocity = Vector2::Zero();  ///< m/s
+  Vector2 origin = Vector2::Zero();           ///< body-frame origin, m
+  Matrix2N origin_jacobian;                   ///< d origin / dq (2 x n)
+  Vector2 origin_velocity = Vector2::Zero();  ///< origin_jacobian qd, m/s
+  Vector2 origin_bias = Vector2::Zero();      ///< Jdot qd of the origin, m/s^2
+  Vector2 com = Vector2::Zero();              ///< centre of mass, m
+  Matrix2N com_jacobian;                      ///< d com / dq (2 x n)
+  Vector2 com_bias = Vector2::Zero();         ///< Jdot qd of the centre of mass
+  Vector2 com_velocity = Vector2::Zero();     ///< m/s
   /// Set once computed for a body that depends on no coordinate: it is then not recomputed.
   bool constant = false;
   /// R(angle) v
