@@ -100,7 +100,7 @@ void contact_kinematics_n(const Model& model,
   if (base_body.dependencies.empty()) {
     // a base that does not move in the plane (still, or only spinning about the vertical): its
     // origin's Jacobian, bias and angular velocity are zero, and so are their terms. J = E J_P
-    // is formed in place, column by column, without J_P
+    // is formed as E J_o plus the body's rotation columns, without J_P
     jacobian.noalias() = E * view<N>(body.origin_jacobian);
     const Vector2 e_src = E * src;
     for (const auto& [k, coefficient] : body_model.angle_terms) {

@@ -170,6 +170,60 @@ ModelBuilder& ModelBuilder::set_gravity(double g) {
   return *this;
 }
 
+namespace {
+
+// M's part that does not depend on q, in its lower triangle: the bodies' rotational inertia
+// (angles are linear in q), the base's inertia, and m e_i' e_j for the pairs of a body's
+// Jacobian columns that are constant (a translation in the plane frame, such as a floating
+// root's x and y on a base that does not tilt, once build() has moved such terms there). The
+// other pairs go to each body's mass_pairs, evaluated at each q.
+MatrixN split_mass_pairs(std::vector<Body>& bodies,
+                         const std::vector<BaseCoordinate>& base,
+                         int n) {
+  MatrixN constant = MatrixN::Zero(n, n);
+  std::vector<std::map<int, Vector2>> constant_columns(bodies.size());
+  std::vector<std::set<int>> moving_columns(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    Body& body = bodies[b];
+    std::map<int, Vector2>& fixed = constant_columns[b];
+    std::set<int>& moving = moving_columns[b];
+    if (body.parent >= 0) {
+      fixed = constant_columns[static_cast<std::size_t>(body.parent)];
+      moving = moving_columns[static_cast<std::size_t>(body.parent)];
+    }
+    for (const TranslationTerm& t : body.origin_terms) {
+      if (t.frame >= 0) {  // a turning frame: its angle's columns, and a slide along it, vary
+        for (const auto& [k, coefficient] : bodies[static_cast<std::size_t>(t.frame)].angle_terms)
+          moving.insert(k);
+        if (t.coordinate >= 0) moving.insert(t.coordinate);
+      } else if (t.coordinate >= 0) {
+        auto [it, added] = fixed.emplace(t.coordinate, t.direction);
+        if (!added) it->second += t.direction;
+      }
+    }
+    for (const auto& [k, coefficient] : body.angle_terms) moving.insert(k);
+    if (b == 0) continue;  // the base's own mass is not part of the model's bodies
+    for (auto i = body.dependencies.begin(); i != body.dependencies.end(); ++i) {
+      for (auto j = i; j != body.dependencies.end(); ++j) {
+        if (moving.count(*i) || moving.count(*j)) {
+          body.mass_pairs.push_back({2 * *i, 2 * *j, *j + n * *i});
+        } else {
+          constant(*j, *i) += body.mass * fixed.at(*i).dot(fixed.at(*j));
+        }
+      }
+    }
+    for (const auto& [i, ci] : body.angle_terms) {
+      for (const auto& [j, cj] : body.angle_terms) {
+        if (i >= j) constant(i, j) += body.inertia * ci * cj;
+      }
+    }
+  }
+  for (const BaseCoordinate& c : base) constant(c.index, c.index) += c.spec.inertia;
+  return constant;
+}
+
+}  // namespace
+
 Model ModelBuilder::build() const {
   Model m;
   m.name_ = name_;
@@ -373,55 +427,7 @@ Model ModelBuilder::build() const {
     body.dependencies.assign(deps.begin(), deps.end());
   }
 
-  // M's part that does not depend on q, in its lower triangle: the bodies' rotational inertia
-  // (angles are linear in q), the base's inertia, and m e_i' e_j for the pairs of a body's
-  // Jacobian columns that are constant (a translation along a frame that never turns, such as a
-  // floating root's x and y on a base that does not tilt). The other pairs are left to
-  // mass_pairs, evaluated at each q.
-  m.constant_mass_ = MatrixN::Zero(n, n);
-  std::vector<std::map<int, Vector2>> constant_columns(m.bodies_.size());
-  std::vector<std::set<int>> moving_columns(m.bodies_.size());
-  for (std::size_t b = 0; b < m.bodies_.size(); ++b) {
-    Body& body = m.bodies_[b];
-    std::map<int, Vector2>& fixed = constant_columns[b];
-    std::set<int>& moving = moving_columns[b];
-    if (body.parent >= 0) {
-      fixed = constant_columns[static_cast<std::size_t>(body.parent)];
-      moving = moving_columns[static_cast<std::size_t>(body.parent)];
-    }
-    for (const TranslationTerm& t : body.origin_terms) {
-      const Body* frame = t.frame >= 0 ? &m.bodies_[static_cast<std::size_t>(t.frame)] : nullptr;
-      if (frame) {
-        for (const auto& [k, coefficient] : frame->angle_terms) moving.insert(k);
-      }
-      if (t.coordinate < 0) continue;
-      if (frame && !frame->angle_terms.empty()) {
-        moving.insert(t.coordinate);
-      } else {
-        const Vector2 e =
-            frame ? Vector2(rotation(frame->angle_offset) * t.direction) : t.direction;
-        auto [it, added] = fixed.emplace(t.coordinate, e);
-        if (!added) it->second += e;
-      }
-    }
-    for (const auto& [k, coefficient] : body.angle_terms) moving.insert(k);
-    if (b == 0) continue;  // the base's own mass is not part of the model's bodies
-    for (auto i = body.dependencies.begin(); i != body.dependencies.end(); ++i) {
-      for (auto j = i; j != body.dependencies.end(); ++j) {
-        if (moving.count(*i) || moving.count(*j)) {
-          body.mass_pairs.push_back({2 * *i, 2 * *j, *j + n * *i});
-        } else {
-          m.constant_mass_(*j, *i) += body.mass * fixed.at(*i).dot(fixed.at(*j));
-        }
-      }
-    }
-    for (const auto& [i, ci] : body.angle_terms) {
-      for (const auto& [j, cj] : body.angle_terms) {
-        if (i >= j) m.constant_mass_(i, j) += body.inertia * ci * cj;
-      }
-    }
-  }
-  for (const BaseCoordinate& c : m.base_) m.constant_mass_(c.index, c.index) += c.spec.inertia;
+  m.constant_mass_ = split_mass_pairs(m.bodies_, m.base_, n);
 
   // points
   std::set<std::string> point_names;
