@@ -80,10 +80,10 @@ void contact_kinematics_n(const Model& model,
   const Body& base_body = model.bodies()[0];
   const BodyKinematics& body = data.bodies[contact.body];
   const Body& body_model = model.bodies()[contact.body];
-  // P = o + R c: its position relative to the base's origin, d = p_P - o_B
-  const Vector2 rc = body.rotate(contact.local);
-  out.point_position = body.origin + rc;
-  const Vector2 d = out.point_position - base.origin;
+  // P = o + R c; its position relative to the base's origin, d = p_P - o_B
+  const PointMotion p = body.point_motion(contact.local);
+  out.point_position = p.position;
+  const Vector2 d = p.position - base.origin;
   // contact frame axes in S: rows of E = [t n]^T R_B^T
   Eigen::Matrix2d E;
   E.row(0) = base.rotate(contact.tangent).transpose();
@@ -93,10 +93,8 @@ void contact_kinematics_n(const Model& model,
   out.gap = E * d - q_base;
   out.jacobian.resize(2, n);  // fixed capacity: no allocation
   auto jacobian = view<N>(out.jacobian);
-  // P's Jacobian J_P = J_o + S R c a^T, velocity v_P = v_o + w S R c, Jdot qd b_P = b_o - R c w^2
-  const Vector2 src = perp(rc);
-  const Vector2 point_velocity = body.origin_velocity + body.omega * src;
-  const Vector2 point_bias = body.origin_bias - rc * (body.omega * body.omega);
+  // P's Jacobian J_P = J_o + S R c a^T
+  const Vector2 src = perp(p.rotated);
   if (base_body.dependencies.empty()) {
     // a base that does not move in the plane (still, or only spinning about the vertical): its
     // origin's Jacobian, bias and angular velocity are zero, and so are their terms. J = E J_P
@@ -106,8 +104,8 @@ void contact_kinematics_n(const Model& model,
     for (const auto& [k, coefficient] : body_model.angle_terms) {
       jacobian.col(k) += coefficient * e_src;
     }
-    out.gap_rate = E * point_velocity;
-    out.bias = E * point_bias;
+    out.gap_rate = E * p.velocity;
+    out.bias = E * p.bias;
     return;
   }
   // J = E [(J_P - J_OB) - S d a_B^T]
@@ -117,12 +115,12 @@ void contact_kinematics_n(const Model& model,
   const Vector2 sd = perp(d);
   for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
   // the velocity relative to the base's origin
-  const Vector2 dv = point_velocity - base.origin_velocity;
+  const Vector2 dv = p.velocity - base.origin_velocity;
   jacobian.noalias() = E * rel;
   const double w = base.omega;
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
   out.gap_rate = E * (dv - w * sd);
-  out.bias = E * ((point_bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
+  out.bias = E * ((p.bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
 }
 
 }  // namespace

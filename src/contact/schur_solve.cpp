@@ -157,7 +157,6 @@ SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out
   for (int i = 0; i < N; ++i) force[i] = tau[i] - h[i];
   // the prescribed columns one by one: a general matrix-vector kernel's set-up dominates here
   for (int k = N; k < n; ++k) {
-    if (qdd[k] == 0.0) continue;
 #pragma GCC unroll 8
     for (int i = 0; i < N; ++i) force[i] -= M(i, k) * qdd[k];
   }

@@ -81,29 +81,28 @@ void forward_kinematics_n(const Model& model, Data& data) {
         k.origin_bias += 2.0 * f.omega * qd[t.coordinate] * perp(re);
       }
     }
-    // centre of mass
-    const Vector2 rc = k.rotate(body.com);
-    k.com = k.origin + rc;
+    // centre of mass; its velocity from the origin's, carried along the terms (cheaper than
+    // J qd over every column)
+    const PointMotion c = k.point_motion(body.com);
+    k.com = c.position;
+    k.com_velocity = c.velocity;
+    k.com_bias = c.bias;
     auto com_jacobian = view<N>(k.com_jacobian);
     com_jacobian = origin_jacobian;
-    add_rotation_jacobian(body, rc, com_jacobian);
-    k.com_bias = k.origin_bias - rc * (omega * omega);
-    // J qd, from the terms' rates as they were added (cheaper than the product over every column)
-    k.com_velocity = k.origin_velocity + omega * perp(rc);
+    add_rotation_jacobian(body, c.rotated, com_jacobian);
   }
 }
 
 template <int N>
 void point_kinematics_n(
     const Model& model, const Data& data, int body, const Vector2& local, PointKinematics& out) {
-  const BodyKinematics& k = data.bodies[body];
-  const Vector2 rc = k.rotate(local);
-  out.position = k.origin + rc;
+  const PointMotion p = data.bodies[body].point_motion(local);
+  out.position = p.position;
+  out.velocity = p.velocity;
+  out.bias = p.bias;
   auto jacobian = view<N>(out.jacobian);
-  jacobian = view<N>(k.origin_jacobian);
-  add_rotation_jacobian(model.bodies()[body], rc, jacobian);
-  out.bias = k.origin_bias - rc * (k.omega * k.omega);
-  out.velocity = k.origin_velocity + k.omega * perp(rc);
+  jacobian = view<N>(data.bodies[body].origin_jacobian);
+  add_rotation_jacobian(model.bodies()[body], p.rotated, jacobian);
 }
 
 }  // namespace

@@ -10,6 +10,14 @@
 
 namespace sepdyn {
 
+/// Motion of a point fixed on a body, in S (without its Jacobian).
+struct PointMotion {
+  Vector2 rotated;   ///< R(angle) local: the point relative to the body's origin, m
+  Vector2 position;  ///< m
+  Vector2 velocity;  ///< m/s
+  Vector2 bias;      ///< Jdot qd, m/s^2
+};
+
 /// Kinematics of one body at the current (q, qd), all in the plane frame S.
 struct BodyKinematics {
   double angle = 0.0;  ///< counter-clockwise angle in S, rad
@@ -29,6 +37,12 @@ struct BodyKinematics {
   Vector2 rotate(const Vector2& v) const {
     return Vector2(cos * v.x() - sin * v.y(), sin * v.x() + cos * v.y());
   }
+  /// The point `local` (body frame): o + R c, v_o + w S R c and b_o - R c w^2
+  PointMotion point_motion(const Vector2& local) const {
+    const Vector2 rc = rotate(local);
+    return {rc, origin + rc, origin_velocity + omega * perp(rc),
+            origin_bias - rc * (omega * omega)};
+  }
 };
 
 /// Workspace for one model; one per thread.
@@ -37,7 +51,7 @@ class Data {
   explicit Data(const Model& model);
 
   int num_coordinates = 0;
-  VectorN q;   ///< coordinates (dim n): those of the last forward_kinematics call
+  VectorN q;   ///< coordinates (dim n) that forward_kinematics(model, data) reads
   VectorN qd;  ///< their rates
   std::vector<BodyKinematics> bodies;
   MatrixN mass_matrix;  ///< M(q) (n x n), from mass_matrix()
