@@ -80,6 +80,9 @@ BENCHMARK_CAPTURE(BM_Simulate10s, case1_arkode_erk, 1, IntegratorKind::ArkodeErk
 BENCHMARK_CAPTURE(
     BM_Simulate10s, case1_arkode_dp54, 1, IntegratorKind::ArkodeErk, ErkMethod::DormandPrince54)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_Simulate10s, case1_arkode_f78, 1, IntegratorKind::ArkodeErk, ErkMethod::Fehlberg78)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_adams, 1, IntegratorKind::CvodeAdams)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_bdf, 1, IntegratorKind::CvodeBdf)
@@ -89,6 +92,9 @@ BENCHMARK_CAPTURE(BM_Simulate10s, case2_arkode_erk, 2, IntegratorKind::ArkodeErk
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(
     BM_Simulate10s, case2_arkode_dp54, 2, IntegratorKind::ArkodeErk, ErkMethod::DormandPrince54)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(
+    BM_Simulate10s, case2_arkode_f78, 2, IntegratorKind::ArkodeErk, ErkMethod::Fehlberg78)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_cvode_adams, 2, IntegratorKind::CvodeAdams)
     ->Unit(benchmark::kMillisecond);
