@@ -71,7 +71,8 @@ void BM_Simulate10s(benchmark::State& state,
   state.counters["max_err_rad"] = error;
   state.counters[rk4 ? "step_s" : "tolerance"] = setting;
   state.counters["steps"] = static_cast<double>(r.stats.steps);
-  state.counters["rhs_evals"] = static_cast<double>(r.stats.rhs_evaluations);
+  state.counters["rhs_evals"] = static_cast<double>(r.stats.rhs_evaluations);  // the solver's
+  state.counters["model_evals"] = static_cast<double>(r.stats.model_evaluations);
   state.counters["samples"] = static_cast<double>(r.trajectory.num_rows());
 }
 

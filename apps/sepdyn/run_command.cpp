@@ -40,7 +40,7 @@ int run(const std::string& file,
   }
   if (!quiet) {
     std::cerr << "sepdyn: " << tr.num_rows() << " samples (" << result.stats.steps << " steps, "
-              << result.stats.rhs_evaluations << " right-hand sides, " << result.wall_time * 1e3
+              << result.stats.model_evaluations << " model evaluations, " << result.wall_time * 1e3
               << " ms); wrote";
     for (const auto& w : written) std::cerr << " " << w;
     std::cerr << "\n";

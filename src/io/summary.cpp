@@ -77,6 +77,7 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   s["solver"] = {{"integrator", to_string(file.scenario.simulation.integrator.kind)},
                  {"steps", result.stats.steps},
                  {"rhs_evaluations", result.stats.rhs_evaluations},
+                 {"model_evaluations", result.stats.model_evaluations},
                  {"error_test_failures", result.stats.error_test_failures},
                  {"wall_time_s", result.wall_time}};
   if (file.scenario.simulation.integrator.kind == IntegratorKind::ArkodeErk) {

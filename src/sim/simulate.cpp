@@ -201,6 +201,7 @@ SimulationResult simulate(const System& system,
     result.failed_at = e.time();
   }
   result.stats = integrator->stats();
+  result.stats.model_evaluations += ws.evaluations;  // the samples it did not share
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

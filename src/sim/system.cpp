@@ -171,6 +171,7 @@ void System::expand(double t, const double* x, Workspace& ws) const {
 
 bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) const {
   const int nd = static_cast<int>(dynamic_.size());
+  ++ws.evaluations;
   expand(t, x, ws);
   forward_kinematics(model_, ws.data);
   controller_->compute(ControlInput{t, model_, ws.data}, ws.u);

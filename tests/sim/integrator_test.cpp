@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/paper_cases.hpp"
 
 namespace sepdyn {
@@ -173,6 +174,48 @@ TEST(Simulation, ASampleThatReusesAnEvaluationEqualsAFreshOne) {
             << to_string(kind) << ": " << t.names()[c] << " at t = " << t.at(i, "time");
       }
     }
+  }
+}
+
+// Counts its calls: System::derivative calls the controller exactly once per evaluation.
+class CountingController final : public Controller {
+ public:
+  explicit CountingController(const Controller& inner) : inner_(inner) {}
+  void compute(const ControlInput& in, VectorU& u) const override {
+    ++calls;
+    inner_.compute(in, u);
+  }
+  std::string describe() const override { return "counting " + inner_.describe(); }
+  mutable long calls = 0;
+
+ private:
+  const Controller& inner_;
+};
+
+// stats.model_evaluations is every evaluation the run made (the solver's right-hand sides, its
+// event checks, the samples, the mode switches), for every integrator: on the first 0.5 s of
+// the hop example, in which both feet lift off and touch down again
+TEST(Integrators, ModelEvaluationsCountEveryEvaluationOfTheRun) {
+  const ScenarioFile file =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/hop.yaml");
+  const Scenario& base = file.scenario;
+  for (IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
+                              IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+    auto counter = std::make_unique<CountingController>(base.system->controller());
+    const CountingController& count = *counter;
+    std::vector<ContactSpec> contacts;
+    for (const Contact& c : base.system->contacts()) contacts.push_back(c.spec);
+    const System system(base.system->model(), contacts, std::move(counter), base.system->options());
+    SimulationOptions options = base.simulation;
+    options.end_time = 0.5;
+    options.integrator.kind = kind;
+    options.integrator.fixed_step = 1e-4;
+    const SimulationResult r = simulate(system, system.make_state(base.q0, base.qd0), options);
+    ASSERT_TRUE(r.completed) << to_string(kind) << ": " << r.error;
+    EXPECT_GE(r.events.size(), 4u) << to_string(kind);  // two lift-offs, two touchdowns
+    EXPECT_EQ(r.stats.model_evaluations, count.calls) << to_string(kind);
+    EXPECT_GT(r.stats.model_evaluations, static_cast<long>(r.trajectory.num_rows()))
+        << to_string(kind);
   }
 }
 

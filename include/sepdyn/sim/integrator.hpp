@@ -54,8 +54,14 @@ struct IntegratorOptions {
 /// Counters since reset().
 struct IntegratorStats {
   long steps = 0;
+  /// The solver's own count of its right-hand-side calls. CVODE's leaves out its event checks;
+  /// ARKODE's includes the calls that sepdyn answers from its recent evaluations.
   long rhs_evaluations = 0;
   long error_test_failures = 0;
+  /// Evaluations of the model (System::derivative) actually made, whoever asked: the solver's
+  /// right-hand sides, its event checks, the samples, the mode switches. The measure of work
+  /// to compare between integrators.
+  long model_evaluations = 0;
 };
 
 /// Where advance() stopped.

@@ -33,6 +33,7 @@ struct Workspace {
   VectorU u_offset;
   ModeSet modes;  ///< the contacts' current modes (set by the simulation at events)
   SolveStatus status = SolveStatus::Ok;
+  long evaluations = 0;  ///< System::derivative calls made on this workspace
 };
 
 /// What an event function watches. Each contact has kEventsPerContact functions; an event is a
