@@ -72,6 +72,7 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
     if (m == ContactMode::Separated) continue;
     const ContactKinematics& ck = out.contacts[c];
     const double mu_slip = contacts[c].spec.friction_kinetic * modes.slip[c];
+    const Vector2 bias = stabilised_bias(ck, modes.anchor[c], a);
     for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis, ++r) {
       for (int i = 0; i < nd; ++i) {
         out.jacobian(r, i) = ck.jacobian(axis, d[i]);
@@ -79,9 +80,7 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
                                          ? ck.jacobian(1, d[i]) - mu_slip * ck.jacobian(0, d[i])
                                          : ck.jacobian(axis, d[i]);
       }
-      // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
-      const double gap = axis == 0 ? ck.gap[0] - modes.anchor[c] : ck.gap[axis];
-      double rhs = ck.bias[axis] + 2.0 * a * ck.gap_rate[axis] + a * a * gap;
+      double rhs = bias[axis];
       for (int k : p) rhs += ck.jacobian(axis, k) * qdd_prescribed[k];
       out.rhs[r] = rhs;
     }

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "../common/fixed_size.hpp"
+#include "../dynamics/angle_columns.hpp"
 
 #include "sepdyn/common/error.hpp"
 
@@ -100,10 +101,7 @@ void contact_kinematics_n(const Model& model,
     // origin's Jacobian, bias and angular velocity are zero, and so are their terms. J = E J_P
     // is formed as E J_o plus the body's rotation columns, without J_P
     jacobian.noalias() = E * view<N>(body.origin_jacobian);
-    const Vector2 e_src = E * src;
-    for (const auto& [k, coefficient] : body_model.angle_terms) {
-      jacobian.col(k) += coefficient * e_src;
-    }
+    detail::add_angle_columns(body_model, E * src, jacobian);
     out.gap_rate = E * p.velocity;
     out.bias = E * p.bias;
     return;
@@ -111,9 +109,9 @@ void contact_kinematics_n(const Model& model,
   // J = E [(J_P - J_OB) - S d a_B^T]
   Eigen::Matrix<double, 2, N, 0, 2, (N > 0 ? N : kMaxCoordinates)> rel =
       view<N>(body.origin_jacobian) - view<N>(base.origin_jacobian);
-  for (const auto& [k, coefficient] : body_model.angle_terms) rel.col(k) += coefficient * src;
+  detail::add_angle_columns(body_model, src, rel);
   const Vector2 sd = perp(d);
-  for (const auto& [k, coefficient] : base_body.angle_terms) rel.col(k) -= coefficient * sd;
+  detail::add_angle_columns(base_body, -sd, rel);
   // the velocity relative to the base's origin
   const Vector2 dv = p.velocity - base.origin_velocity;
   jacobian.noalias() = E * rel;

@@ -164,9 +164,7 @@ SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out
   const double a = in.baumgarte;
   for (int c = 0; c < R / 2; ++c) {
     const ContactKinematics& ck = out.contacts[static_cast<std::size_t>(c)];
-    // a stuck contact is held where it stuck: its tangential gap is measured from the anchor
-    const Vector2 gap(ck.gap[0] - in.modes->anchor[static_cast<std::size_t>(c)], ck.gap[1]);
-    Vector2 r = ck.bias + 2.0 * a * ck.gap_rate + a * a * gap;
+    Vector2 r = stabilised_bias(ck, in.modes->anchor[static_cast<std::size_t>(c)], a);
     for (int k = N; k < n; ++k) r += ck.jacobian.col(k) * qdd[k];
     rhs[2 * c] = r[0];
     rhs[2 * c + 1] = r[1];

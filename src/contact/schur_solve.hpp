@@ -14,6 +14,14 @@ namespace sepdyn {
 /// dynamic types.
 SolveStatus schur_solve(ConstrainedData& out);
 
+/// A contact's rows' right-hand side in Eq. 8 before the prescribed columns' J_p betadd: Jdot qd
+/// plus Baumgarte's 2 alpha gdot + alpha^2 g, the tangential gap measured from `anchor` (a stuck
+/// contact is held where it stuck). Both assemblies, the general and the stuck fast path's.
+inline Vector2 stabilised_bias(const ContactKinematics& k, double anchor, double alpha) {
+  const Vector2 gap(k.gap[0] - anchor, k.gap[1]);
+  return k.bias + 2.0 * alpha * k.gap_rate + alpha * alpha * gap;
+}
+
 /// The inputs of Eq. 8 when every contact is stuck (out.contacts already computed).
 struct StuckSystem {
   const MatrixN* mass_matrix;  ///< M (n x n)

@@ -3,20 +3,15 @@
 #include <cmath>
 
 #include "../common/fixed_size.hpp"
+#include "angle_columns.hpp"
 
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
 namespace {
 
+using detail::add_angle_columns;
 using detail::view;
-
-// adds the rotation part of d(R(alpha) v)/dq = S R(alpha) v (d alpha/dq) to jacobian
-template <typename Jacobian>
-void add_rotation_jacobian(const Body& frame, const Vector2& rotated, Jacobian&& jacobian) {
-  const Vector2 s = perp(rotated);
-  for (const auto& [k, coefficient] : frame.angle_terms) jacobian.col(k) += coefficient * s;
-}
 
 template <int N>
 void forward_kinematics_n(const Model& model, Data& data) {
@@ -70,7 +65,7 @@ void forward_kinematics_n(const Model& model, Data& data) {
       const BodyKinematics& f = data.bodies[t.frame];
       const Vector2 rv = f.rotate(v);
       k.origin += rv;
-      add_rotation_jacobian(bodies[t.frame], rv, origin_jacobian);
+      add_angle_columns(bodies[t.frame], perp(rv), origin_jacobian);
       // velocity w S R v (+ R e qd_j); Jdot qd: -R v w^2 (+ 2 w S R e qd_j for a sliding term)
       k.origin_velocity += f.omega * perp(rv);
       k.origin_bias -= rv * (f.omega * f.omega);
@@ -89,7 +84,7 @@ void forward_kinematics_n(const Model& model, Data& data) {
     k.com_bias = c.bias;
     auto com_jacobian = view<N>(k.com_jacobian);
     com_jacobian = origin_jacobian;
-    add_rotation_jacobian(body, c.rotated, com_jacobian);
+    add_angle_columns(body, perp(c.rotated), com_jacobian);
   }
 }
 
@@ -102,7 +97,7 @@ void point_kinematics_n(
   out.bias = p.bias;
   auto jacobian = view<N>(out.jacobian);
   jacobian = view<N>(data.bodies[body].origin_jacobian);
-  add_rotation_jacobian(model.bodies()[body], p.rotated, jacobian);
+  add_angle_columns(model.bodies()[body], perp(p.rotated), jacobian);
 }
 
 }  // namespace

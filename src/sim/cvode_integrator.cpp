@@ -70,7 +70,6 @@ class CvodeIntegrator final : public SundialsIntegrator {
     CVodeGetNumErrTestFails(mem_, &fails);
     s.steps = done_.steps + steps;
     s.rhs_evaluations = done_.rhs_evaluations + rhs;
-    s.model_evaluations = context_.workspace.evaluations;
     s.error_test_failures = done_.error_test_failures + fails;
     return s;
   }

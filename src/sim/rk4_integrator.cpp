@@ -63,11 +63,7 @@ class Rk4Integrator final : public Integrator {
   const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
     return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
   }
-  IntegratorStats stats() const override {
-    IntegratorStats s = stats_;
-    s.model_evaluations = context_.workspace.evaluations;
-    return s;
-  }
+  IntegratorStats stats() const override { return stats_; }
 
  private:
   static bool crossed(const Eigen::VectorXd& before, const Eigen::VectorXd& after) {

@@ -201,7 +201,9 @@ SimulationResult simulate(const System& system,
     result.failed_at = e.time();
   }
   result.stats = integrator->stats();
-  result.stats.model_evaluations += ws.evaluations;  // the samples it did not share
+  // the integrator's evaluations (its solver's, the event checks', the mode switches') and the
+  // samples' that could not share one
+  result.stats.model_evaluations = integrator->workspace().evaluations + ws.evaluations;
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

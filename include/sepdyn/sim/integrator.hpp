@@ -60,7 +60,8 @@ struct IntegratorStats {
   long error_test_failures = 0;
   /// Evaluations of the model (System::derivative) actually made, whoever asked: the solver's
   /// right-hand sides, its event checks, the samples, the mode switches. The measure of work
-  /// to compare between integrators.
+  /// to compare between integrators. Filled by simulate() (0 from Integrator::stats(): the
+  /// count is the workspaces', Workspace::evaluations).
   long model_evaluations = 0;
 };
 
