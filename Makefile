@@ -1,5 +1,5 @@
 # Two entry points, both self-sufficient on a fresh Debian machine:
-#   make run   install what is missing, build (Release), run the default scenario into out/
+#   make run   install what is missing, build the command (Release), run the default scenario into out/
 #   make test  the same set-up, then the whole test suite through CTest
 BUILD_DIR ?= build
 BUILD_TYPE ?= Release
@@ -9,9 +9,11 @@ DEBIAN_PACKAGES := cmake make g++ pkg-config libeigen3-dev libsundials-dev libya
                    nlohmann-json3-dev libmuparser-dev libslicot-dev
 CMAKE_FLAGS ?=
 
-.PHONY: run test deps build bench format clean
+.PHONY: run test deps configure build bench format clean
 
-run: build
+# `make run` builds the command alone (about a third of the whole build); `make test` builds all
+run: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target sepdyn_cli
 	$(BUILD_DIR)/apps/sepdyn/sepdyn run -o out
 
 test: build
@@ -34,8 +36,10 @@ deps:
 	  fi; \
 	fi
 
-build: deps
+configure: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+
+build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 format:

@@ -1,4 +1,4 @@
-# Paper case 1 (shared/reference/paper-biped.md): double support on a platform spinning at
+# Paper case 1 (docs/paper-biped.md): double support on a platform spinning at
 # betad = 1 rad/s; hip PD u12 = -(400 th1 + 40 th1d), u13 = +(400 th1 + 40 th1d), u23 = 0.
 name: paper-case1
 description: "Paper case 1: double support, platform spinning at betad = 1 rad/s"

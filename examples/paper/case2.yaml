@@ -1,4 +1,4 @@
-# Paper case 2 (shared/reference/paper-biped.md): as case 1 with the platform's spin rate
+# Paper case 2 (docs/paper-biped.md): as case 1 with the platform's spin rate
 # betad = sin(pi t) (beta(0) = 0); hip PD u12 = -(400 th1 + 40 th1d), u13 = +(...), u23 = 0.
 name: paper-case2
 description: "Paper case 2: double support, betad = sin(pi t)"

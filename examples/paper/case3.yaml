@@ -1,4 +1,4 @@
-# Paper case 3 (shared/reference/paper-biped.md): single support on the right (outer) foot,
+# Paper case 3 (docs/paper-biped.md): single support on the right (outer) foot,
 # left leg free, betad = 1 rad/s. The paper's co-activation law U = -K E'(Theta - Theta*) - L E'
 # Thetad cannot stabilise this stance on its own (docs/paper-cases.md); the reference adds a
 # stance-ankle PD referenced to the gravito-inertial vertical at the centre of mass.

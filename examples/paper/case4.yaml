@@ -1,4 +1,4 @@
-# Paper case 4 (shared/reference/paper-biped.md): as case 3 with betad = sin(pi t): single
+# Paper case 4 (docs/paper-biped.md): as case 3 with betad = sin(pi t): single
 # support on the right (outer) foot, left leg free. The paper's co-activation law U = -K E'(Theta - Theta*) - L E'
 # Thetad cannot stabilise this stance on its own (docs/paper-cases.md); the reference adds a
 # stance-ankle PD referenced to the gravito-inertial vertical at the centre of mass.

@@ -1,4 +1,4 @@
-// The built-in paper biped against equations derived by hand from shared/reference/paper-biped.md
+// The built-in paper biped against equations derived by hand from docs/paper-biped.md
 // (not from sepdyn's code): geometry, mass matrix, velocity products (the paper's B with its
 // (th1, th3) typo corrected), gravity (G corrected), centrifugal terms, dC/dW, E and K_kp.
 

@@ -11,7 +11,7 @@
 
 namespace sepdyn {
 
-/// Settle time of a series, the definition of shared/reference/paper-biped.md:
+/// Settle time of a series, the definition of docs/paper-biped.md:
 /// - constant disturbance (period <= 0): the first time after which the series stays within 2 %
 ///   of its total change |x(end) - x(0)| of its final value;
 /// - periodic disturbance of period T: the first time after which |x(t) - x(t + kT)| stays within

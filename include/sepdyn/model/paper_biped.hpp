@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The paper's biped on a rotating platform (shared/reference/paper-biped.md), built through the
+/// The paper's biped on a rotating platform (docs/paper-biped.md), built through the
 /// generic ModelBuilder.
 ///
 /// q = [x, y, th1, th2, th3, beta]: (x, y) the torso's centre of mass in the platform frame

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The paper's cases as built-in scenarios (shared/reference/paper-biped.md).
+/// The paper's cases as built-in scenarios (docs/paper-biped.md).
 
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/sim/scenario.hpp"
