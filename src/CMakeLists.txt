@@ -33,6 +33,8 @@ add_library(sepdyn
   contact/contact.cpp
   contact/constrained_dynamics.cpp
   contact/schur_solve.cpp
+  contact/mode_checks.cpp
+  contact/impact.cpp
   control/controller.cpp
   control/ankle.cpp
   sim/system.cpp

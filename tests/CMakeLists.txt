@@ -28,6 +28,7 @@ set(SEPDYN_TESTS
   io/scenario_file_test.cpp
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp
+  separation/contact_invariants_test.cpp
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp

@@ -34,9 +34,16 @@ int run(const std::string& file,
     std::printf("\n");
     for (const auto& c : scenario.scenario.system->contacts()) {
       const std::string& n = c.spec.name;
-      std::printf("%s: shear = %.3f N  normal = %.3f N\n", n.c_str(), tr.at(last, n + ".shear"),
-                  tr.at(last, n + ".normal"));
+      const auto mode =
+          static_cast<sepdyn::ContactMode>(static_cast<int>(tr.at(last, n + ".mode")));
+      std::printf("%s: shear = %.3f N  normal = %.3f N  (%s)\n", n.c_str(),
+                  tr.at(last, n + ".shear"), tr.at(last, n + ".normal"), to_string(mode));
     }
+  }
+  for (const auto& e : result.events) {
+    std::printf("event: t = %.6f s  %s  %s (%s -> %s)%s\n", e.time, e.contact.c_str(),
+                to_string(e.kind), to_string(e.from), to_string(e.to),
+                e.at_start ? "  at the start" : "");
   }
   if (!quiet) {
     std::cerr << "sepdyn: " << tr.num_rows() << " samples (" << result.stats.steps << " steps, "

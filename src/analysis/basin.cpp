@@ -98,6 +98,10 @@ const char* to_string(BasinOutcome outcome) {
       return "lost contact";
     case BasinOutcome::Slipped:
       return "slipped";
+    case BasinOutcome::LiftsAtStart:
+      return "lifts at start";
+    case BasinOutcome::SlipsAtStart:
+      return "slips at start";
     case BasinOutcome::NotSettled:
       return "not settled";
     case BasinOutcome::Failed:
@@ -288,7 +292,14 @@ BasinMap basin_map(const Scenario& scenario,
     }
     const Eigen::VectorXd z0 = chart.coordinates(q, qd);
     if (lyapunov) cell.level = z0.dot(lyapunov->P * z0);
-    const SimulationResult r = simulate(system, system.make_state(q, qd), run);
+    SimulationResult r;
+    try {
+      r = simulate(system, system.make_state(q, qd), run);
+    } catch (const InputError& e) {  // no contact modes are consistent at the start
+      cell.outcome = BasinOutcome::Failed;
+      cell.error = e.what();
+      return;
+    }
     const Trajectory& t = r.trajectory;
     cell.time = map.horizon;
     cell.outcome = BasinOutcome::NotSettled;
@@ -309,8 +320,15 @@ BasinMap basin_map(const Scenario& scenario,
       }
     }
     if (!r.events.empty()) {
-      cell.outcome = r.events.front().kind == EventKind::SlipOnset ? BasinOutcome::Slipped
-                                                                   : BasinOutcome::LostContact;
+      // a start whose own modes cannot hold (a foot that would pull, a shear outside the cone)
+      // is no recovery: its modes change at once
+      const ContactEvent& first = r.events.front();
+      const bool slipped = first.kind == EventKind::SlipOnset;
+      if (first.at_start) {
+        cell.outcome = slipped ? BasinOutcome::SlipsAtStart : BasinOutcome::LiftsAtStart;
+      } else {
+        cell.outcome = slipped ? BasinOutcome::Slipped : BasinOutcome::LostContact;
+      }
       cell.time = r.events.front().time - run.start_time;
       return;
     }

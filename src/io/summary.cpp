@@ -85,14 +85,20 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   }
   nlohmann::json events = nlohmann::json::array();
   for (const ContactEvent& e : result.events) {
-    events.push_back({{"time", e.time},
-                      {"contact", e.contact},
-                      {"kind", to_string(e.kind)},
-                      {"from", to_string(e.from)},
-                      {"to", to_string(e.to)},
-                      {"force_N", {e.force[0], e.force[1]}},
-                      {"impulse_Ns", {e.impulse[0], e.impulse[1]}},
-                      {"energy_lost_J", e.energy_lost}});
+    nlohmann::json row = {{"time", e.time},
+                          {"contact", e.contact},
+                          {"kind", to_string(e.kind)},
+                          {"from", to_string(e.from)},
+                          {"to", to_string(e.to)},
+                          {"force_N", {e.force[0], e.force[1]}},
+                          {"impulse_Ns", {e.impulse[0], e.impulse[1]}},
+                          {"energy_lost_J", e.energy_lost}};
+    // the slip direction along the surface's tangent (+1 or -1) of a sliding side
+    if (e.from == ContactMode::Sliding) row["slip_from"] = e.slip_from;
+    if (e.to == ContactMode::Sliding) row["slip_to"] = e.slip_to;
+    if (e.at_start) row["at_start"] = true;
+    if (!e.note.empty()) row["note"] = e.note;
+    events.push_back(std::move(row));
   }
   s["events"] = events;
   if (tr.num_rows() == 0) return s;

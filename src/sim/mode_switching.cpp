@@ -1,44 +1,27 @@
+// The event policy: what an event proposes, which contacts join it, when an impact happens, and
+// the search for consistent modes. What a mode means, and whether a set is consistent, is
+// contact/'s (mode_checks.hpp); the impulse solve too (impact.hpp).
+
 #include "sepdyn/sim/mode_switching.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-
-#include <Eigen/LU>
 
 #include "sepdyn/common/error.hpp"
-#include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/contact/impact.hpp"
 
 namespace sepdyn {
 namespace {
 
-// tolerances of the complementarity checks, scaled to the system
-struct Tolerances {
-  double force, velocity, acceleration, gap;
-};
-
-Tolerances tolerances(const System& system) {
-  const double weight = system.model().body_mass() * std::max(1.0, system.model().gravity());
-  // an event is located to about 1e-10 s; the forces and accelerations a mode switch compares
-  // are continuous there only to that order
-  return {1e-7 * std::max(1.0, weight), 1e-8, 1e-5 * std::max(1.0, system.model().gravity()), 1e-9};
-}
-
-// the contact point is past an end of its (finite) surface, or at an end and moving off it
-bool beyond_surface(const Contact& contact, const ContactKinematics& k, const Tolerances& tol) {
-  const double d = contact.edge_distance(k.gap[0]);
-  if (!std::isfinite(d) || d > tol.gap) return false;
-  if (d < -tol.gap) return true;
-  const bool low_end = k.gap[0] - contact.spec.extent[0] <= contact.spec.extent[1] - k.gap[0];
-  return low_end ? k.gap_rate[0] <= 0.0 : k.gap_rate[0] >= 0.0;
+std::string at_time(double t) {
+  return "at t = " + std::to_string(t) + " s: ";
 }
 
 void evaluate(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
   Eigen::VectorXd xdot(x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) {
-    throw SimulationError("at t = " + std::to_string(t) +
-                              " s: the dynamics cannot be evaluated while choosing contact modes",
-                          t);
+    throw SimulationError(
+        at_time(t) + "the dynamics cannot be evaluated while choosing contact modes", t);
   }
 }
 
@@ -48,21 +31,6 @@ void evaluate_assembled(const System& system, Workspace& ws, double t, const Eig
   if (ws.constrained.assembled) return;
   assemble_constrained_system(system.contacts(), ws.modes, ws.data, ws.tau, ws.qdd_prescribed,
                               system.options().baumgarte, ws.constrained);
-}
-
-// acceleration of a contact's gap along axis (0 tangent, 1 normal) at ws's last evaluation
-double gap_acceleration(const Workspace& ws, std::size_t c, int axis) {
-  const ContactKinematics& k = ws.constrained.contacts[c];
-  return k.jacobian.row(axis).dot(ws.constrained.qdd) + k.bias[axis];
-}
-
-std::string describe(const System& system, const ModeSet& m) {
-  std::ostringstream out;
-  for (std::size_t c = 0; c < m.mode.size(); ++c) {
-    out << (c ? ", " : "") << system.contacts()[c].spec.name << " " << to_string(m.mode[c]);
-    if (m.mode[c] == ContactMode::Sliding) out << (m.slip[c] > 0 ? "+" : "-");
-  }
-  return out.str();
 }
 
 std::string describe_trigger(const System& system, const std::vector<EventKind>& trigger) {
@@ -75,92 +43,216 @@ std::string describe_trigger(const System& system, const std::vector<EventKind>&
   return out.empty() ? "none" : out;
 }
 
+void set_mode(ModeSet& m, std::size_t c, ContactMode mode, int slip = 0) {
+  m.mode[c] = mode;
+  m.slip[c] = slip;
+}
+
+// Step 1: the mode each event proposes for its contact
+void propose_from_events(const System& system,
+                         const ModeSet& before,
+                         const std::vector<Vector2>& force_before,
+                         const std::vector<int>& found,
+                         std::vector<EventKind>& trigger,
+                         ModeSet& proposed) {
+  const ContactTolerances& tol = system.tolerances();
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (found[i] == 0) continue;
+    const std::size_t c = i / kEventsPerContact;
+    const EventKind kind = system.event_kind(before, static_cast<int>(i));
+    trigger[c] = kind;
+    switch (kind) {
+      case EventKind::LiftOff:
+      case EventKind::OffEdge:  // off the end of the surface: nothing holds it any more
+        set_mode(proposed, c, ContactMode::Separated);
+        break;
+      case EventKind::SlipOnset:
+        if (force_before[c][1] < tol.unloaded_force) {
+          // the cone closes on a vanishing normal force: the contact is unloading, and leaves
+          set_mode(proposed, c, ContactMode::Separated);
+          trigger[c] = EventKind::LiftOff;
+          break;
+        }
+        // the cone's edge reached: lambda_t = +mu lambda_n (slot 1) holds the body against
+        // sliding towards -t
+        set_mode(proposed, c, ContactMode::Sliding, (i % kEventsPerContact == 1) ? -1 : 1);
+        break;
+      case EventKind::Stick:
+      case EventKind::Touchdown:
+        set_mode(proposed, c, ContactMode::Stuck);
+        break;
+      case EventKind::None:
+      case EventKind::SlipReversal:
+        break;
+    }
+  }
+}
+
+bool triggered(const std::vector<EventKind>& trigger, EventKind kind) {
+  return std::find(trigger.begin(), trigger.end(), kind) != trigger.end();
+}
+
+// Step 2: contacts within a hair of the same event join it. A symmetric landing finds one root a
+// few 1e-10 s before the other; a contact unloaded to within a hair of zero may have its own root
+// 1e-14 s later, and once its force starts at or below zero the root finding cannot see it cross.
+// If such a contact must stay (its gap would close), the mode search finds the proposal
+// inconsistent and keeps it.
+void join_simultaneous(const System& system,
+                       const ModeSet& before,
+                       const std::vector<Vector2>& force_before,
+                       const ConstrainedData& cd,
+                       std::vector<EventKind>& trigger,
+                       ModeSet& proposed) {
+  const auto& contacts = system.contacts();
+  const ContactTolerances& tol = system.tolerances();
+  const bool touchdown = triggered(trigger, EventKind::Touchdown);
+  const bool lift_off = triggered(trigger, EventKind::LiftOff);
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    if (!contacts[c].spec.unilateral || trigger[c] != EventKind::None) continue;
+    const ContactKinematics& k = cd.contacts[c];
+    if (touchdown && before.mode[c] == ContactMode::Separated && k.gap[1] < tol.simultaneous_gap &&
+        k.gap_rate[1] < 0.0 && !beyond_surface(contacts[c], k, tol)) {
+      trigger[c] = EventKind::Touchdown;
+      set_mode(proposed, c, ContactMode::Stuck);
+    } else if (lift_off && before.mode[c] != ContactMode::Separated &&
+               force_before[c][1] < tol.simultaneous_force) {
+      trigger[c] = EventKind::LiftOff;
+      set_mode(proposed, c, ContactMode::Separated);
+    }
+  }
+}
+
+// Step 3: a gap closing beyond the surface's end is no touchdown (the point passes the end), and
+// a grazing one (no closing speed) needs no impact: the mode search decides
+void drop_false_touchdowns(const System& system,
+                           const ConstrainedData& cd,
+                           std::vector<EventKind>& trigger,
+                           ModeSet& proposed) {
+  const ContactTolerances& tol = system.tolerances();
+  for (std::size_t c = 0; c < trigger.size(); ++c) {
+    if (trigger[c] != EventKind::Touchdown) continue;
+    const ContactKinematics& k = cd.contacts[c];
+    if (beyond_surface(system.contacts()[c], k, tol) || k.gap_rate[1] > -tol.grazing_speed) {
+      trigger[c] = EventKind::None;
+      set_mode(proposed, c, ContactMode::Separated);
+    }
+  }
+}
+
+// Step 4: the plastic impact of the touchdowns, stuck if the impulse lies in the friction cone,
+// else sliding against the arriving slip. Changes x's velocities; returns the impulses and the
+// velocity change.
+ImpactResult apply_impact(const System& system,
+                          Workspace& ws,
+                          double t,
+                          Eigen::VectorXd& x,
+                          const ModeSet& before,
+                          const std::vector<EventKind>& trigger,
+                          ModeSet& proposed) {
+  const auto& contacts = system.contacts();
+  const std::size_t nc = contacts.size();
+  ws.modes = before;
+  evaluate(system, ws, t, x);  // the velocities the bodies arrive with
+  std::vector<double> arriving_slip(nc, 0.0);
+  for (std::size_t c = 0; c < nc; ++c) arriving_slip[c] = ws.constrained.contacts[c].gap_rate[0];
+  ImpactResult impact;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    ws.modes = proposed;
+    evaluate_assembled(system, ws, t, x);
+    impact = plastic_impact(contacts, proposed, ws.constrained);
+    if (impact.singular) throw SimulationError(at_time(t) + "the impact problem is singular", t);
+    bool inside = true;
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (trigger[c] != EventKind::Touchdown || proposed.mode[c] != ContactMode::Stuck) continue;
+      if (std::abs(impact.impulse[c][0]) >
+          contacts[c].spec.friction_static * impact.impulse[c][1]) {
+        set_mode(proposed, c, ContactMode::Sliding, arriving_slip[c] >= 0.0 ? 1 : -1);
+        inside = false;
+      }
+    }
+    if (inside) break;
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (trigger[c] == EventKind::Touchdown && impact.impulse[c][1] < 0.0) {
+      throw SimulationError(
+          at_time(t) + "the touchdown of " + contacts[c].spec.name + " needs a pulling impulse (" +
+              std::to_string(impact.impulse[c][1]) + " N s): no consistent impact",
+          t);
+    }
+  }
+  const auto nd = static_cast<Eigen::Index>(ws.constrained.dynamic.size());
+  x.segment(nd, nd) += impact.velocity_change;
+  return impact;
+}
+
 }  // namespace
 
 bool modes_consistent(
     const System& system, Workspace& ws, double t, const Eigen::VectorXd& x, const ModeSet& modes) {
-  const Tolerances tol = tolerances(system);
   ws.modes = modes;
   Eigen::VectorXd xdot(x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) return false;
-  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const Contact& contact = system.contacts()[c];
-    if (!contact.spec.unilateral) continue;
-    const Vector2 f = ws.constrained.contact_force[c];
-    const ContactKinematics& k = ws.constrained.contacts[c];
-    // an active contact must not be moving off or into the surface, nor be past its end
-    if (modes.mode[c] != ContactMode::Separated &&
-        (std::abs(k.gap_rate[1]) > 1e3 * tol.velocity || beyond_surface(contact, k, tol))) {
-      return false;
-    }
-    switch (modes.mode[c]) {
-      case ContactMode::Stuck:
-        if (std::abs(k.gap_rate[0]) > 1e3 * tol.velocity) return false;
-        if (f[1] < -tol.force) return false;
-        if (std::abs(f[0]) > contact.spec.friction_static * f[1] + tol.force) return false;
-        break;
-      case ContactMode::Sliding:
-        if (f[1] < -tol.force) return false;
-        // kinetic friction opposes the slip: a moving contact slides the way it moves
-        if (std::abs(k.gap_rate[0]) >= tol.velocity && modes.slip[c] * k.gap_rate[0] < 0.0) {
-          return false;
-        }
-        if (std::abs(k.gap_rate[0]) < tol.velocity &&
-            modes.slip[c] * gap_acceleration(ws, c, 0) < -tol.acceleration) {
-          return false;
-        }
-        break;
-      case ContactMode::Separated:
-        if (k.gap[1] > tol.gap || k.gap_rate[1] > tol.velocity || beyond_surface(contact, k, tol))
-          break;
-        if (k.gap_rate[1] < -tol.velocity || gap_acceleration(ws, c, 1) < -tol.acceleration)
-          return false;
-        break;
-    }
-  }
-  return true;
+  return static_cast<bool>(
+      check_modes(system.contacts(), modes, ws.constrained, system.tolerances()));
 }
 
-std::vector<Vector2> plastic_impact(
-    const System& system, Workspace& ws, double t, Eigen::VectorXd& x, const ModeSet& modes) {
-  ws.modes = modes;
-  evaluate_assembled(system, ws, t, x);  // the active rows J, W and M_dd at (t, x)
-  const ConstrainedData& cd = ws.constrained;
-  const auto nd = static_cast<Eigen::Index>(cd.dynamic.size());
-  const Eigen::MatrixXd M = cd.mass_dd.topLeftCorner(nd, nd);
-  const Eigen::MatrixXd J = cd.jacobian.topRows(cd.num_rows),
-                        W = cd.force_directions.topRows(cd.num_rows);
-  const Eigen::VectorXd v = x.segment(nd, nd);
-  // rows' velocities include the prescribed coordinates' part, which the impulse cannot change
-  Eigen::VectorXd row_velocity(cd.num_rows);
-  int r = 0;
-  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const ContactMode m = modes.mode[c];
-    if (m == ContactMode::Separated) continue;
-    for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis) {
-      row_velocity[r++] = cd.contacts[c].gap_rate[axis];
+ModeChoice choose_consistent_modes(const System& system,
+                                   Workspace& ws,
+                                   double t,
+                                   const Eigen::VectorXd& x,
+                                   const ModeSet& proposed) {
+  const auto& contacts = system.contacts();
+  const std::size_t nc = contacts.size();
+  ModeChoice choice;
+  ws.modes = proposed;
+  evaluate(system, ws, t, x);
+  choice.proposal_check = check_modes(contacts, proposed, ws.constrained, system.tolerances());
+  if (choice.proposal_check) {
+    choice.modes = proposed;
+    choice.found = true;
+    return choice;
+  }
+  // every combination, fewest changes from the proposal first
+  std::vector<std::vector<std::pair<ContactMode, int>>> options(nc);
+  std::vector<double> tangential_gap(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    options[c] = possible_modes(contacts[c], proposed.mode[c], proposed.slip[c],
+                                ws.constrained.contacts[c], system.tolerances());
+    tangential_gap[c] = ws.constrained.contacts[c].gap[0];
+  }
+  std::vector<std::pair<int, ModeSet>> candidates;
+  std::vector<std::size_t> pick(nc, 0);
+  while (true) {
+    ModeSet m = proposed;
+    int changes = 0;
+    for (std::size_t c = 0; c < nc; ++c) {
+      set_mode(m, c, options[c][pick[c]].first, options[c][pick[c]].second);
+      if (m.mode[c] == ContactMode::Stuck && proposed.mode[c] != ContactMode::Stuck) {
+        m.anchor[c] = tangential_gap[c];
+      }
+      changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c]) ? 1 : 0;
+    }
+    if (changes > 0) candidates.emplace_back(changes, m);
+    std::size_t c = 0;
+    while (c < nc && ++pick[c] == options[c].size()) pick[c++] = 0;
+    if (c == nc) break;
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  int found_changes = -1;
+  for (const auto& [changes, m] : candidates) {
+    if (found_changes >= 0 && changes > found_changes) break;
+    if (!modes_consistent(system, ws, t, x, m)) continue;
+    if (found_changes < 0) {
+      choice.modes = m;
+      choice.found = true;
+      found_changes = changes;
+    } else {
+      // as few changes and consistent too: the contact problem has several solutions
+      choice.alternatives.push_back(m);
     }
   }
-  const Eigen::MatrixXd minv_wt = M.llt().solve(W.transpose());
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J * minv_wt);
-  if (!(std::abs(lu.determinant()) > 1e-300)) {
-    throw SimulationError("at t = " + std::to_string(t) + " s: the impact problem is singular", t);
-  }
-  const Eigen::VectorXd impulse = -lu.solve(row_velocity);
-  x.segment(nd, nd) = v + minv_wt * impulse;
-  std::vector<Vector2> per_contact(system.contacts().size(), Vector2::Zero());
-  r = 0;
-  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const ContactMode m = modes.mode[c];
-    if (m == ContactMode::Stuck) {
-      per_contact[c] = Vector2(impulse[r], impulse[r + 1]);
-      r += 2;
-    } else if (m == ContactMode::Sliding) {
-      const double n = impulse[r++];
-      per_contact[c] = Vector2(-system.contacts()[c].spec.friction_kinetic * modes.slip[c] * n, n);
-    }
-  }
-  return per_contact;
+  return choice;
 }
 
 std::vector<ContactEvent> switch_modes(const System& system,
@@ -175,130 +267,14 @@ std::vector<ContactEvent> switch_modes(const System& system,
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
   std::vector<EventKind> trigger(nc, EventKind::None);
   ModeSet proposed = before;
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    if (found[i] == 0) continue;
-    const std::size_t c = i / kEventsPerContact;
-    const EventKind kind = system.event_kind(before, static_cast<int>(i));
-    trigger[c] = kind;
-    switch (kind) {
-      case EventKind::LiftOff:
-        proposed.mode[c] = ContactMode::Separated;
-        proposed.slip[c] = 0;
-        break;
-      case EventKind::SlipOnset:
-        if (force_before[c][1] < 1e-6 * tolerances(system).force / 1e-7) {
-          // the cone closes on a vanishing normal force: the contact is unloading, and leaves
-          proposed.mode[c] = ContactMode::Separated;
-          proposed.slip[c] = 0;
-          trigger[c] = EventKind::LiftOff;
-          break;
-        }
-        // the cone's edge reached: lambda_t = +mu lambda_n (slot 1) holds the body against
-        // sliding towards -t
-        proposed.mode[c] = ContactMode::Sliding;
-        proposed.slip[c] = (i % kEventsPerContact == 1) ? -1 : 1;
-        break;
-      case EventKind::Stick:
-        proposed.mode[c] = ContactMode::Stuck;
-        proposed.slip[c] = 0;
-        break;
-      case EventKind::Touchdown:
-        proposed.mode[c] = ContactMode::Stuck;
-        proposed.slip[c] = 0;
-        break;
-      case EventKind::OffEdge:  // off the end of the surface: nothing holds it any more
-        proposed.mode[c] = ContactMode::Separated;
-        proposed.slip[c] = 0;
-        break;
-      case EventKind::None:
-        break;
-    }
-  }
-  // a contact closing on the surface within a hair of it lands together with the one that
-  // triggered (a symmetric landing finds one root a few 1e-10 s before the other)
-  const auto triggered = [&trigger](EventKind kind) {
-    return std::find(trigger.begin(), trigger.end(), kind) != trigger.end();
-  };
-  if (triggered(EventKind::Touchdown)) {
-    const Tolerances tol = tolerances(system);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const ContactKinematics& k = ws.constrained.contacts[c];
-      if (contacts[c].spec.unilateral && before.mode[c] == ContactMode::Separated &&
-          trigger[c] == EventKind::None && k.gap[1] < 10.0 * tol.gap && k.gap_rate[1] < 0.0 &&
-          !beyond_surface(contacts[c], k, tol)) {
-        trigger[c] = EventKind::Touchdown;
-        proposed.mode[c] = ContactMode::Stuck;
-        proposed.slip[c] = 0;
-      }
-    }
-  }
-  // likewise a contact unloaded to within a hair of zero leaves with the one that lifted off:
-  // its own root may lie 1e-14 s later, and once its force starts at or below zero the root
-  // finding cannot see it cross. If it must stay (its gap would close), the mode choice below
-  // finds the proposal inconsistent and keeps it.
-  if (triggered(EventKind::LiftOff)) {
-    const Tolerances tol = tolerances(system);
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (contacts[c].spec.unilateral && before.mode[c] != ContactMode::Separated &&
-          trigger[c] == EventKind::None && force_before[c][1] < 10.0 * tol.force) {
-        trigger[c] = EventKind::LiftOff;
-        proposed.mode[c] = ContactMode::Separated;
-        proposed.slip[c] = 0;
-      }
-    }
-  }
-  // the gap closing beyond the surface's end is no touchdown: the point passes the end
-  for (std::size_t c = 0; c < nc; ++c) {
-    if (trigger[c] == EventKind::Touchdown &&
-        beyond_surface(contacts[c], ws.constrained.contacts[c], tolerances(system))) {
-      trigger[c] = EventKind::None;
-      proposed.mode[c] = ContactMode::Separated;
-    }
-  }
-  // a grazing touchdown (no closing speed) needs no impact: let the mode choice decide
-  for (std::size_t c = 0; c < nc; ++c) {
-    if (trigger[c] == EventKind::Touchdown &&
-        ws.constrained.contacts[c].gap_rate[1] > -1e3 * tolerances(system).velocity) {
-      trigger[c] = EventKind::None;
-      proposed.mode[c] = ContactMode::Separated;
-    }
-  }
-  // touchdown: plastic impact, stuck if the impulse lies in the friction cone, else sliding
-  std::vector<Vector2> impulse(nc, Vector2::Zero());
-  Eigen::VectorXd x_before_impact;
-  const bool impact = triggered(EventKind::Touchdown);
-  if (impact) {
-    // velocities the bodies arrive with
-    ws.modes = before;
-    evaluate(system, ws, t, x);
-    std::vector<double> arriving_slip(nc, 0.0);
-    for (std::size_t c = 0; c < nc; ++c) arriving_slip[c] = ws.constrained.contacts[c].gap_rate[0];
-    x_before_impact = x;
-    const Eigen::VectorXd& x_before = x_before_impact;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      x = x_before;
-      impulse = plastic_impact(system, ws, t, x, proposed);
-      bool inside = true;
-      for (std::size_t c = 0; c < nc; ++c) {
-        if (trigger[c] != EventKind::Touchdown || proposed.mode[c] != ContactMode::Stuck) continue;
-        if (std::abs(impulse[c][0]) > contacts[c].spec.friction_static * impulse[c][1]) {
-          proposed.mode[c] = ContactMode::Sliding;  // a sliding impact
-          proposed.slip[c] = arriving_slip[c] >= 0.0 ? 1 : -1;
-          inside = false;
-        }
-      }
-      if (inside) break;
-    }
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (trigger[c] == EventKind::Touchdown && impulse[c][1] < 0.0) {
-        throw SimulationError("at t = " + std::to_string(t) + " s: the touchdown of " +
-                                  contacts[c].spec.name + " needs a pulling impulse (" +
-                                  std::to_string(impulse[c][1]) + " N s): no consistent impact",
-                              t);
-      }
-    }
-  }
-  // a contact that sticks or lands is held where it is
+  propose_from_events(system, before, force_before, found, trigger, proposed);
+  join_simultaneous(system, before, force_before, ws.constrained, trigger, proposed);
+  drop_false_touchdowns(system, ws.constrained, trigger, proposed);
+  const bool impact = triggered(trigger, EventKind::Touchdown);
+  ImpactResult impulse;
+  impulse.impulse.assign(nc, Vector2::Zero());
+  if (impact) impulse = apply_impact(system, ws, t, x, before, trigger, proposed);
+  // Step 5: a contact that sticks or lands is held where it is
   ws.modes = before;
   evaluate(system, ws, t, x);
   for (std::size_t c = 0; c < nc; ++c) {
@@ -306,90 +282,108 @@ std::vector<ContactEvent> switch_modes(const System& system,
       proposed.anchor[c] = ws.constrained.contacts[c].gap[0];
     }
   }
-  ModeSet chosen = proposed;
-  if (!modes_consistent(system, ws, t, x, proposed)) {
-    // every combination, fewest changes from the proposal first
-    std::vector<std::pair<int, ModeSet>> candidates;
-    const Tolerances tol = tolerances(system);
-    ws.modes = proposed;
-    evaluate(system, ws, t, x);
-    std::vector<std::vector<std::pair<ContactMode, int>>> options(nc);
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (!contacts[c].spec.unilateral) {
-        options[c] = {{proposed.mode[c], proposed.slip[c]}};
-        continue;
-      }
-      const ContactKinematics& k = ws.constrained.contacts[c];
-      if (k.gap[1] > tol.gap || beyond_surface(contacts[c], k, tol)) {
-        options[c] = {{ContactMode::Separated, 0}};  // not touching: nothing else is possible
-      } else {
-        options[c] = {{ContactMode::Stuck, 0},
-                      {ContactMode::Sliding, 1},
-                      {ContactMode::Sliding, -1},
-                      {ContactMode::Separated, 0}};
-      }
-    }
-    std::vector<std::size_t> pick(nc, 0);
-    while (true) {
-      ModeSet m = proposed;
-      int changes = 0;
-      for (std::size_t c = 0; c < nc; ++c) {
-        m.mode[c] = options[c][pick[c]].first;
-        m.slip[c] = options[c][pick[c]].second;
-        if (m.mode[c] == ContactMode::Stuck && proposed.mode[c] != ContactMode::Stuck) {
-          m.anchor[c] = ws.constrained.contacts[c].gap[0];
-        }
-        changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c]) ? 1 : 0;
-      }
-      candidates.emplace_back(changes, m);
-      std::size_t c = 0;
-      while (c < nc && ++pick[c] == options[c].size()) pick[c++] = 0;
-      if (c == nc) break;
-    }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    bool found_one = false;
-    for (const auto& [changes, m] : candidates) {
-      if (modes_consistent(system, ws, t, x, m)) {
-        chosen = m;
-        found_one = true;
-        break;
-      }
-    }
-    if (!found_one) {
-      throw SimulationError("at t = " + std::to_string(t) +
-                                " s: no contact mode is consistent (no combination of stuck, "
-                                "sliding and separated satisfies complementarity: Painleve's "
-                                "paradox?); the modes were " +
-                                describe(system, before) + " and the event " +
-                                describe_trigger(system, trigger),
-                            t);
+  // Step 6: the consistent modes nearest the proposal
+  const ModeChoice choice = choose_consistent_modes(system, ws, t, x, proposed);
+  if (!choice.found) {
+    throw SimulationError(at_time(t) +
+                              "no contact mode is consistent (no combination of stuck, "
+                              "sliding and separated satisfies complementarity: Painleve's "
+                              "paradox?); the modes were " +
+                              describe_modes(contacts, before) + " and the event " +
+                              describe_trigger(system, trigger),
+                          t);
+  }
+  ws.modes = choice.modes;
+  evaluate_assembled(system, ws, t, x);
+  const double dissipated =
+      impact ? impact_dissipation(ws.constrained, impulse.velocity_change) : 0.0;
+  return make_event_records(system, t, before, choice, trigger, force_before, impulse.impulse,
+                            dissipated);
+}
+
+std::vector<ContactEvent> resolve_initial_modes(const System& system,
+                                                Workspace& ws,
+                                                double t,
+                                                const Eigen::VectorXd& x) {
+  const ModeSet before = ws.modes;
+  evaluate(system, ws, t, x);
+  const std::vector<Vector2> force_before = ws.constrained.contact_force;
+  const ModeVerdict first =
+      check_modes(system.contacts(), before, ws.constrained, system.tolerances());
+  if (first) return {};
+  const Vector2 bad_force = force_before[first.contact];
+  const ModeChoice choice = choose_consistent_modes(system, ws, t, x, before);
+  if (!choice.found) {
+    ws.modes = before;
+    const Contact& c = system.contacts()[first.contact];
+    throw InputError("initial state: no consistent contact modes at t = " + std::to_string(t) +
+                     " s: " + c.spec.name + " " + to_string(before.mode[first.contact]) + " " +
+                     to_string(first.fault) + " (shear " + std::to_string(bad_force[0]) +
+                     " N, normal " + std::to_string(bad_force[1]) +
+                     " N), and no combination of stuck, sliding and separated is consistent");
+  }
+  ws.modes = choice.modes;
+  evaluate(system, ws, t, x);
+  const std::vector<EventKind> trigger(system.contacts().size(), EventKind::None);
+  const std::vector<Vector2> no_impulse(system.contacts().size(), Vector2::Zero());
+  std::vector<ContactEvent> records =
+      make_event_records(system, t, before, choice, trigger, force_before, no_impulse, 0.0);
+  for (ContactEvent& e : records) {
+    e.at_start = true;
+    if (e.contact == system.contacts()[first.contact].spec.name) {
+      e.note = std::string("the initial mode was inconsistent: ") + to_string(first.fault);
     }
   }
-  ws.modes = chosen;
-  evaluate_assembled(system, ws, t, x);
-  // energy the impact dissipates (Kelvin): 1/2 dv' M dv over the dynamic coordinates; with a
-  // still base this is the kinetic energy lost, with a moving prescribed base the base's work
-  // during the impact makes the two differ
-  double dissipated = 0.0;
-  if (impact) {
-    const auto nd = static_cast<Eigen::Index>(ws.constrained.dynamic.size());
-    const Eigen::VectorXd dv = x.segment(nd, nd) - x_before_impact.segment(nd, nd);
-    dissipated = 0.5 * dv.dot(ws.constrained.mass_dd.topLeftCorner(nd, nd) * dv);
+  return records;
+}
+
+EventKind transition_kind(ContactMode from, int slip_from, ContactMode to, int slip_to) {
+  if (from == to) {
+    return from == ContactMode::Sliding && slip_from != slip_to ? EventKind::SlipReversal
+                                                                : EventKind::None;
+  }
+  if (to == ContactMode::Separated) return EventKind::LiftOff;
+  if (from == ContactMode::Separated) return EventKind::Touchdown;
+  return to == ContactMode::Sliding ? EventKind::SlipOnset : EventKind::Stick;
+}
+
+std::vector<ContactEvent> make_event_records(const System& system,
+                                             double t,
+                                             const ModeSet& before,
+                                             const ModeChoice& choice,
+                                             const std::vector<EventKind>& trigger,
+                                             const std::vector<Vector2>& force_before,
+                                             const std::vector<Vector2>& impulse,
+                                             double dissipated) {
+  const ModeSet& chosen = choice.modes;
+  std::string ambiguity;
+  for (const ModeSet& m : choice.alternatives) {
+    ambiguity += (ambiguity.empty() ? "" : "; ") + describe_modes(system.contacts(), m);
   }
   std::vector<ContactEvent> records;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const bool changed = chosen.mode[c] != before.mode[c] || chosen.slip[c] != before.slip[c];
-    if (!changed && trigger[c] == EventKind::None) continue;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    const EventKind happened =
+        transition_kind(before.mode[c], before.slip[c], chosen.mode[c], chosen.slip[c]);
+    const bool impacted = impulse[c] != Vector2::Zero();
+    if (happened == EventKind::None && !impacted) continue;  // an event that changed nothing
     ContactEvent e;
     e.time = t;
-    e.contact = contacts[c].spec.name;
-    e.kind = trigger[c];
+    e.contact = system.contacts()[c].spec.name;
+    // the trigger names it where it says what happened (off the edge, not just a lift-off; a
+    // touchdown that slides on); otherwise the transition does
+    const bool trigger_fits =
+        trigger[c] == happened ||
+        (trigger[c] == EventKind::OffEdge && happened == EventKind::LiftOff) ||
+        (trigger[c] == EventKind::Touchdown && impacted);
+    e.kind = trigger_fits ? trigger[c] : happened;
     e.from = before.mode[c];
     e.to = chosen.mode[c];
+    e.slip_from = before.slip[c];
+    e.slip_to = chosen.slip[c];
     e.force = force_before[c];
     e.impulse = impulse[c];
-    e.energy_lost = trigger[c] == EventKind::Touchdown ? dissipated : 0.0;
+    e.energy_lost = impacted ? dissipated : 0.0;
+    if (!ambiguity.empty()) e.note = "several mode sets are consistent; also: " + ambiguity;
     records.push_back(e);
   }
   return records;

@@ -1,5 +1,6 @@
 #include "sepdyn/sim/simulate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -7,6 +8,37 @@
 #include "sepdyn/dynamics/dynamics.hpp"
 
 namespace sepdyn {
+namespace {
+
+// Adds an event's records to the run's. Switches repeated at one instant (an event, then the
+// modes it leads to) are one event per contact: the first's modes and force before, the last's
+// after, the impulses and losses summed; one that ends where it began is dropped.
+void append_events(std::vector<ContactEvent>& events, const std::vector<ContactEvent>& records) {
+  for (const ContactEvent& r : records) {
+    auto same = std::find_if(events.rbegin(), events.rend(), [&r](const ContactEvent& e) {
+      return e.contact == r.contact && std::abs(e.time - r.time) < 1e-10;
+    });
+    if (same == events.rend()) {
+      events.push_back(r);
+      continue;
+    }
+    ContactEvent& e = *same;
+    e.to = r.to;
+    e.slip_to = r.slip_to;
+    e.impulse += r.impulse;
+    e.energy_lost += r.energy_lost;
+    if (!r.note.empty()) e.note = r.note;
+    const EventKind happened = transition_kind(e.from, e.slip_from, e.to, e.slip_to);
+    const bool impacted = e.impulse != Vector2::Zero();
+    if (!(e.kind == EventKind::Touchdown && impacted) &&
+        !(e.kind == EventKind::OffEdge && happened == EventKind::LiftOff)) {
+      e.kind = happened;
+    }
+    if (happened == EventKind::None && !impacted) events.erase(std::next(same).base());
+  }
+}
+
+}  // namespace
 
 Trajectory make_trajectory(const System& system) {
   const Model& m = system.model();
@@ -29,6 +61,7 @@ Trajectory make_trajectory(const System& system) {
   for (const auto& c : system.contacts()) {
     t.add_column(c.spec.name + ".mode", "0 stuck, 1 sliding, 2 separated");
     t.add_column(c.spec.name + ".gap", "m");
+    t.add_column(c.spec.name + ".slip_velocity", "m/s");
   }
   return t;
 }
@@ -110,6 +143,7 @@ void append_sample(const System& system, double t, const Workspace& ws, Trajecto
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
     put(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
     put(cd.contacts[c].gap[1]);
+    put(cd.contacts[c].gap_rate[0]);
   }
   SEPDYN_DEMAND(out == end);
 }
@@ -139,11 +173,17 @@ SimulationResult simulate(const System& system,
   double t = t0;
   try {
     integrator->reset(t0, x);
+    // modes that cannot hold at the start (a foot that would pull, a shear outside the cone)
+    // become the consistent ones, as an event at the start
+    result.events = resolve_initial_modes(system, integrator->workspace(), t0, x);
+    if (!result.events.empty()) integrator->reset(t0, x);
+    ws.modes = integrator->workspace().modes;
     record_sample(system, t0, x, ws, result.trajectory);
+    result.stopped_at_event = options.stop_at_first_event && !result.events.empty();
     // a run of switches without time advancing is a chattering loop, not physics
     int switches_here = 0;
     double last_event = -INFINITY;
-    for (long i = 1; i <= samples + 1; ++i) {
+    for (long i = 1; !result.stopped_at_event && i <= samples + 1; ++i) {
       // the last sample lands on end_time even when it is not a multiple of the interval
       const double next = i <= samples ? t0 + static_cast<double>(i) * dt : t1;
       const double eps = 1e-12 * std::max(1.0, std::abs(next));
@@ -172,7 +212,7 @@ SimulationResult simulate(const System& system,
           break;
         }
         const auto records = switch_modes(system, iws, a.time, x, integrator->events_found());
-        result.events.insert(result.events.end(), records.begin(), records.end());
+        append_events(result.events, records);
         switches_here = std::abs(a.time - last_event) < 1e-10 ? switches_here + 1 : 1;
         last_event = a.time;
         if (switches_here > options.max_switches_at_one_instant) {

@@ -31,6 +31,8 @@ const char* to_string(EventKind kind) {
       return "touchdown";
     case EventKind::OffEdge:
       return "off-edge";
+    case EventKind::SlipReversal:
+      return "slip reversal";
   }
   return "?";
 }
@@ -79,7 +81,9 @@ void System::events(const Workspace& ws, double* g) const {
         break;
       case ContactMode::Sliding:
         gc[0] = f[1];
-        gc[1] = ws.modes.slip[c] * k.gap_rate[0];  // stick: the slip speed reaches 0
+        // stick, or reversal: the slip velocity reaches a hair past 0 (so that a contact that
+        // starts sliding at zero speed and turns back crosses it too)
+        gc[1] = ws.modes.slip[c] * k.gap_rate[0] + tolerances_.reversal_speed;
         // off the end: the distance to the nearer end of a finite surface reaches 0
         if (std::isfinite(contacts_[c].edge_distance(k.gap[0])))
           gc[2] = contacts_[c].edge_distance(k.gap[0]);
@@ -105,6 +109,7 @@ System::System(Model model,
   std::vector<ContactMode> modes;
   for (const auto& c : contacts_) modes.push_back(c.spec.mode);
   initial_modes_ = ModeSet(modes);
+  tolerances_ = ContactTolerances::for_body(model_.body_mass(), model_.gravity());
   check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,
               "simulation.baumgarte", options_.baumgarte, "must be finite and >= 0 (1/s)");
   for (int k = 0; k < model_.num_coordinates(); ++k) {

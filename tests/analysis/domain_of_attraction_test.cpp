@@ -137,7 +137,7 @@ TEST(DomainOfAttraction, TheBasinMapRecoversInsideTheEstimateAndFallsFarOutside)
   const BasinAxis y = parse_basin_axis(system, "y", "qd.th1=-9:9:13");
   const BasinMap map = basin_map(a.file.scenario, a.chart, x, y, &e, a.st.settling_time);
   ASSERT_EQ(map.cells.size(), 169u);
-  int inside = 0, recovered = 0, fell = 0;
+  int inside = 0, recovered = 0, fell = 0, at_start = 0;
   for (const auto& c : map.cells) {
     ASSERT_TRUE(std::isfinite(c.level));
     if (c.level <= e.level) {
@@ -146,10 +146,15 @@ TEST(DomainOfAttraction, TheBasinMapRecoversInsideTheEstimateAndFallsFarOutside)
     }
     recovered += c.outcome == BasinOutcome::Recovered;
     fell += c.outcome == BasinOutcome::LostContact || c.outcome == BasinOutcome::Slipped;
+    at_start += c.outcome == BasinOutcome::LiftsAtStart || c.outcome == BasinOutcome::SlipsAtStart;
   }
+
   EXPECT_GE(inside, 1);          // the equilibrium itself at least
   EXPECT_GT(recovered, inside);  // the estimate is conservative
-  EXPECT_GT(fell, 20);           // and the map reaches the fall
+  // and the map reaches the fall: case 1's feet need a friction of 0.91 at rest (mu = 1), so
+  // most offsets start with a foot outside its cone or pulling, whose modes change at once
+  EXPECT_GT(fell + at_start, 20);
+  EXPECT_GT(at_start, 0);
   // the Lyapunov boundary on the map's plane: every point at level c
   const auto trace = level_set_trace(a.chart, e, x, y, 36);
   ASSERT_EQ(trace.size(), 37u);

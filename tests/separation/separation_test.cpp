@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/contact/impact.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/dynamics/kinematics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
@@ -81,8 +82,15 @@ TEST(Drop, PostImpactVelocitiesSatisfyTheConstraints) {
   Workspace ws = system.make_workspace();
   Eigen::VectorXd x = system.make_state(q, qd);
   const Eigen::VectorXd before = x;
-  plastic_impact(system, ws, 0.0, x, ModeSet{ContactMode::Stuck, ContactMode::Stuck});
   const int n = static_cast<int>(system.dynamic_coordinates().size());
+  ws.modes = ModeSet{ContactMode::Stuck, ContactMode::Stuck};
+  Eigen::VectorXd xdot(x.size());
+  ASSERT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));
+  assemble_constrained_system(system.contacts(), ws.modes, ws.data, ws.tau, ws.qdd_prescribed,
+                              system.options().baumgarte, ws.constrained);
+  const ImpactResult impact = plastic_impact(system.contacts(), ws.modes, ws.constrained);
+  ASSERT_FALSE(impact.singular);
+  x.segment(n, n) += impact.velocity_change;
   Data data(system.model());
   auto energy = [&](const Eigen::VectorXd& state) {
     forward_kinematics(system.model(), data, state.head(n), state.segment(n, n));

@@ -44,12 +44,14 @@ std::array<BasinAxis, 2> default_basin_axes(const MinimalChart& chart,
                                             const LyapunovEstimate* lyapunov);
 
 enum class BasinOutcome {
-  Recovered,    ///< kept every contact and returned to the equilibrium
-  LostContact,  ///< a contact lifted off (or its normal force went negative): the fall
-  Slipped,      ///< a stuck contact reached its friction cone
-  NotSettled,   ///< kept every contact but had not returned by the horizon
-  Failed,       ///< the simulation failed
-  Infeasible,   ///< no start keeps the contacts with these offsets
+  Recovered,     ///< kept every contact and returned to the equilibrium
+  LostContact,   ///< a contact lifted off (or its normal force went negative): the fall
+  Slipped,       ///< a stuck contact reached its friction cone
+  LiftsAtStart,  ///< the start's modes cannot hold: a contact would pull, and lifts off at once
+  SlipsAtStart,  ///< the start's modes cannot hold: a stuck contact is outside its cone, and slips
+  NotSettled,    ///< kept every contact but had not returned by the horizon
+  Failed,        ///< the simulation failed
+  Infeasible,    ///< no start keeps the contacts with these offsets
 };
 const char* to_string(BasinOutcome outcome);
 

@@ -46,7 +46,8 @@ using ProgressFn = std::function<void(double, double)>;
 /// including the shift by any torque of the base on the body: cop = (sum N_i s_i + tau_ccw) / N);
 /// energy (kinetic + potential, inertial frame); spin_momentum (if the base spins);
 /// drift_position, drift_velocity (largest constraint violation of the active contacts);
-/// `<contact>.mode` (0 stuck, 1 sliding, 2 separated) and `<contact>.gap` (normal gap, m).
+/// `<contact>.mode` (0 stuck, 1 sliding, 2 separated), `<contact>.gap` (normal gap, m) and
+/// `<contact>.slip_velocity` (the point's velocity along the surface's tangent, m/s).
 Trajectory make_trajectory(const System& system);
 
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws

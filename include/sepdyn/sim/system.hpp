@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sepdyn/contact/constrained_dynamics.hpp"
+#include "sepdyn/contact/mode_checks.hpp"
 #include "sepdyn/control/controller.hpp"
 
 namespace sepdyn {
@@ -45,6 +46,9 @@ enum class EventKind {
   Stick,      ///< sliding: the slip speed reaches 0
   Touchdown,  ///< separated: the normal gap reaches 0
   OffEdge,    ///< sliding: the contact point reaches an end of a finite surface
+  /// sliding: the slip velocity turns against the slip direction and the contact slides the
+  /// other way (found by the Stick function, recorded from the mode change)
+  SlipReversal,
 };
 inline constexpr int kEventsPerContact = 3;
 const char* to_string(EventKind kind);
@@ -71,6 +75,8 @@ class System {
   void events(const Workspace& ws, double* g) const;
   const Controller& controller() const { return *controller_; }
   const SystemOptions& options() const { return options_; }
+  /// The bounds of the contact-mode decisions, scaled to the model's weight.
+  const ContactTolerances& tolerances() const { return tolerances_; }
   /// Indices in q of the integrated (dynamic) coordinates.
   const std::vector<int>& dynamic_coordinates() const { return dynamic_; }
   int num_servo_states() const { return static_cast<int>(servos_.size()); }
@@ -99,6 +105,7 @@ class System {
   ModeSet initial_modes_;
   std::unique_ptr<Controller> controller_;
   SystemOptions options_;
+  ContactTolerances tolerances_;
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
