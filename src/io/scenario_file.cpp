@@ -377,10 +377,11 @@ std::unique_ptr<Controller> parse_controller(const Reader& root, const Model& mo
 
 SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   SimulationOptions o;
+  system.energy_accounting = true;
   const auto s = root.optional_child("simulation");
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
-                  "max_step", "step", "max_steps", "baumgarte", "erk_method"});
+                  "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting"});
   o.start_time = s->number("start_time", 0.0);
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
@@ -397,6 +398,7 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   o.integrator.max_steps = static_cast<long>(s->number(
       "max_steps", 1e5, [](double v) { return v >= 1; }, "must be >= 1"));
   system.baumgarte = s->number("baumgarte", 10.0, non_negative, "must be >= 0 (1/s)");
+  system.energy_accounting = s->flag("energy_accounting", true);
   return o;
 }
 

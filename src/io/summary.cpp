@@ -151,6 +151,34 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
         {"loses_contact", min_normal <= 0.0}};
   }
   s["contacts"] = contacts;
+  // the base's drives: the peak load and the peak power each supplies
+  nlohmann::json base;
+  for (const BaseCoordinate& b : model.base_coordinates()) {
+    const std::string& name = model.coordinates()[b.index].name;
+    const auto load = tr.series("base." + name + ".drive");
+    const auto rate = tr.series(name + "d");
+    double peak_load = 0.0, peak_power = 0.0;
+    for (std::size_t r = 0; r < load.size(); ++r) {
+      if (std::abs(load[r]) > std::abs(peak_load)) peak_load = load[r];
+      if (std::abs(load[r] * rate[r]) > std::abs(peak_power)) peak_power = load[r] * rate[r];
+    }
+    base[name] = {{"peak_drive", peak_load}, {"peak_drive_power_W", peak_power}};
+  }
+  if (!base.empty()) s["base"] = base;
+  // the work-energy account at the end, and the largest residual of the balance on the way
+  if (system.account_offset() >= 0) {
+    double residual = 0.0;
+    for (const double r : tr.series("energy_residual")) residual = std::max(residual, std::abs(r));
+    s["energy"] = {{"work_actuators_J", tr.at(last, "work_actuators")},
+                   {"work_drive_J", tr.at(last, "work_drive")},
+                   {"friction_dissipation_J", tr.at(last, "friction_dissipation")},
+                   {"damping_dissipation_J", tr.at(last, "damping_dissipation")},
+                   {"impact_losses_J", tr.at(last, "impact_losses")},
+                   {"max_abs_residual_J", residual},
+                   {"definition",
+                    "energy_residual = E(t) - E(0) - work_actuators - work_drive + "
+                    "friction_dissipation + damping_dissipation + impact_losses"}};
+  }
   return s;
 }
 

@@ -181,6 +181,14 @@ ImpactResult apply_impact(const System& system,
     }
   }
   const auto nd = static_cast<Eigen::Index>(ws.constrained.dynamic.size());
+  if (const int a = system.account_offset(); a >= 0) {
+    // the drives' impulsive work and the impact's loss enter the account, so that the energy
+    // balance holds across the jump: dE = W_drive - loss
+    x[a + static_cast<int>(Account::DriveWork)] +=
+        system.impulsive_drive_work(ws, impact.velocity_change, impact.impulse);
+    x[a + static_cast<int>(Account::ImpactLoss)] +=
+        impact_dissipation(ws.constrained, impact.velocity_change);
+  }
   x.segment(nd, nd) += impact.velocity_change;
   return impact;
 }

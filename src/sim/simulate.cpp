@@ -58,6 +58,20 @@ Trajectory make_trajectory(const System& system) {
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
   t.add_column("drift_position", "m");
   t.add_column("drift_velocity", "m/s");
+  for (const BaseCoordinate& b : m.base_coordinates()) {
+    const std::string& name = m.coordinates()[b.index].name;
+    const char* unit = m.coordinates()[b.index].is_angle ? "N m" : "N";
+    t.add_column("base." + name + ".drive", unit);
+    if (b.spec.mode == BaseMode::Dynamic) t.add_column("base." + name + ".reaction", unit);
+  }
+  if (system.account_offset() >= 0) {
+    t.add_column("work_actuators", "J");
+    t.add_column("work_drive", "J");
+    t.add_column("friction_dissipation", "J");
+    t.add_column("damping_dissipation", "J");
+    t.add_column("impact_losses", "J");
+    t.add_column("energy_residual", "J");
+  }
   for (const auto& c : system.contacts()) {
     t.add_column(c.spec.name + ".mode", "0 stuck, 1 sliding, 2 separated");
     t.add_column(c.spec.name + ".gap", "m");
@@ -79,17 +93,19 @@ void record_sample(const System& system,
     }
   }
   // the state holds at most 2 n coordinates and rates and n servo integrals
-  SEPDYN_DEMAND(x.size() <= 3 * kMaxCoordinates);
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxCoordinates, 1> xdot(x.size());
+  SEPDYN_DEMAND(x.size() <= 3 * kMaxCoordinates + kAccountEntries);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxCoordinates + kAccountEntries, 1> xdot(
+      x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) {
     throw SimulationError("at t = " + std::to_string(t) +
                               " s: the dynamics could not be evaluated (singular or non-finite)",
                           t);
   }
-  append_sample(system, t, ws, trajectory);
+  append_sample(system, t, x.data(), ws, trajectory);
 }
 
-void append_sample(const System& system, double t, const Workspace& ws, Trajectory& trajectory) {
+void append_sample(
+    const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory) {
   const Model& m = system.model();
   double* out = trajectory.new_row();
   double* const end = out + trajectory.num_columns();
@@ -136,10 +152,28 @@ void append_sample(const System& system, double t, const Workspace& ws, Trajecto
     }
     put(normal_sum != 0.0 ? normal_moment / normal_sum : std::numeric_limits<double>::quiet_NaN());
   }
-  put(kinetic_energy(m, ws.data) + potential_energy(m, ws.data));
+  const double energy = kinetic_energy(m, ws.data) + potential_energy(m, ws.data);
+  put(energy);
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);
   put(drift_v);
+  for (const BaseCoordinate& b : m.base_coordinates()) {
+    put(system.drive_load(ws, b.index));
+    if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));
+  }
+  if (const int a = system.account_offset(); a >= 0) {
+    const auto entry = [x, a](Account e) { return x[a + static_cast<int>(e)]; };
+    put(entry(Account::ActuatorWork));
+    put(entry(Account::DriveWork));
+    put(0.0 - entry(Account::ContactWork));  // as dissipation (0.0 - : no negative zero)
+    put(0.0 - entry(Account::DamperWork));
+    put(entry(Account::ImpactLoss));
+    // E(t) - E(0) less the works done and the energy dissipated since: zero but for the
+    // integration error (the first row is the start)
+    const double start = trajectory.num_rows() > 1 ? trajectory.at(0, "energy") : energy;
+    put(energy - start - entry(Account::ActuatorWork) - entry(Account::DriveWork) -
+        entry(Account::ContactWork) - entry(Account::DamperWork) + entry(Account::ImpactLoss));
+  }
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
     put(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
     put(cd.contacts[c].gap[1]);
@@ -228,7 +262,7 @@ SimulationResult simulate(const System& system,
       t = next;
       // the event functions at an output time evaluate the system there: the sample reuses it
       if (const Workspace* held = integrator->evaluation_at(t, x)) {
-        append_sample(system, t, *held, result.trajectory);
+        append_sample(system, t, x.data(), *held, result.trajectory);
       } else {
         ws.modes = integrator->workspace().modes;
         record_sample(system, t, x, ws, result.trajectory);

@@ -12,6 +12,7 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   const int n = model.num_coordinates();
   qdd_prescribed = VectorN::Zero(n);
   tau = VectorN::Zero(n);
+  servo = VectorN::Zero(n);
   u = VectorU::Zero(model.num_actuators());
   u_offset = VectorU::Zero(model.num_actuators());
   modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
@@ -190,7 +191,8 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     const ServoSpec& g = s.base->spec.servo;
     const double e = target.value - ws.data.q[s.coordinate];
     const double ed = target.rate - ws.data.qd[s.coordinate];
-    ws.tau[s.coordinate] += g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
+    ws.servo[s.coordinate] = g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
+    ws.tau[s.coordinate] += ws.servo[s.coordinate];
     xdot[s.state] = e;
   }
   ws.status = constrained_dynamics(model_, ws.data, contacts_, ws.modes, ws.tau, ws.qdd_prescribed,
@@ -202,7 +204,75 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     xdot[nd + i] = ws.constrained.qdd[dynamic_[i]];
     ok = ok && std::isfinite(xdot[nd + i]);
   }
+  if (options_.energy_accounting) account_rates(ws, xdot + account_offset());
   return ok;
+}
+
+namespace {
+
+// (J' lambda)_k: the contacts' generalised force on coordinate k
+double contact_force_on(const ConstrainedData& cd, std::size_t num_contacts, int k) {
+  double f = 0.0;
+  for (std::size_t c = 0; c < num_contacts; ++c) {
+    f += cd.contacts[c].jacobian(0, k) * cd.contact_force[c][0] +
+         cd.contacts[c].jacobian(1, k) * cd.contact_force[c][1];
+  }
+  return f;
+}
+
+}  // namespace
+
+double System::drive_load(const Workspace& ws, int k) const {
+  const BaseCoordinate& b = model_.base_coordinates()[model_.coordinates()[k].base];
+  if (b.spec.mode == BaseMode::Dynamic) return ws.servo[k];
+  const Data& d = ws.data;
+  return d.mass_matrix.row(k).dot(ws.constrained.qdd) + d.bias[k] - ws.tau[k] -
+         contact_force_on(ws.constrained, contacts_.size(), k);
+}
+
+double System::body_reaction(const Workspace& ws, int k) const {
+  const BaseCoordinateSpec& b = model_.base_coordinates()[model_.coordinates()[k].base].spec;
+  return b.inertia * ws.constrained.qdd[k] + b.damping * ws.data.qd[k] +
+         b.stiffness * ws.data.q[k] - drive_load(ws, k);
+}
+
+void System::account_rates(const Workspace& ws, double* rate) const {
+  const VectorN& qd = ws.data.qd;
+  double actuators = 0.0;
+  for (const MapEntry& e : actuator_map_) actuators += e.gain * ws.u[e.actuator] * qd[e.coordinate];
+  double drive = 0.0, damper = 0.0;
+  for (const BaseCoordinate& b : model_.base_coordinates()) {
+    drive += drive_load(ws, b.index) * qd[b.index];
+    damper -= b.spec.damping * qd[b.index] * qd[b.index];
+  }
+  double contact = 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    contact += ws.constrained.contact_force[c].dot(ws.constrained.contacts[c].gap_rate);
+  }
+  rate[static_cast<int>(Account::ActuatorWork)] = actuators;
+  rate[static_cast<int>(Account::DriveWork)] = drive;
+  rate[static_cast<int>(Account::ContactWork)] = contact;
+  rate[static_cast<int>(Account::DamperWork)] = damper;
+  rate[static_cast<int>(Account::ImpactLoss)] = 0.0;
+}
+
+double System::impulsive_drive_work(const Workspace& ws,
+                                    const Eigen::VectorXd& dv,
+                                    const std::vector<Vector2>& impulse) const {
+  double work = 0.0;
+  for (const BaseCoordinate* b : prescribed_) {
+    const int p = b->index;
+    double load = 0.0;  // the drive's impulse on p: M_pd dv - J_p' Lambda
+    for (std::size_t i = 0; i < dynamic_.size(); ++i) {
+      load += ws.data.mass_matrix(p, dynamic_[i]) * dv[static_cast<Eigen::Index>(i)];
+    }
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      load -= ws.constrained.contacts[c].jacobian(0, p) * impulse[c][0] +
+              ws.constrained.contacts[c].jacobian(1, p) * impulse[c][1];
+    }
+    work += load * ws.data.qd[p];
+  }
+  return work;
 }
 
 }  // namespace sepdyn

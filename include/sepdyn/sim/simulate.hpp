@@ -47,7 +47,12 @@ using ProgressFn = std::function<void(double, double)>;
 /// energy (kinetic + potential, inertial frame); spin_momentum (if the base spins);
 /// drift_position, drift_velocity (largest constraint violation of the active contacts);
 /// `<contact>.mode` (0 stuck, 1 sliding, 2 separated), `<contact>.gap` (normal gap, m) and
-/// `<contact>.slip_velocity` (the point's velocity along the surface's tangent, m/s).
+/// `<contact>.slip_velocity` (the point's velocity along the surface's tangent, m/s);
+/// `base.<coordinate>.drive` (the load its drive supplies, System::drive_load, N or N m) and,
+/// for a dynamic coordinate, `base.<coordinate>.reaction` (the body's load on it); with
+/// SystemOptions::energy_accounting, work_actuators, work_drive, friction_dissipation,
+/// damping_dissipation, impact_losses (J, from the start) and energy_residual (J: E(t) - E(0)
+/// less the works plus the dissipation, zero but for the integration error).
 Trajectory make_trajectory(const System& system);
 
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
@@ -58,8 +63,10 @@ void record_sample(const System& system,
                    Workspace& ws,
                    Trajectory& trajectory);
 
-/// Records one sample from a workspace already evaluated at time t (System::derivative).
-void append_sample(const System& system, double t, const Workspace& ws, Trajectory& trajectory);
+/// Records one sample of state x from a workspace already evaluated at (t, x)
+/// (System::derivative).
+void append_sample(
+    const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory);
 
 /// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad
 /// options; a failure during the run ends it and is reported in the result.

@@ -21,7 +21,24 @@ namespace sepdyn {
 struct SystemOptions {
   /// Baumgarte rate alpha (1/s) of the constraint drift stabilisation; 0 disables it.
   double baumgarte = 10.0;
+  /// Integrate the work-energy account alongside the motion (the Accounting states): the work
+  /// of the actuators and of the base's drives, the contacts' and the base dampers' dissipation
+  /// and the impacts' losses. They feed nothing back, and the solvers' error control leaves them
+  /// out, so a run takes the same steps with or without them.
+  bool energy_accounting = false;
 };
+
+/// The work-energy account's entries in the state, after the servo integrals (with
+/// SystemOptions::energy_accounting), each J from the start:
+enum class Account {
+  ActuatorWork,  ///< int qd' S u dt: the actuators' work
+  DriveWork,     ///< int of each base drive's load times its rate (prescribed or servo), and
+                 ///< the drives' impulsive work at impacts
+  ContactWork,   ///< int sum_c lambda_c . gdot_c dt: friction's (and drift's) work, <= 0
+  DamperWork,    ///< -int c qd^2 dt over the base coordinates' dampers, <= 0
+  ImpactLoss,    ///< the impacts' dissipation (Kelvin), summed, >= 0
+};
+inline constexpr int kAccountEntries = 5;
 
 /// Scratch space of one evaluation; one per thread.
 struct Workspace {
@@ -29,6 +46,7 @@ struct Workspace {
   Data data;  ///< data.q, data.qd: the full coordinates and rates (from expand())
   ConstrainedData constrained;
   VectorN qdd_prescribed, tau;
+  VectorN servo;  ///< each servo's generalised force, on its coordinate (0 elsewhere)
   VectorU u;
   /// Added to the controller's inputs (zero unless set): for linearising with respect to them.
   VectorU u_offset;
@@ -80,7 +98,31 @@ class System {
   /// Indices in q of the integrated (dynamic) coordinates.
   const std::vector<int>& dynamic_coordinates() const { return dynamic_; }
   int num_servo_states() const { return static_cast<int>(servos_.size()); }
-  int state_size() const { return 2 * static_cast<int>(dynamic_.size()) + num_servo_states(); }
+  /// Index in x of the work-energy account's first entry (Account), or -1 without one.
+  int account_offset() const {
+    return options_.energy_accounting ? 2 * static_cast<int>(dynamic_.size()) + num_servo_states()
+                                      : -1;
+  }
+  int state_size() const {
+    return 2 * static_cast<int>(dynamic_.size()) + num_servo_states() +
+           (options_.energy_accounting ? kAccountEntries : 0);
+  }
+
+  /// The generalised force base coordinate k's drive supplies at ws's last evaluation (N or
+  /// N m): for a prescribed coordinate the load that holds its motion,
+  /// (M qdd + h - tau - J' lambda)_k; for a dynamic one its servo's output.
+  double drive_load(const Workspace& ws, int k) const;
+  /// The body's load on base coordinate k, the generalised force it exerts on the base: what
+  /// the coordinate's own inertia, damper and spring take less what its drive supplies,
+  /// (I qdd + c qd + s q)_k - drive.
+  double body_reaction(const Workspace& ws, int k) const;
+  /// The account's rates (Account order) at ws's last evaluation, into rate[0..4].
+  void account_rates(const Workspace& ws, double* rate) const;
+  /// Work the prescribed drives do in an impact that changed the dynamic rates by dv with
+  /// contact impulses `impulse`, at ws's evaluation before it: qd_p' (M_pd dv - J_p' Lambda).
+  double impulsive_drive_work(const Workspace& ws,
+                              const Eigen::VectorXd& dv,
+                              const std::vector<Vector2>& impulse) const;
 
   /// State vector from full coordinates and rates (prescribed entries are ignored; servo
   /// integrals start at 0).
