@@ -30,6 +30,7 @@ set(SEPDYN_TESTS
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp
   separation/contact_invariants_test.cpp
+  separation/impact_law_test.cpp
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp

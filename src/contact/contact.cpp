@@ -50,7 +50,21 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                     s.extent[0] <= 0.0 && s.extent[1] >= 0.0,
                 fc + ".extent", s.extent.transpose(),
                 "[start, end] with start < end, start <= 0 <= end (m along the surface from 'at')");
+    check_input(std::isfinite(s.restitution) && s.restitution >= 0.0 && s.restitution <= 1.0,
+                fc + ".restitution", s.restitution, "must be in [0, 1] (0: plastic)");
     Contact c;
+    if (!s.surface.empty()) {
+      c.surface = -1;
+      std::string names_of_bodies;
+      for (std::size_t b = 0; b < model.bodies().size(); ++b) {
+        if (model.bodies()[b].name == s.surface) c.surface = static_cast<int>(b);
+        names_of_bodies += (b ? ", " : "") + model.bodies()[b].name;
+      }
+      check_input(c.surface >= 0, fc + ".surface", "'" + s.surface + "'",
+                  "must name a body of the model (" + names_of_bodies + ")");
+      check_input(c.surface != p.body, fc + ".surface", "'" + s.surface + "'",
+                  "must be another body than the one carrying point '" + s.point + "'");
+    }
     c.spec = s;
     c.body = p.body;
     c.local = p.local;
@@ -77,8 +91,9 @@ void contact_kinematics_n(const Model& model,
                           ContactKinematics& out) {
   using detail::view;
   const int n = model.num_coordinates();
-  const BodyKinematics& base = data.bodies[0];
-  const Body& base_body = model.bodies()[0];
+  // the surface's body: the base, or another body of the tree
+  const BodyKinematics& base = data.bodies[contact.surface];
+  const Body& base_body = model.bodies()[contact.surface];
   const BodyKinematics& body = data.bodies[contact.body];
   const Body& body_model = model.bodies()[contact.body];
   // P = o + R c; its position relative to the base's origin, d = p_P - o_B
@@ -97,8 +112,9 @@ void contact_kinematics_n(const Model& model,
   // P's Jacobian J_P = J_o + S R c a^T
   const Vector2 src = perp(p.rotated);
   if (base_body.dependencies.empty()) {
-    // a base that does not move in the plane (still, or only spinning about the vertical): its
-    // origin's Jacobian, bias and angular velocity are zero, and so are their terms. J = E J_P
+    // a surface that does not move in the plane (a still base, or one only spinning about the
+    // vertical): its origin's Jacobian, bias and angular velocity are zero, and so are their
+    // terms. J = E J_P
     // is formed as E J_o plus the body's rotation columns, without J_P
     jacobian.noalias() = E * view<N>(body.origin_jacobian);
     detail::add_angle_columns(body_model, E * src, jacobian);

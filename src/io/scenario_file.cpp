@@ -240,11 +240,12 @@ Model parse_model(const Reader& root, Context& ctx) {
 std::vector<ContactSpec> parse_contacts(const Reader& root) {
   std::vector<ContactSpec> out;
   for (const Reader& c : root.list("contacts")) {
-    c.expect_keys({"name", "point", "at", "normal", "friction_static", "friction_kinetic", "mode",
-                   "unilateral", "extent"});
+    c.expect_keys({"name", "point", "surface", "at", "normal", "friction_static",
+                   "friction_kinetic", "mode", "unilateral", "extent", "restitution"});
     ContactSpec s;
     s.name = c.text("name");
     s.point = c.text("point", s.name);
+    if (c.has("surface")) s.surface = c.text("surface");
     s.base_point = c.vector2("at");
     s.normal = c.vector2("normal", Vector2::UnitY());
     s.friction_static = c.number("friction_static", 1.0, non_negative, "must be >= 0");
@@ -253,6 +254,9 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
     const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
     s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
     s.unilateral = c.flag("unilateral", true);
+    s.restitution = c.number(
+        "restitution", 0.0, [](double e) { return e >= 0.0 && e <= 1.0; },
+        "must be in [0, 1] (0: plastic)");
     if (c.has("extent")) {
       s.extent = c.vector2("extent");
       if (!(s.extent[0] < s.extent[1] && s.extent[0] <= 0.0 && s.extent[1] >= 0.0))

@@ -39,6 +39,9 @@ ModelBuilder paper_biped_builder(const PaperBipedParameters& p) {
   b.add_point("head", "torso", {0.0, p.k1});
   b.add_point("foot2", "leg2", {0.0, p.l2});
   b.add_point("foot3", "leg3", {0.0, p.l3});
+  // the legs' midpoints, for contacts of one leg against the other
+  b.add_point("mid2", "leg2", {0.0, p.l2 / 2});
+  b.add_point("mid3", "leg3", {0.0, p.l3 / 2});
   // E's columns: u12 on the torso against leg 2, u13 on leg 3 against the torso, u23 on leg 2
   // against leg 3, each positive towards +th (clockwise)
   b.add_actuator({"u12", "torso", "leg2", AngleSense::Clockwise});

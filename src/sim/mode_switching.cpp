@@ -83,6 +83,7 @@ void propose_from_events(const System& system,
         break;
       case EventKind::None:
       case EventKind::SlipReversal:
+      case EventKind::Impact:
         break;
     }
   }
@@ -139,55 +140,53 @@ void drop_false_touchdowns(const System& system,
   }
 }
 
-// Step 4: the plastic impact of the touchdowns, stuck if the impulse lies in the friction cone,
-// else sliding against the arriving slip. Changes x's velocities; returns the impulses and the
-// velocity change.
-ImpactResult apply_impact(const System& system,
-                          Workspace& ws,
-                          double t,
-                          Eigen::VectorXd& x,
-                          const ModeSet& before,
-                          const std::vector<EventKind>& trigger,
-                          ModeSet& proposed) {
+// Step 4: the impact of the touchdowns, solved together with every contact already held
+// (contact/impact.hpp: restitution, Coulomb friction in the impulse, never a gain of energy).
+// Changes x's velocities and the account; the proposal becomes what each contact does after it.
+SimultaneousImpact apply_impact(const System& system,
+                                Workspace& ws,
+                                double t,
+                                Eigen::VectorXd& x,
+                                const ModeSet& before,
+                                const std::vector<EventKind>& trigger,
+                                ModeSet& proposed) {
   const auto& contacts = system.contacts();
   const std::size_t nc = contacts.size();
-  ws.modes = before;
-  evaluate(system, ws, t, x);  // the velocities the bodies arrive with
-  std::vector<double> arriving_slip(nc, 0.0);
-  for (std::size_t c = 0; c < nc; ++c) arriving_slip[c] = ws.constrained.contacts[c].gap_rate[0];
-  ImpactResult impact;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    ws.modes = proposed;
-    evaluate_assembled(system, ws, t, x);
-    impact = plastic_impact(contacts, proposed, ws.constrained);
-    if (impact.singular) throw SimulationError(at_time(t) + "the impact problem is singular", t);
-    bool inside = true;
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (trigger[c] != EventKind::Touchdown || proposed.mode[c] != ContactMode::Stuck) continue;
-      if (std::abs(impact.impulse[c][0]) >
-          contacts[c].spec.friction_static * impact.impulse[c][1]) {
-        set_mode(proposed, c, ContactMode::Sliding, arriving_slip[c] >= 0.0 ? 1 : -1);
-        inside = false;
-      }
+  std::vector<ImpactRole> roles(nc, ImpactRole::Apart);
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (trigger[c] == EventKind::Touchdown) {
+      roles[c] = ImpactRole::Landing;
+    } else if (before.mode[c] != ContactMode::Separated) {
+      roles[c] = ImpactRole::Active;
     }
-    if (inside) break;
+  }
+  ws.modes = before;
+  evaluate_assembled(system, ws, t, x);  // the velocities the bodies arrive with, and M_dd
+  const SimultaneousImpact impact =
+      solve_simultaneous_impact(contacts, roles, before, ws.constrained, ws.data.mass_matrix,
+                                ws.data.qd, system.tolerances());
+  if (!impact.found) {
+    std::string landing;
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (roles[c] == ImpactRole::Landing)
+        landing += (landing.empty() ? "" : ", ") + contacts[c].spec.name;
+    }
+    throw SimulationError(at_time(t) + "the touchdown of " + landing +
+                              " has no consistent impact (no combination of sticking, sliding "
+                              "and leaving pushes, keeps to the friction cones and dissipates)",
+                          t);
   }
   for (std::size_t c = 0; c < nc; ++c) {
-    if (trigger[c] == EventKind::Touchdown && impact.impulse[c][1] < 0.0) {
-      throw SimulationError(
-          at_time(t) + "the touchdown of " + contacts[c].spec.name + " needs a pulling impulse (" +
-              std::to_string(impact.impulse[c][1]) + " N s): no consistent impact",
-          t);
-    }
+    if (roles[c] == ImpactRole::Apart) continue;
+    proposed.mode[c] = impact.modes.mode[c];
+    proposed.slip[c] = impact.modes.slip[c];
   }
   const auto nd = static_cast<Eigen::Index>(ws.constrained.dynamic.size());
   if (const int a = system.account_offset(); a >= 0) {
     // the drives' impulsive work and the impact's loss enter the account, so that the energy
     // balance holds across the jump: dE = W_drive - loss
-    x[a + static_cast<int>(Account::DriveWork)] +=
-        system.impulsive_drive_work(ws, impact.velocity_change, impact.impulse);
-    x[a + static_cast<int>(Account::ImpactLoss)] +=
-        impact_dissipation(ws.constrained, impact.velocity_change);
+    x[a + static_cast<int>(Account::DriveWork)] += impact.drive_work;
+    x[a + static_cast<int>(Account::ImpactLoss)] += impact.dissipated;
   }
   x.segment(nd, nd) += impact.velocity_change;
   return impact;
@@ -279,14 +278,16 @@ std::vector<ContactEvent> switch_modes(const System& system,
   join_simultaneous(system, before, force_before, ws.constrained, trigger, proposed);
   drop_false_touchdowns(system, ws.constrained, trigger, proposed);
   const bool impact = triggered(trigger, EventKind::Touchdown);
-  ImpactResult impulse;
+  SimultaneousImpact impulse;
   impulse.impulse.assign(nc, Vector2::Zero());
   if (impact) impulse = apply_impact(system, ws, t, x, before, trigger, proposed);
   // Step 5: a contact that sticks or lands is held where it is
   ws.modes = before;
   evaluate(system, ws, t, x);
   for (std::size_t c = 0; c < nc; ++c) {
-    if (trigger[c] == EventKind::Stick || trigger[c] == EventKind::Touchdown) {
+    const bool newly_stuck =
+        proposed.mode[c] == ContactMode::Stuck && before.mode[c] != ContactMode::Stuck;
+    if (trigger[c] == EventKind::Stick || trigger[c] == EventKind::Touchdown || newly_stuck) {
       proposed.anchor[c] = ws.constrained.contacts[c].gap[0];
     }
   }
@@ -303,10 +304,8 @@ std::vector<ContactEvent> switch_modes(const System& system,
   }
   ws.modes = choice.modes;
   evaluate_assembled(system, ws, t, x);
-  const double dissipated =
-      impact ? impact_dissipation(ws.constrained, impulse.velocity_change) : 0.0;
   return make_event_records(system, t, before, choice, trigger, force_before, impulse.impulse,
-                            dissipated);
+                            impulse.dissipated);
 }
 
 std::vector<ContactEvent> resolve_initial_modes(const System& system,
@@ -355,6 +354,24 @@ EventKind transition_kind(ContactMode from, int slip_from, ContactMode to, int s
   return to == ContactMode::Sliding ? EventKind::SlipOnset : EventKind::Stick;
 }
 
+EventKind name_event(EventKind trigger,
+                     ContactMode from,
+                     int slip_from,
+                     ContactMode to,
+                     int slip_to,
+                     bool impacted) {
+  const EventKind happened = transition_kind(from, slip_from, to, slip_to);
+  if (impacted) {
+    // a landing that holds, or an impulse that held nothing or changed no mode
+    if (from == ContactMode::Separated && to != ContactMode::Separated) return EventKind::Touchdown;
+    if (happened == EventKind::None || to == ContactMode::Separated) return EventKind::Impact;
+    return happened;
+  }
+  // the trigger names it where it says more than the mode change: off the end, not a lift-off
+  if (trigger == EventKind::OffEdge && happened == EventKind::LiftOff) return EventKind::OffEdge;
+  return happened;
+}
+
 std::vector<ContactEvent> make_event_records(const System& system,
                                              double t,
                                              const ModeSet& before,
@@ -377,13 +394,8 @@ std::vector<ContactEvent> make_event_records(const System& system,
     ContactEvent e;
     e.time = t;
     e.contact = system.contacts()[c].spec.name;
-    // the trigger names it where it says what happened (off the edge, not just a lift-off; a
-    // touchdown that slides on); otherwise the transition does
-    const bool trigger_fits =
-        trigger[c] == happened ||
-        (trigger[c] == EventKind::OffEdge && happened == EventKind::LiftOff) ||
-        (trigger[c] == EventKind::Touchdown && impacted);
-    e.kind = trigger_fits ? trigger[c] : happened;
+    e.kind = name_event(trigger[c], before.mode[c], before.slip[c], chosen.mode[c], chosen.slip[c],
+                        impacted);
     e.from = before.mode[c];
     e.to = chosen.mode[c];
     e.slip_from = before.slip[c];

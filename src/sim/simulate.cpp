@@ -28,12 +28,9 @@ void append_events(std::vector<ContactEvent>& events, const std::vector<ContactE
     e.impulse += r.impulse;
     e.energy_lost += r.energy_lost;
     if (!r.note.empty()) e.note = r.note;
-    const EventKind happened = transition_kind(e.from, e.slip_from, e.to, e.slip_to);
     const bool impacted = e.impulse != Vector2::Zero();
-    if (!(e.kind == EventKind::Touchdown && impacted) &&
-        !(e.kind == EventKind::OffEdge && happened == EventKind::LiftOff)) {
-      e.kind = happened;
-    }
+    e.kind = name_event(e.kind, e.from, e.slip_from, e.to, e.slip_to, impacted);
+    const EventKind happened = transition_kind(e.from, e.slip_from, e.to, e.slip_to);
     if (happened == EventKind::None && !impacted) events.erase(std::next(same).base());
   }
 }
@@ -133,10 +130,13 @@ void append_sample(
         drift_p = std::max(drift_p, std::abs(k.gap[0] - ws.modes.anchor[c]));
         drift_v = std::max(drift_v, std::abs(k.gap_rate[0]));
       }
-      // position of the contact point along the base surface
-      const double s = contact.tangent.dot(contact.spec.base_point) + k.gap[0];
-      normal_sum += f[1];
-      normal_moment += f[1] * s;
+      // position of the contact point along the base surface (contacts between bodies are
+      // internal: they support nothing)
+      if (contact.surface == 0) {
+        const double s = contact.tangent.dot(contact.spec.base_point) + k.gap[0];
+        normal_sum += f[1];
+        normal_moment += f[1] * s;
+      }
     }
   }
   const Vector2 com = centre_of_mass(m, ws.data);

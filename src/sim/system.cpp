@@ -34,6 +34,8 @@ const char* to_string(EventKind kind) {
       return "off-edge";
     case EventKind::SlipReversal:
       return "slip reversal";
+    case EventKind::Impact:
+      return "impact";
   }
   return "?";
 }
@@ -254,25 +256,6 @@ void System::account_rates(const Workspace& ws, double* rate) const {
   rate[static_cast<int>(Account::ContactWork)] = contact;
   rate[static_cast<int>(Account::DamperWork)] = damper;
   rate[static_cast<int>(Account::ImpactLoss)] = 0.0;
-}
-
-double System::impulsive_drive_work(const Workspace& ws,
-                                    const Eigen::VectorXd& dv,
-                                    const std::vector<Vector2>& impulse) const {
-  double work = 0.0;
-  for (const BaseCoordinate* b : prescribed_) {
-    const int p = b->index;
-    double load = 0.0;  // the drive's impulse on p: M_pd dv - J_p' Lambda
-    for (std::size_t i = 0; i < dynamic_.size(); ++i) {
-      load += ws.data.mass_matrix(p, dynamic_[i]) * dv[static_cast<Eigen::Index>(i)];
-    }
-    for (std::size_t c = 0; c < contacts_.size(); ++c) {
-      load -= ws.constrained.contacts[c].jacobian(0, p) * impulse[c][0] +
-              ws.constrained.contacts[c].jacobian(1, p) * impulse[c][1];
-    }
-    work += load * ws.data.qd[p];
-  }
-  return work;
 }
 
 }  // namespace sepdyn

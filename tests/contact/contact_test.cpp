@@ -90,6 +90,56 @@ TEST(ContactKinematics, GapDerivativesOnAStillBaseMatchFiniteDifferences) {
   expect_gap_derivatives_match_finite_differences(model, compile_contacts(model, {s}).front());
 }
 
+// a point of one leg against the other leg's segment: the surface's body moves, turns and
+// takes the reaction, all through its own coordinates
+TEST(ContactKinematics, GapDerivativesAgainstAnotherBodyMatchFiniteDifferences) {
+  for (const double spin_radius : {0.0, 3.0}) {
+    PaperBipedParameters p;
+    p.r = spin_radius;
+    const Model model = paper_biped(p);
+    ContactSpec s;
+    s.name = "legs";
+    s.point = "foot3";
+    s.surface = "leg2";
+    s.base_point = {0.0, 0.0};  // the hip
+    s.normal = {1.0, 0.0};
+    expect_gap_derivatives_match_finite_differences(model, compile_contacts(model, {s}).front());
+  }
+}
+
+// the legs share the hip: the normal gap of leg 3's foot from leg 2's line is l sin(th3 - th2),
+// and its tangential one -l cos(th3 - th2)
+TEST(ContactKinematics, AGapAgainstAnotherLegIsTheAngleBetweenTheLegs) {
+  const Model model = paper_biped();
+  ContactSpec s;
+  s.name = "legs";
+  s.point = "foot3";
+  s.surface = "leg2";
+  s.normal = {1.0, 0.0};
+  const Contact c = compile_contacts(model, {s}).front();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_coordinates());
+  q << 0.1, 0.9, 0.2, 2.5, 3.3, 0.4;
+  ContactKinematics k;
+  gap(model, c, q, Eigen::VectorXd::Zero(q.size()), k);
+  EXPECT_NEAR(k.gap[1], std::sin(3.3 - 2.5), 1e-12);
+  EXPECT_NEAR(k.gap[0], -std::cos(3.3 - 2.5), 1e-12);
+}
+
+TEST(ContactSpecs, ASurfaceOnAnUnknownBodyOrOnThePointsOwnIsRejected) {
+  const Model model = paper_biped();
+  ContactSpec s;
+  s.name = "legs";
+  s.point = "foot3";
+  s.surface = "knee";
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              testing::ThrowsMessage<InputError>(
+                  testing::AllOf(testing::HasSubstr("contacts.legs.surface"),
+                                 testing::HasSubstr("'knee'"), testing::HasSubstr("leg2"))));
+  s.surface = "leg3";
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr("another body")));
+}
+
 TEST(ContactKinematics, GapIsMeasuredInTheContactFrame) {
   // a unit normal (0, 1) gives tangent (1, 0): the gap is the point's base-frame offset from Q
   const Model model = test::feature_model();

@@ -57,10 +57,15 @@ void expect_physical_contacts(const ScenarioFile& file, const SimulationResult& 
     EXPECT_NE(e.kind, EventKind::None) << file.source << ": " << e.contact << " at " << e.time;
     EXPECT_TRUE(seen.insert({e.time, e.contact}).second)
         << file.source << ": two records of " << e.contact << " at t = " << e.time;
+    // named by what happened: the mode change, or the impulse
     const EventKind happened = transition_kind(e.from, e.slip_from, e.to, e.slip_to);
+    const bool impacted = e.impulse != Vector2::Zero();
     const bool fits = e.kind == happened ||
                       (e.kind == EventKind::OffEdge && happened == EventKind::LiftOff) ||
-                      (e.kind == EventKind::Touchdown && e.impulse != Vector2::Zero());
+                      (impacted && e.kind == EventKind::Touchdown &&
+                       e.from == ContactMode::Separated && e.to != ContactMode::Separated) ||
+                      (impacted && e.kind == EventKind::Impact &&
+                       (happened == EventKind::None || e.to == ContactMode::Separated));
     EXPECT_TRUE(fits) << file.source << ": " << e.contact << " at " << e.time << " is called "
                       << to_string(e.kind) << " but went " << to_string(e.from) << " -> "
                       << to_string(e.to);

@@ -1,9 +1,11 @@
 #pragma once
 /// \file
-/// Contacts between a point of the body and the base's surface (paper Eq. 3-6).
+/// Contacts between a point of a body and a surface: the base's, or a segment of another body
+/// (paper Eq. 3-6).
 ///
-/// A contact is written as the position of the body point P relative to the base point Q,
-/// expressed in the contact frame (tangent t, normal n) fixed in the base:
+/// A contact is written as the position of the body point P relative to the surface point Q,
+/// expressed in the contact frame (tangent t, normal n) fixed in the surface's body B (the base,
+/// or any other body: a foot against the other leg):
 /// \f[ g = [t\; n]^T \big(R_B^T (p_P - o_B) - c_Q\big) \f]
 /// One constraint gives both subsystems their force (the body gets W^T lambda through P's
 /// Jacobian, the base the opposite through its own coordinates), so Gamma_1 = -Gamma_2 holds by
@@ -32,10 +34,13 @@ const char* to_string(ContactMode mode);
 
 /// Description of one contact.
 struct ContactSpec {
-  std::string name;                       ///< e.g. "foot2"
-  std::string point;                      ///< name of a model point on a body
-  Vector2 base_point = Vector2::Zero();   ///< Q in the base frame, m
-  Vector2 normal = Vector2::UnitY();      ///< surface normal in the base frame (normalised)
+  std::string name;   ///< e.g. "foot2"
+  std::string point;  ///< name of a model point on a body
+  /// The body that carries the surface (empty: the base). Q, the normal and the extent are in
+  /// its frame; it takes the reaction of the force through its own coordinates.
+  std::string surface;
+  Vector2 base_point = Vector2::Zero();   ///< Q in the surface body's frame, m
+  Vector2 normal = Vector2::UnitY();      ///< surface normal in that frame (normalised)
   double friction_static = 1.0;           ///< mu_s >= 0
   double friction_kinetic = 1.0;          ///< mu_k >= 0, <= mu_s
   ContactMode mode = ContactMode::Stuck;  ///< initial mode
@@ -46,6 +51,9 @@ struct ContactSpec {
   /// Unilateral (the default): the contact lifts off when its normal force reaches 0, slips when
   /// the friction cone is left, and touches down again; bilateral: pinned whatever the force.
   bool unilateral = true;
+  /// Newton's coefficient of restitution at touchdown, in [0, 1]: the normal velocity after the
+  /// impact is -restitution times the arriving one (0: plastic, the default).
+  double restitution = 0.0;
 };
 
 /// The mode of every contact, and the slip direction (+1 or -1 along the tangent, the
@@ -68,6 +76,7 @@ struct ModeSet {
 struct Contact {
   ContactSpec spec;
   int body = 0;                        ///< body index of P
+  int surface = 0;                     ///< body index of the surface (0: the base)
   Vector2 local = Vector2::Zero();     ///< P in that body's frame
   Vector2 tangent = Vector2::UnitX();  ///< t = -S n (so n = +y gives t = +x)
   Vector2 normal = Vector2::UnitY();

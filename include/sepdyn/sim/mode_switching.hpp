@@ -77,6 +77,12 @@ ModeChoice choose_consistent_modes(const System& system,
 /// None (no change).
 EventKind transition_kind(ContactMode from, int slip_from, ContactMode to, int slip_to);
 
+/// What to call a contact's event: touchdown (an impulse that lands it), impact (an impulse
+/// that held nothing, or left its mode), off-edge (a lift-off at a surface's end), else the
+/// mode change (transition_kind).
+EventKind name_event(
+    EventKind trigger, ContactMode from, int slip_from, ContactMode to, int slip_to, bool impacted);
+
 /// A record per contact whose mode changed or that took an impulse.
 std::vector<ContactEvent> make_event_records(const System& system,
                                              double t,

@@ -67,6 +67,9 @@ enum class EventKind {
   /// sliding: the slip velocity turns against the slip direction and the contact slides the
   /// other way (found by the Stick function, recorded from the mode change)
   SlipReversal,
+  /// an impact that held no contact: the contact took an impulse and left at once (or an
+  /// active contact took one from another's touchdown and kept its mode)
+  Impact,
 };
 inline constexpr int kEventsPerContact = 3;
 const char* to_string(EventKind kind);
@@ -118,11 +121,6 @@ class System {
   double body_reaction(const Workspace& ws, int k) const;
   /// The account's rates (Account order) at ws's last evaluation, into rate[0..4].
   void account_rates(const Workspace& ws, double* rate) const;
-  /// Work the prescribed drives do in an impact that changed the dynamic rates by dv with
-  /// contact impulses `impulse`, at ws's evaluation before it: qd_p' (M_pd dv - J_p' Lambda).
-  double impulsive_drive_work(const Workspace& ws,
-                              const Eigen::VectorXd& dv,
-                              const std::vector<Vector2>& impulse) const;
 
   /// State vector from full coordinates and rates (prescribed entries are ignored; servo
   /// integrals start at 0).
