@@ -35,6 +35,7 @@ add_library(sepdyn
   contact/schur_solve.cpp
   contact/mode_checks.cpp
   contact/impact.cpp
+  contact/out_of_plane.cpp
   control/controller.cpp
   control/ankle.cpp
   sim/system.cpp

@@ -26,6 +26,7 @@ set(SEPDYN_TESTS
   reference/reduction_test.cpp
   reference/paper_cases_test.cpp
   reference/energy_account_test.cpp
+  reference/out_of_plane_test.cpp
   io/scenario_file_test.cpp
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp

@@ -20,6 +20,9 @@ initial:
   q: {x: 0, y: cos(pi/4) + 0.28, th1: 0, th2: 3*pi/4, th3: 5*pi/4}
 simulation:
   end_time: 10
+  # the paper's reading: a foot's friction cone holds its in-plane shear; the out-of-plane
+  # (Euler, Coriolis) loads are recorded as <foot>.lateral (docs/paper-cases.md)
+  friction_check: in-plane
   output_interval: 0.01
   integrator: cvode-bdf
   rtol: 1e-9

@@ -32,6 +32,9 @@ initial:
   q: {x: 0, y: 1.28, th1: 0, th2: pi, th3: pi}
 simulation:
   end_time: 10
+  # the paper's reading: a foot's friction cone holds its in-plane shear; the out-of-plane
+  # (Euler, Coriolis) loads are recorded as <foot>.lateral (docs/paper-cases.md)
+  friction_check: in-plane
   output_interval: 0.01
   integrator: cvode-bdf
   rtol: 1e-9

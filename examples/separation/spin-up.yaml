@@ -22,6 +22,9 @@ initial:
   q: {x: 0, y: cos(pi/4) + 0.28, th1: 0, th2: 3*pi/4, th3: 5*pi/4}
 simulation:
   end_time: 17
+  # compared with the planar quasi-static prediction: the cones hold the in-plane shear (with
+  # the out-of-plane loads, friction_check: total, foot3 would slip out of the plane at 15.80 s)
+  friction_check: in-plane
   output_interval: 0.01
   integrator: cvode-bdf
   rtol: 1e-10

@@ -63,7 +63,8 @@ ModeFault contact_fault(const Contact& contact,
                         int slip,
                         const ConstrainedData& data,
                         std::size_t c,
-                        const ContactTolerances& tol) {
+                        const ContactTolerances& tol,
+                        double lateral) {
   const Vector2 f = data.contact_force[c];
   const ContactKinematics& k = data.contacts[c];
   if (mode != ContactMode::Separated) {
@@ -74,7 +75,7 @@ ModeFault contact_fault(const Contact& contact,
   switch (mode) {
     case ContactMode::Stuck:
       if (std::abs(k.gap_rate[0]) > tol.active_gap_rate) return ModeFault::MovingOnSurface;
-      if (std::abs(f[0]) > contact.spec.friction_static * f[1] + tol.force)
+      if (std::hypot(f[0], lateral) > contact.spec.friction_static * f[1] + tol.force)
         return ModeFault::OutsideCone;
       break;
     case ContactMode::Sliding:
@@ -100,10 +101,12 @@ ModeFault contact_fault(const Contact& contact,
 ModeVerdict check_modes(const std::vector<Contact>& contacts,
                         const ModeSet& modes,
                         const ConstrainedData& data,
-                        const ContactTolerances& tol) {
+                        const ContactTolerances& tol,
+                        const double* lateral) {
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (!contacts[c].spec.unilateral) continue;
-    const ModeFault fault = contact_fault(contacts[c], modes.mode[c], modes.slip[c], data, c, tol);
+    const ModeFault fault = contact_fault(contacts[c], modes.mode[c], modes.slip[c], data, c, tol,
+                                          lateral ? lateral[c] : 0.0);
     if (fault != ModeFault::None) return {fault, c};
   }
   return {};

@@ -382,10 +382,12 @@ std::unique_ptr<Controller> parse_controller(const Reader& root, const Model& mo
 SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   SimulationOptions o;
   system.energy_accounting = true;
+  system.friction_check = SystemOptions::FrictionCheck::Total;
   const auto s = root.optional_child("simulation");
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
-                  "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting"});
+                  "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting",
+                  "friction_check"});
   o.start_time = s->number("start_time", 0.0);
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
@@ -403,6 +405,9 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
       "max_steps", 1e5, [](double v) { return v >= 1; }, "must be >= 1"));
   system.baumgarte = s->number("baumgarte", 10.0, non_negative, "must be >= 0 (1/s)");
   system.energy_accounting = s->flag("energy_accounting", true);
+  system.friction_check = s->choice("friction_check", {"total", "in-plane"}, "total") == "total"
+                              ? SystemOptions::FrictionCheck::Total
+                              : SystemOptions::FrictionCheck::InPlane;
   return o;
 }
 

@@ -149,8 +149,39 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
         {"min_normal_N", number_or_null(min_normal)},
         {"friction_needed", min_normal > 0.0 ? nlohmann::json(mu) : nlohmann::json()},
         {"loses_contact", min_normal <= 0.0}};
+    if (model.has_spin()) {
+      // the friction the resultant of the in-plane shear and the lateral load needs
+      const auto lateral = tr.series(c.spec.name + ".lateral");
+      double mu_total = 0.0, peak_lateral = 0.0;
+      for (std::size_t r = 0; r < normal.size(); ++r) {
+        peak_lateral = std::max(peak_lateral, std::abs(lateral[r]));
+        if (normal[r] > 0.0)
+          mu_total = std::max(mu_total, std::hypot(shear[r], lateral[r]) / normal[r]);
+      }
+      contacts[c.spec.name]["peak_lateral_N"] = peak_lateral;
+      contacts[c.spec.name]["friction_needed_total"] =
+          min_normal > 0.0 ? nlohmann::json(mu_total) : nlohmann::json();
+    }
   }
   s["contacts"] = contacts;
+  if (model.has_spin() && !system.contacts().empty()) {
+    // the out-of-plane loads: their peak, and the half-width of foot that would carry their
+    // moment about the radial axis
+    const auto load = tr.series("lateral_load"), moment = tr.series("lateral_moment_radial");
+    double peak_load = 0.0, peak_moment = 0.0, half_width = 0.0;
+    for (std::size_t r = 0; r < load.size(); ++r) {
+      peak_load = std::max(peak_load, std::abs(load[r]));
+      peak_moment = std::max(peak_moment, std::abs(moment[r]));
+      double normal = 0.0;
+      for (const Contact& c : system.contacts()) {
+        if (c.surface == 0) normal += std::max(0.0, tr.at(r, c.spec.name + ".normal"));
+      }
+      if (normal > 0.0) half_width = std::max(half_width, std::abs(moment[r]) / normal);
+    }
+    s["out_of_plane"] = {{"peak_lateral_load_N", peak_load},
+                         {"peak_moment_radial_N_m", peak_moment},
+                         {"foot_half_width_needed_m", half_width}};
+  }
   // the base's drives: the peak load and the peak power each supplies
   nlohmann::json base;
   for (const BaseCoordinate& b : model.base_coordinates()) {

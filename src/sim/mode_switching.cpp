@@ -50,8 +50,10 @@ void set_mode(ModeSet& m, std::size_t c, ContactMode mode, int slip = 0) {
 
 // Step 1: the mode each event proposes for its contact
 void propose_from_events(const System& system,
+                         double t,
                          const ModeSet& before,
                          const std::vector<Vector2>& force_before,
+                         const double* lateral_before,
                          const std::vector<int>& found,
                          std::vector<EventKind>& trigger,
                          ModeSet& proposed) {
@@ -72,6 +74,19 @@ void propose_from_events(const System& system,
           set_mode(proposed, c, ContactMode::Separated);
           trigger[c] = EventKind::LiftOff;
           break;
+        }
+        if (lateral_before && std::abs(lateral_before[c]) > tol.force) {
+          // the resultant of the in-plane shear and the lateral load reached the cone: the
+          // foot slips partly out of the plane, which the planar model cannot follow
+          throw SimulationError(
+              at_time(t) + "the friction cone of " + system.contacts()[c].spec.name +
+                  " is reached by the resultant of its in-plane shear (" +
+                  std::to_string(force_before[c][0]) + " N) and its lateral load (" +
+                  std::to_string(lateral_before[c]) + " N) at a normal force of " +
+                  std::to_string(force_before[c][1]) +
+                  " N: it would slip out of the plane, which a planar model cannot follow "
+                  "(friction_check: in-plane holds the in-plane shear alone)",
+              t);
         }
         // the cone's edge reached: lambda_t = +mu lambda_n (slot 1) holds the body against
         // sliding towards -t
@@ -199,8 +214,8 @@ bool modes_consistent(
   ws.modes = modes;
   Eigen::VectorXd xdot(x.size());
   if (!system.derivative(t, x.data(), xdot.data(), ws)) return false;
-  return static_cast<bool>(
-      check_modes(system.contacts(), modes, ws.constrained, system.tolerances()));
+  return static_cast<bool>(check_modes(system.contacts(), modes, ws.constrained,
+                                       system.tolerances(), system.cone_lateral(ws)));
 }
 
 ModeChoice choose_consistent_modes(const System& system,
@@ -213,7 +228,8 @@ ModeChoice choose_consistent_modes(const System& system,
   ModeChoice choice;
   ws.modes = proposed;
   evaluate(system, ws, t, x);
-  choice.proposal_check = check_modes(contacts, proposed, ws.constrained, system.tolerances());
+  choice.proposal_check =
+      check_modes(contacts, proposed, ws.constrained, system.tolerances(), system.cone_lateral(ws));
   if (choice.proposal_check) {
     choice.modes = proposed;
     choice.found = true;
@@ -274,7 +290,9 @@ std::vector<ContactEvent> switch_modes(const System& system,
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
   std::vector<EventKind> trigger(nc, EventKind::None);
   ModeSet proposed = before;
-  propose_from_events(system, before, force_before, found, trigger, proposed);
+  const std::vector<double> lateral_copy = ws.out_of_plane.lateral;
+  const double* lateral_before = system.cone_lateral(ws) ? lateral_copy.data() : nullptr;
+  propose_from_events(system, t, before, force_before, lateral_before, found, trigger, proposed);
   join_simultaneous(system, before, force_before, ws.constrained, trigger, proposed);
   drop_false_touchdowns(system, ws.constrained, trigger, proposed);
   const bool impact = triggered(trigger, EventKind::Touchdown);
@@ -315,10 +333,14 @@ std::vector<ContactEvent> resolve_initial_modes(const System& system,
   const ModeSet before = ws.modes;
   evaluate(system, ws, t, x);
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
-  const ModeVerdict first =
-      check_modes(system.contacts(), before, ws.constrained, system.tolerances());
+  const ModeVerdict first = check_modes(system.contacts(), before, ws.constrained,
+                                        system.tolerances(), system.cone_lateral(ws));
   if (first) return {};
   const Vector2 bad_force = force_before[first.contact];
+  const std::string lateral =
+      system.cone_lateral(ws)
+          ? ", lateral " + std::to_string(system.cone_lateral(ws)[first.contact]) + " N"
+          : std::string();
   const ModeChoice choice = choose_consistent_modes(system, ws, t, x, before);
   if (!choice.found) {
     ws.modes = before;
@@ -326,8 +348,8 @@ std::vector<ContactEvent> resolve_initial_modes(const System& system,
     throw InputError("initial state: no consistent contact modes at t = " + std::to_string(t) +
                      " s: " + c.spec.name + " " + to_string(before.mode[first.contact]) + " " +
                      to_string(first.fault) + " (shear " + std::to_string(bad_force[0]) +
-                     " N, normal " + std::to_string(bad_force[1]) +
-                     " N), and no combination of stuck, sliding and separated is consistent");
+                     " N, normal " + std::to_string(bad_force[1]) + " N" + lateral +
+                     "), and no combination of stuck, sliding and separated is consistent");
   }
   ws.modes = choice.modes;
   evaluate(system, ws, t, x);

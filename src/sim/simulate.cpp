@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/contact/out_of_plane.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
 
 namespace sepdyn {
@@ -55,6 +56,12 @@ Trajectory make_trajectory(const System& system) {
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
   t.add_column("drift_position", "m");
   t.add_column("drift_velocity", "m/s");
+  if (m.has_spin() && !system.contacts().empty()) {
+    for (const auto& c : system.contacts()) t.add_column(c.spec.name + ".lateral", "N");
+    t.add_column("lateral_load", "N");
+    t.add_column("lateral_moment_radial", "N m");
+    t.add_column("lateral_moment_yaw", "N m");
+  }
   for (const BaseCoordinate& b : m.base_coordinates()) {
     const std::string& name = m.coordinates()[b.index].name;
     const char* unit = m.coordinates()[b.index].is_angle ? "N m" : "N";
@@ -157,6 +164,15 @@ void append_sample(
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);
   put(drift_v);
+  if (m.has_spin() && !system.contacts().empty()) {
+    OutOfPlaneLoads loads;
+    out_of_plane_loads(m, ws.data, system.contacts(), ws.modes, cd.contacts, cd.qdd[m.spin_index()],
+                       loads);
+    for (const double f : loads.lateral) put(f);
+    put(loads.force);
+    put(loads.moment_radial);
+    put(loads.moment_yaw_left);
+  }
   for (const BaseCoordinate& b : m.base_coordinates()) {
     put(system.drive_load(ws, b.index));
     if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));

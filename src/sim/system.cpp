@@ -1,5 +1,6 @@
 #include "sepdyn/sim/system.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sepdyn/common/error.hpp"
@@ -16,6 +17,7 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   u = VectorU::Zero(model.num_actuators());
   u_offset = VectorU::Zero(model.num_actuators());
   modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
+  out_of_plane.lateral.assign(num_contacts, 0.0);
 }
 
 const char* to_string(EventKind kind) {
@@ -77,11 +79,20 @@ void System::events(const Workspace& ws, double* g) const {
     const ContactKinematics& k = ws.constrained.contacts[c];
     const double mu = contacts_[c].spec.friction_static;
     switch (ws.modes.mode[c]) {
-      case ContactMode::Stuck:
-        gc[0] = f[1];              // lift-off: lambda_n -> 0
-        gc[1] = mu * f[1] - f[0];  // slip towards -t: lambda_t -> +mu lambda_n
-        gc[2] = mu * f[1] + f[0];  // slip towards +t: lambda_t -> -mu lambda_n
+      case ContactMode::Stuck: {
+        // the in-plane shear the cone holds: mu_s lambda_n, or with the lateral load its share
+        // sqrt((mu_s lambda_n)^2 - lateral^2) (0 once the lateral load alone fills the cone)
+        double limit = mu * f[1];
+        if (total_cone_) {
+          const double lateral = ws.out_of_plane.lateral[c];
+          limit = std::sqrt(std::max(0.0, limit * limit - lateral * lateral));
+          if (f[1] < 0.0) limit = -limit;
+        }
+        gc[0] = f[1];          // lift-off: lambda_n -> 0
+        gc[1] = limit - f[0];  // slip towards -t: lambda_t -> +limit
+        gc[2] = limit + f[0];  // slip towards +t: lambda_t -> -limit
         break;
+      }
       case ContactMode::Sliding:
         gc[0] = f[1];
         // stick, or reversal: the slip velocity reaches a hair past 0 (so that a contact that
@@ -113,6 +124,8 @@ System::System(Model model,
   for (const auto& c : contacts_) modes.push_back(c.spec.mode);
   initial_modes_ = ModeSet(modes);
   tolerances_ = ContactTolerances::for_body(model_.body_mass(), model_.gravity());
+  total_cone_ = options_.friction_check == SystemOptions::FrictionCheck::Total &&
+                model_.has_spin() && !contacts_.empty();
   check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,
               "simulation.baumgarte", options_.baumgarte, "must be finite and >= 0 (1/s)");
   for (int k = 0; k < model_.num_coordinates(); ++k) {
@@ -205,6 +218,10 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     xdot[i] = x[nd + i];
     xdot[nd + i] = ws.constrained.qdd[dynamic_[i]];
     ok = ok && std::isfinite(xdot[nd + i]);
+  }
+  if (total_cone_) {
+    out_of_plane_loads(model_, ws.data, contacts_, ws.modes, ws.constrained.contacts,
+                       ws.constrained.qdd[model_.spin_index()], ws.out_of_plane);
   }
   if (options_.energy_accounting) account_rates(ws, xdot + account_offset());
   return ok;

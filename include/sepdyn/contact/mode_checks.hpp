@@ -81,11 +81,13 @@ bool beyond_surface(const Contact& contact,
 double gap_acceleration(const ConstrainedData& data, std::size_t c, int axis);
 
 /// Checks `modes` against the evaluation of Eq. 8 made with them (constrained_dynamics on `data`).
-/// Bilateral contacts are always consistent.
+/// Bilateral contacts are always consistent. `lateral` (one per contact, or nullptr): loads
+/// normal to the plane that a stuck contact's cone holds besides its in-plane shear.
 ModeVerdict check_modes(const std::vector<Contact>& contacts,
                         const ModeSet& modes,
                         const ConstrainedData& data,
-                        const ContactTolerances& tol);
+                        const ContactTolerances& tol,
+                        const double* lateral = nullptr);
 
 /// "foot2 stuck, foot3 sliding+" for messages.
 std::string describe_modes(const std::vector<Contact>& contacts, const ModeSet& modes);

@@ -48,6 +48,8 @@ using ProgressFn = std::function<void(double, double)>;
 /// drift_position, drift_velocity (largest constraint violation of the active contacts);
 /// `<contact>.mode` (0 stuck, 1 sliding, 2 separated), `<contact>.gap` (normal gap, m) and
 /// `<contact>.slip_velocity` (the point's velocity along the surface's tangent, m/s);
+/// with a spinning base, `<contact>.lateral` (its share of the out-of-plane load, N),
+/// lateral_load (N), lateral_moment_radial and lateral_moment_yaw (N m; contact/out_of_plane.hpp);
 /// `base.<coordinate>.drive` (the load its drive supplies, System::drive_load, N or N m) and,
 /// for a dynamic coordinate, `base.<coordinate>.reaction` (the body's load on it); with
 /// SystemOptions::energy_accounting, work_actuators, work_drive, friction_dissipation,

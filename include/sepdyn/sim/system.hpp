@@ -13,6 +13,7 @@
 
 #include "sepdyn/contact/constrained_dynamics.hpp"
 #include "sepdyn/contact/mode_checks.hpp"
+#include "sepdyn/contact/out_of_plane.hpp"
 #include "sepdyn/control/controller.hpp"
 
 namespace sepdyn {
@@ -26,6 +27,12 @@ struct SystemOptions {
   /// and the impacts' losses. They feed nothing back, and the solvers' error control leaves them
   /// out, so a run takes the same steps with or without them.
   bool energy_accounting = false;
+  /// What a stuck contact's friction cone holds on a spinning base: its in-plane shear alone
+  /// (the paper's reading), or the resultant of the in-plane shear and its share of the
+  /// out-of-plane load (contact/out_of_plane.hpp). With Total, the cone is reached when the
+  /// in-plane shear meets sqrt((mu_s N)^2 - lateral^2); a contact that would slip with a lateral
+  /// share stops the run (a planar model cannot slide out of its plane).
+  enum class FrictionCheck { InPlane, Total } friction_check = FrictionCheck::InPlane;
 };
 
 /// The work-energy account's entries in the state, after the servo integrals (with
@@ -47,6 +54,8 @@ struct Workspace {
   ConstrainedData constrained;
   VectorN qdd_prescribed, tau;
   VectorN servo;  ///< each servo's generalised force, on its coordinate (0 elsewhere)
+  /// The out-of-plane loads, with SystemOptions::FrictionCheck::Total on a spinning base.
+  OutOfPlaneLoads out_of_plane;
   VectorU u;
   /// Added to the controller's inputs (zero unless set): for linearising with respect to them.
   VectorU u_offset;
@@ -96,6 +105,11 @@ class System {
   void events(const Workspace& ws, double* g) const;
   const Controller& controller() const { return *controller_; }
   const SystemOptions& options() const { return options_; }
+  /// Each contact's lateral load for its friction cone at ws's last evaluation, or nullptr when
+  /// the cones hold the in-plane shear alone.
+  const double* cone_lateral(const Workspace& ws) const {
+    return total_cone_ ? ws.out_of_plane.lateral.data() : nullptr;
+  }
   /// The bounds of the contact-mode decisions, scaled to the model's weight.
   const ContactTolerances& tolerances() const { return tolerances_; }
   /// Indices in q of the integrated (dynamic) coordinates.
@@ -146,6 +160,7 @@ class System {
   std::unique_ptr<Controller> controller_;
   SystemOptions options_;
   ContactTolerances tolerances_;
+  bool total_cone_ = false;  // friction_check Total on a spinning base
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
