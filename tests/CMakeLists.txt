@@ -18,6 +18,7 @@ set(SEPDYN_TESTS
   dynamics/dynamics_test.cpp
   contact/contact_test.cpp
   contact/constrained_dynamics_test.cpp
+  contact/compliant_contact_test.cpp
   sim/integrator_test.cpp
   sim/allocation_test.cpp
   reference/pendulum_test.cpp

@@ -1,5 +1,6 @@
 #include "sepdyn/contact/contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -52,6 +53,18 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                 "[start, end] with start < end, start <= 0 <= end (m along the surface from 'at')");
     check_input(std::isfinite(s.restitution) && s.restitution >= 0.0 && s.restitution <= 1.0,
                 fc + ".restitution", s.restitution, "must be in [0, 1] (0: plastic)");
+    if (s.compliance) {
+      const Compliance& k = *s.compliance;
+      check_input(std::isfinite(k.stiffness) && k.stiffness > 0.0, fc + ".compliance.stiffness",
+                  k.stiffness, "must be finite and > 0");
+      check_input(std::isfinite(k.damping) && k.damping >= 0.0, fc + ".compliance.damping",
+                  k.damping, "must be finite and >= 0");
+      check_input(std::isfinite(k.exponent) && k.exponent >= 1.0, fc + ".compliance.exponent",
+                  k.exponent, "must be finite and >= 1");
+      check_input(std::isfinite(k.friction_velocity) && k.friction_velocity > 0.0,
+                  fc + ".compliance.friction_velocity", k.friction_velocity,
+                  "must be finite and > 0 (m/s)");
+    }
     Contact c;
     if (!s.surface.empty()) {
       c.surface = -1;
@@ -66,6 +79,12 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                   "must be another body than the one carrying point '" + s.point + "'");
     }
     c.spec = s;
+    if (s.compliance) {
+      // no constraint rows: the rigid machinery (modes, events, impacts) sees a contact that is
+      // never active, and the system adds the compliant force itself
+      c.spec.unilateral = false;
+      c.spec.mode = ContactMode::Separated;
+    }
     c.body = p.body;
     c.local = p.local;
     c.normal = s.normal / norm;
@@ -73,6 +92,26 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
     contacts.push_back(c);
   }
   return contacts;
+}
+
+Vector2 Compliance::force(const Vector2& g, const Vector2& v, double mu) const {
+  const double d = -g[1];
+  if (!(d > 0.0)) return Vector2::Zero();
+  const double dp = std::pow(d, exponent);
+  const double rate = -v[1];
+  const double damping_term = law == Law::HuntCrossley ? damping * dp * rate : damping * rate;
+  const double normal = std::max(0.0, stiffness * dp + damping_term);
+  return {-mu * normal * std::tanh(v[0] / friction_velocity), normal};
+}
+
+double Compliance::elastic_energy(const Vector2& g) const {
+  const double d = -g[1];
+  return d > 0.0 ? stiffness * std::pow(d, exponent + 1.0) / (exponent + 1.0) : 0.0;
+}
+
+double Compliance::elastic_force(const Vector2& g) const {
+  const double d = -g[1];
+  return d > 0.0 ? stiffness * std::pow(d, exponent) : 0.0;
 }
 
 Matrix2 base_rotation(const Data& data) {

@@ -241,7 +241,8 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
   std::vector<ContactSpec> out;
   for (const Reader& c : root.list("contacts")) {
     c.expect_keys({"name", "point", "surface", "at", "normal", "friction_static",
-                   "friction_kinetic", "mode", "unilateral", "extent", "restitution"});
+                   "friction_kinetic", "mode", "unilateral", "extent", "restitution",
+                   "compliance"});
     ContactSpec s;
     s.name = c.text("name");
     s.point = c.text("point", s.name);
@@ -257,6 +258,19 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
     s.restitution = c.number(
         "restitution", 0.0, [](double e) { return e >= 0.0 && e <= 1.0; },
         "must be in [0, 1] (0: plastic)");
+    if (const auto k = c.optional_child("compliance")) {
+      k->expect_keys({"law", "stiffness", "damping", "exponent", "friction_velocity"});
+      Compliance law;
+      const bool hunt_crossley =
+          k->choice("law", {"spring-damper", "hunt-crossley"}, "spring-damper") == "hunt-crossley";
+      law.law = hunt_crossley ? Compliance::Law::HuntCrossley : Compliance::Law::SpringDamper;
+      law.stiffness = k->number("stiffness", std::nullopt, positive, "must be > 0");
+      law.damping = k->number("damping", 0.0, non_negative, "must be >= 0");
+      law.exponent = k->number(
+          "exponent", hunt_crossley ? 1.5 : 1.0, [](double p) { return p >= 1.0; }, "must be >= 1");
+      law.friction_velocity = k->number("friction_velocity", 1e-4, positive, "must be > 0 (m/s)");
+      s.compliance = law;
+    }
     if (c.has("extent")) {
       s.extent = c.vector2("extent");
       if (!(s.extent[0] < s.extent[1] && s.extent[0] <= 0.0 && s.extent[1] >= 0.0))

@@ -29,8 +29,8 @@ void evaluate(const System& system, Workspace& ws, double t, const Eigen::Vector
 void evaluate_assembled(const System& system, Workspace& ws, double t, const Eigen::VectorXd& x) {
   evaluate(system, ws, t, x);
   if (ws.constrained.assembled) return;
-  assemble_constrained_system(system.contacts(), ws.modes, ws.data, ws.tau, ws.qdd_prescribed,
-                              system.options().baumgarte, ws.constrained);
+  assemble_constrained_system(system.contacts(), ws.modes, ws.data, system.applied_forces(ws),
+                              ws.qdd_prescribed, system.options().baumgarte, ws.constrained);
 }
 
 std::string describe_trigger(const System& system, const std::vector<EventKind>& trigger) {

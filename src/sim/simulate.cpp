@@ -159,7 +159,8 @@ void append_sample(
     }
     put(normal_sum != 0.0 ? normal_moment / normal_sum : std::numeric_limits<double>::quiet_NaN());
   }
-  const double energy = kinetic_energy(m, ws.data) + potential_energy(m, ws.data);
+  const double energy =
+      kinetic_energy(m, ws.data) + potential_energy(m, ws.data) + system.compliant_energy(ws);
   put(energy);
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);

@@ -14,6 +14,7 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   qdd_prescribed = VectorN::Zero(n);
   tau = VectorN::Zero(n);
   servo = VectorN::Zero(n);
+  applied = VectorN::Zero(n);
   u = VectorU::Zero(model.num_actuators());
   u_offset = VectorU::Zero(model.num_actuators());
   modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
@@ -124,6 +125,8 @@ System::System(Model model,
   for (const auto& c : contacts_) modes.push_back(c.spec.mode);
   initial_modes_ = ModeSet(modes);
   tolerances_ = ContactTolerances::for_body(model_.body_mass(), model_.gravity());
+  for (const Contact& c : contacts_)
+    has_compliant_ = has_compliant_ || c.spec.compliance.has_value();
   total_cone_ = options_.friction_check == SystemOptions::FrictionCheck::Total &&
                 model_.has_spin() && !contacts_.empty();
   check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,
@@ -210,9 +213,20 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     ws.tau[s.coordinate] += ws.servo[s.coordinate];
     xdot[s.state] = e;
   }
-  ws.status = constrained_dynamics(model_, ws.data, contacts_, ws.modes, ws.tau, ws.qdd_prescribed,
-                                   options_.baumgarte, ws.constrained);
+  if (has_compliant_) add_compliant_forces(ws);
+  ws.status = constrained_dynamics(model_, ws.data, contacts_, ws.modes, applied_forces(ws),
+                                   ws.qdd_prescribed, options_.baumgarte, ws.constrained);
   if (ws.status != SolveStatus::Ok) return false;
+  if (has_compliant_) {
+    // the solve knows no force of theirs; their records are the law's
+    for (std::size_t c = 0; c < contacts_.size(); ++c) {
+      if (contacts_[c].spec.compliance) {
+        const ContactKinematics& k = ws.constrained.contacts[c];
+        ws.constrained.contact_force[c] = contacts_[c].spec.compliance->force(
+            k.gap, k.gap_rate, contacts_[c].spec.friction_kinetic);
+      }
+    }
+  }
   bool ok = true;
   for (int i = 0; i < nd; ++i) {
     xdot[i] = x[nd + i];
@@ -241,6 +255,27 @@ double contact_force_on(const ConstrainedData& cd, std::size_t num_contacts, int
 
 }  // namespace
 
+void System::add_compliant_forces(Workspace& ws) const {
+  ws.applied = ws.tau;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    if (!contacts_[c].spec.compliance) continue;
+    ContactKinematics& k = ws.constrained.contacts[c];
+    contact_kinematics(model_, ws.data, contacts_[c], k);
+    const Vector2 f =
+        contacts_[c].spec.compliance->force(k.gap, k.gap_rate, contacts_[c].spec.friction_kinetic);
+    ws.applied.noalias() += k.jacobian.transpose() * f;
+  }
+}
+
+double System::compliant_energy(const Workspace& ws) const {
+  double energy = 0.0;
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    if (contacts_[c].spec.compliance)
+      energy += contacts_[c].spec.compliance->elastic_energy(ws.constrained.contacts[c].gap);
+  }
+  return energy;
+}
+
 double System::drive_load(const Workspace& ws, int k) const {
   const BaseCoordinate& b = model_.base_coordinates()[model_.coordinates()[k].base];
   if (b.spec.mode == BaseMode::Dynamic) return ws.servo[k];
@@ -266,7 +301,12 @@ void System::account_rates(const Workspace& ws, double* rate) const {
   }
   double contact = 0.0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    contact += ws.constrained.contact_force[c].dot(ws.constrained.contacts[c].gap_rate);
+    const ContactKinematics& k = ws.constrained.contacts[c];
+    contact += ws.constrained.contact_force[c].dot(k.gap_rate);
+    // a compliant contact's spring stores what it takes (its energy is in E): only the rest of
+    // its force dissipates
+    if (contacts_[c].spec.compliance)
+      contact -= contacts_[c].spec.compliance->elastic_force(k.gap) * k.gap_rate[1];
   }
   rate[static_cast<int>(Account::ActuatorWork)] = actuators;
   rate[static_cast<int>(Account::DriveWork)] = drive;

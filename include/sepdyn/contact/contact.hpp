@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,24 @@ enum class ContactMode {
 
 /// Name of a mode ("stuck", "sliding", "separated").
 const char* to_string(ContactMode mode);
+
+/// A compliant contact's law (instead of the rigid constraint): with penetration d = -g_n >= 0
+/// and its rate, the normal force is max(0, k d^p + c d^q dd/dt) (q = 0 for a spring-damper,
+/// q = p for Hunt-Crossley) and friction is Coulomb's regularised, -mu_k N tanh(v_t / v_f).
+struct Compliance {
+  enum class Law { SpringDamper, HuntCrossley } law = Law::SpringDamper;
+  double stiffness = 0.0;           ///< k > 0, N/m^p
+  double damping = 0.0;             ///< c >= 0 (N s/m for the spring-damper, s/m times k's units
+                                    ///< for Hunt-Crossley)
+  double exponent = 1.0;            ///< p >= 1 (1.5: Hertz)
+  double friction_velocity = 1e-4;  ///< v_f > 0, m/s
+  /// The force [shear, normal] of the surface on the point at gap g and gap rate v.
+  Vector2 force(const Vector2& g, const Vector2& v, double mu) const;
+  /// The elastic energy k d^(p+1) / (p+1) stored at gap g, J.
+  double elastic_energy(const Vector2& g) const;
+  /// The normal force's elastic part k d^p at gap g, N.
+  double elastic_force(const Vector2& g) const;
+};
 
 /// Description of one contact.
 struct ContactSpec {
@@ -54,6 +73,9 @@ struct ContactSpec {
   /// Newton's coefficient of restitution at touchdown, in [0, 1]: the normal velocity after the
   /// impact is -restitution times the arriving one (0: plastic, the default).
   double restitution = 0.0;
+  /// Compliant instead of rigid: no constraint, the force from the law (an independent
+  /// cross-check of the rigid model). Modes, events and impacts do not apply to it.
+  std::optional<Compliance> compliance;
 };
 
 /// The mode of every contact, and the slip direction (+1 or -1 along the tangent, the

@@ -54,6 +54,8 @@ struct Workspace {
   ConstrainedData constrained;
   VectorN qdd_prescribed, tau;
   VectorN servo;  ///< each servo's generalised force, on its coordinate (0 elsewhere)
+  /// tau plus the compliant contacts' generalised forces (with compliant contacts only)
+  VectorN applied;
   /// The out-of-plane loads, with SystemOptions::FrictionCheck::Total on a spinning base.
   OutOfPlaneLoads out_of_plane;
   VectorU u;
@@ -110,6 +112,12 @@ class System {
   const double* cone_lateral(const Workspace& ws) const {
     return total_cone_ ? ws.out_of_plane.lateral.data() : nullptr;
   }
+  /// The generalised forces Eq. 8 is solved with: tau, plus the compliant contacts' forces.
+  const VectorN& applied_forces(const Workspace& ws) const {
+    return has_compliant_ ? ws.applied : ws.tau;
+  }
+  /// The elastic energy the compliant contacts store at ws's last evaluation, J.
+  double compliant_energy(const Workspace& ws) const;
   /// The bounds of the contact-mode decisions, scaled to the model's weight.
   const ContactTolerances& tolerances() const { return tolerances_; }
   /// Indices in q of the integrated (dynamic) coordinates.
@@ -149,6 +157,7 @@ class System {
   bool derivative(double t, const double* x, double* xdot, Workspace& ws) const;
 
  private:
+  void add_compliant_forces(Workspace& ws) const;
   struct Servo {
     int coordinate;  // index in q
     int state;       // index of its integral in x
@@ -161,6 +170,7 @@ class System {
   SystemOptions options_;
   ContactTolerances tolerances_;
   bool total_cone_ = false;  // friction_check Total on a spinning base
+  bool has_compliant_ = false;
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
