@@ -83,13 +83,17 @@ TEST(Drop, PostImpactVelocitiesSatisfyTheConstraints) {
   Eigen::VectorXd x = system.make_state(q, qd);
   const Eigen::VectorXd before = x;
   const int n = static_cast<int>(system.dynamic_coordinates().size());
-  ws.modes = ModeSet{ContactMode::Stuck, ContactMode::Stuck};
+  ws.modes = ModeSet{ContactMode::Separated, ContactMode::Separated};
   Eigen::VectorXd xdot(x.size());
   ASSERT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));
   assemble_constrained_system(system.contacts(), ws.modes, ws.data, ws.tau, ws.qdd_prescribed,
                               system.options().baumgarte, ws.constrained);
-  const ImpactResult impact = plastic_impact(system.contacts(), ws.modes, ws.constrained);
-  ASSERT_FALSE(impact.singular);
+  const SimultaneousImpact impact = solve_simultaneous_impact(
+      system.contacts(), {ImpactRole::Landing, ImpactRole::Landing}, ws.modes, ws.constrained,
+      ws.data.mass_matrix, ws.data.qd, system.tolerances());
+  ASSERT_TRUE(impact.found);
+  EXPECT_EQ(impact.modes.mode[0], ContactMode::Stuck);
+  EXPECT_EQ(impact.modes.mode[1], ContactMode::Stuck);
   x.segment(n, n) += impact.velocity_change;
   Data data(system.model());
   auto energy = [&](const Eigen::VectorXd& state) {
@@ -100,6 +104,7 @@ TEST(Drop, PostImpactVelocitiesSatisfyTheConstraints) {
   const Eigen::MatrixXd M = mass_matrix(system.model(), data);
   const Eigen::VectorXd dv = before.segment(n, n) - x.segment(n, n);
   EXPECT_NEAR(energy(before) - energy(x), 0.5 * dv.dot(M * dv), 1e-9);
+  EXPECT_NEAR(impact.dissipated, 0.5 * dv.dot(M * dv), 1e-9);
   ContactKinematics k;
   for (const Contact& c : system.contacts()) {
     contact_kinematics(system.model(), data, c, k);
