@@ -10,6 +10,11 @@
 namespace sepdyn::io {
 namespace {
 
+// a value echoed in a message, cut to 80 characters
+std::string cut(const std::string& text) {
+  return text.size() <= 80 ? text : text.substr(0, 77) + "...";
+}
+
 std::string scalar_text(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "null";
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
@@ -278,7 +283,14 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     const bool last = i + 1 == parts.size();
     YAML::Node next;
     if (parts[i][0] == '[') {
-      const std::size_t index = std::stoul(parts[i].substr(1));
+      const std::string digits = parts[i].substr(1);
+      // a plain index, short enough to be one (no sign, no letters, no overflow)
+      if (digits.empty() || digits.size() > 9 ||
+          digits.find_first_not_of("0123456789") != std::string::npos) {
+        throw InputError("--set '" + cut(assignment) + "': [" + cut(digits) +
+                         "] is not a list index (expected [0], [1], ...)");
+      }
+      const std::size_t index = std::stoul(digits);
       if (!current.IsSequence() || index >= current.size()) {
         throw InputError("--set '" + assignment + "': " + path + " has no element " +
                          parts[i].substr(1) + "]");
@@ -291,7 +303,12 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       next = current[parts[i]];
     }
     if (last) {
-      next = YAML::Load(value);
+      try {
+        next = YAML::Load(value);
+      } catch (const YAML::Exception& e) {
+        throw InputError("--set '" + cut(assignment) + "': the value '" + cut(value) +
+                         "' is not valid YAML (" + e.msg + ")");
+      }
     }
     chain.push_back(next);
   }

@@ -213,6 +213,12 @@ SimulationResult simulate(const System& system,
               options.max_switches_at_one_instant, "must be >= 0");
   check_input(x0.size() == system.state_size(), "initial state", x0.size(),
               "expected " + std::to_string(system.state_size()) + " entries");
+  for (int i = 0; i < x0.size(); ++i) {
+    check_input(std::isfinite(x0[i]), "initial state", x0[i],
+                "entry " + std::to_string(i) +
+                    " (of the integrated coordinates, rates and "
+                    "integrals) must be finite");
+  }
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
   result.trajectory = make_trajectory(system);

@@ -22,6 +22,15 @@ grep -q 'case1.yaml:[0-9]*: simulation.end_time = -1: must be > start_time' "$wo
   --set simulation.integrator=arkode-erk --set simulation.erk_method=dormand-prince-5-4 > /dev/null || fail "run with erk_method"
 grep -q '"erk_method": "dormand-prince-5-4"' "$work/erk/summary.json" || fail "erk_method not in summary.json"
 
+# malformed overrides and non-finite starts are input errors (exit 2) naming the argument
+for bad in 'controller.kp=[' 'x={a: 1' 'contacts[abc].x=1' 'contacts[].x=1' \
+           'contacts[999999999999999999999].x=1' 'initial.q.th1=nan'; do
+  "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad2" --set "$bad" 2> "$work/err3.txt"
+  code=$?
+  [ $code -eq 2 ] || fail "--set '$bad' must exit 2, not $code: $(cat "$work/err3.txt")"
+  grep -q 'internal error' "$work/err3.txt" && fail "--set '$bad': $(cat "$work/err3.txt")"
+done
+
 "$sepdyn" run "$work/nonexistent.yaml" -q 2> "$work/err2.txt"
 [ $? -eq 2 ] || fail "missing file must exit 2"
 
