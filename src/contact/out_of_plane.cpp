@@ -13,11 +13,7 @@ void out_of_plane_loads(const Model& model,
                         const std::vector<ContactKinematics>& kinematics,
                         double betadd,
                         OutOfPlaneLoads& out) {
-  // allocation-free once `out` is sized: the event functions need it on every evaluation
-  out.force = out.moment_axis = out.moment_radial = out.moment_yaw_left = 0.0;
-  out.determined = true;
-  out.lateral.resize(contacts.size());
-  std::fill(out.lateral.begin(), out.lateral.end(), 0.0);
+  out = OutOfPlaneLoads{};
   if (!model.has_spin()) return;
   const double betad = data.qd[model.spin_index()], r = model.spin_radius();
   // the supports: their radii and the height they stand at

@@ -290,7 +290,7 @@ std::vector<ContactEvent> switch_modes(const System& system,
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
   std::vector<EventKind> trigger(nc, EventKind::None);
   ModeSet proposed = before;
-  const std::vector<double> lateral_copy = ws.out_of_plane.lateral;
+  const auto lateral_copy = ws.out_of_plane.lateral;
   const double* lateral_before = system.cone_lateral(ws) ? lateral_copy.data() : nullptr;
   propose_from_events(system, t, before, force_before, lateral_before, found, trigger, proposed);
   join_simultaneous(system, before, force_before, ws.constrained, trigger, proposed);

@@ -169,7 +169,7 @@ void append_sample(
     OutOfPlaneLoads loads;
     out_of_plane_loads(m, ws.data, system.contacts(), ws.modes, cd.contacts, cd.qdd[m.spin_index()],
                        loads);
-    for (const double f : loads.lateral) put(f);
+    for (std::size_t c = 0; c < system.contacts().size(); ++c) put(loads.lateral[c]);
     put(loads.force);
     put(loads.moment_radial);
     put(loads.moment_yaw_left);

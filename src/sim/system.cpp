@@ -18,7 +18,6 @@ Workspace::Workspace(const Model& model, std::size_t num_contacts)
   u = VectorU::Zero(model.num_actuators());
   u_offset = VectorU::Zero(model.num_actuators());
   modes = ModeSet(std::vector<ContactMode>(num_contacts, ContactMode::Stuck));
-  out_of_plane.lateral.assign(num_contacts, 0.0);
 }
 
 const char* to_string(EventKind kind) {

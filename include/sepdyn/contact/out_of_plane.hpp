@@ -16,6 +16,7 @@
 /// carries the whole force and leaves a yaw moment to its foot; otherwise the least-norm
 /// distribution is taken and `determined` is false.
 
+#include <array>
 #include <vector>
 
 #include "sepdyn/contact/contact.hpp"
@@ -28,7 +29,9 @@ struct OutOfPlaneLoads {
   double moment_radial = 0.0;    ///< about the radial axis at the supports' height, N m
   double moment_yaw_left = 0.0;  ///< of moment_axis, what the contacts' forces do not carry, N m
   bool determined = true;        ///< false: the contacts' shares are the least-norm ones
-  std::vector<double> lateral;   ///< each contact's share of `force` (0 when not supporting), N
+  /// each contact's share of `force` (0 when not supporting), N; fixed capacity, so that the
+  /// loads of every sample and evaluation are found without allocating
+  std::array<double, kMaxConstraints / 2> lateral{};
 };
 
 /// The loads at `data` (forward kinematics done, every rate in data.qd) with spin acceleration
