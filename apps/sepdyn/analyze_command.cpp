@@ -72,7 +72,7 @@ int write_analysis(const sepdyn::ScenarioFile& s,
                    const std::string& out_dir,
                    const nlohmann::json& json,
                    bool quiet) {
-  std::filesystem::create_directories(out_dir);
+  sepdyn::ensure_output_folder(out_dir);
   const std::string path = out_dir + "/analysis.json";
   std::ofstream(path) << json.dump(2) << "\n";
   const sepdyn::SimulationResult response = sepdyn::run(s.scenario);
@@ -144,6 +144,7 @@ int analyze(const std::string& file,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options) {
   const sepdyn::ScenarioFile s = load(file, sets);
+  sepdyn::ensure_output_folder(out_dir);  // before the work, not after it
   if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
   const double t = s.scenario.simulation.start_time;
   const sepdyn::System& system = *s.scenario.system;
@@ -209,7 +210,6 @@ int analyze(const std::string& file,
     }
   }
   if (options.design == "lqr") {
-    std::filesystem::create_directories(out_dir);
     design(file, sets, s, eq, lin, out_dir, options);
   }
   return write_analysis(s, out_dir, json, options.quiet);

@@ -11,7 +11,8 @@ namespace cli {
 int run(const std::string& file,
         const std::string& out_dir,
         const std::vector<std::string>& sets,
-        bool quiet);
+        bool quiet,
+        bool allow_large = false);
 
 int check(const std::string& file, const std::vector<std::string>& sets);
 

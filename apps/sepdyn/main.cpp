@@ -33,13 +33,15 @@ int main(int argc, char** argv) {
       "error");
   std::string file, out_dir = "out";
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, allow_large = false;
   auto* run_cmd =
       app.add_subcommand("run", "run a scenario; write timeseries.csv, summary.json, report.html");
   run_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
   run_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
   run_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   run_cmd->add_flag("-q,--quiet", quiet, "print only the final values");
+  run_cmd->add_flag("--allow-large", allow_large,
+                    "record more than 10^6 samples (every sample stays in memory)");
   auto* check_cmd = app.add_subcommand("check", "validate a scenario file without running it");
   check_cmd->add_option("file", file, "scenario file")->required();
   check_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return cli::check(file, sets);
     if (*compare_cmd) return cli::compare(file, out_dir, sets, grid, quiet);
     if (*analyze_cmd) return cli::analyze(file, out_dir, sets, an);
-    return cli::run(file, out_dir, sets, quiet);
+    return cli::run(file, out_dir, sets, quiet, allow_large);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";
     return cli::kInputError;

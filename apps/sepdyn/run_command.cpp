@@ -11,8 +11,11 @@ namespace cli {
 int run(const std::string& file,
         const std::string& out_dir,
         const std::vector<std::string>& sets,
-        bool quiet) {
-  const sepdyn::ScenarioFile scenario = load(file, sets);
+        bool quiet,
+        bool allow_large) {
+  sepdyn::ScenarioFile scenario = load(file, sets);
+  if (allow_large) scenario.scenario.simulation.max_samples = 0.0;
+  sepdyn::ensure_output_folder(out_dir);  // before the run, not after it
   if (!quiet)
     std::cerr << "sepdyn: running " << scenario.source << ": " << scenario.scenario.description
               << "\n";

@@ -9,14 +9,20 @@
 
 namespace sepdyn {
 
+void ensure_output_folder(const std::string& directory) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec || !std::filesystem::is_directory(directory)) {
+    throw InputError("output folder '" + directory + "': cannot be created (" +
+                     (ec ? ec.message() : std::string("it exists and is not a folder")) + ")");
+  }
+}
+
 std::vector<std::string> write_outputs(const ScenarioFile& file,
                                        const SimulationResult& result,
                                        const std::string& directory,
                                        const nlohmann::json& report_extra) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec)
-    throw InputError("output folder '" + directory + "': cannot be created (" + ec.message() + ")");
+  ensure_output_folder(directory);
   const std::filesystem::path dir(directory);
   std::vector<std::string> written;
   if (file.outputs.csv) {

@@ -416,7 +416,7 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   o.integrator.max_step = s->number("max_step", 0.0, non_negative, "must be >= 0 (0: no limit)");
   o.integrator.fixed_step = s->number("step", 1e-3, positive, "must be > 0 (s)");
   o.integrator.max_steps = static_cast<long>(s->number(
-      "max_steps", 1e5, [](double v) { return v >= 1; }, "must be >= 1"));
+      "max_steps", 1e5, [](double v) { return v >= 1 && v <= 1e12; }, "must be in [1, 1e12]"));
   system.baumgarte = s->number("baumgarte", 10.0, non_negative, "must be >= 0 (1/s)");
   system.energy_accounting = s->flag("energy_accounting", true);
   system.friction_check = s->choice("friction_check", {"total", "in-plane"}, "total") == "total"

@@ -226,7 +226,25 @@ SimulationResult simulate(const System& system,
   auto integrator = make_integrator(system, options.integrator);
   Eigen::VectorXd x = x0;
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
-  const long samples = static_cast<long>(std::floor((t1 - t0) / dt + 1e-9));
+  const double count = std::floor((t1 - t0) / dt + 1e-9);
+  check_input(count < 9e18, "simulation.output_interval", dt, "gives too many samples");
+  check_input(options.max_samples <= 0.0 || count <= options.max_samples,
+              "simulation.output_interval", dt,
+              "gives " + std::to_string(static_cast<long long>(count)) +
+                  " samples over the run, more than the limit of " +
+                  std::to_string(static_cast<long long>(options.max_samples)) + " (about " +
+                  std::to_string(static_cast<long long>(
+                      count * static_cast<double>(result.trajectory.num_columns()) * 8e-6)) +
+                  " MB in memory); raise the interval or run with --allow-large");
+  // an interval lost in the start time's rounding would never advance the run
+  check_input(t0 + dt > t0 && t1 - dt < t1, "simulation.output_interval", dt,
+              "is below the resolution of the run's times (start_time " + std::to_string(t0) +
+                  " s): time could not advance");
+  check_input(options.integrator.kind != IntegratorKind::Rk4 ||
+                  (t1 - t0) / options.integrator.fixed_step < 1e12,
+              "simulation.step", options.integrator.fixed_step,
+              "gives more than 1e12 RK4 steps over the run");
+  const long samples = static_cast<long>(count);
   double t = t0;
   try {
     integrator->reset(t0, x);

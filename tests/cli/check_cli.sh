@@ -31,6 +31,23 @@ for bad in 'controller.kp=[' 'x={a: 1' 'contacts[abc].x=1' 'contacts[].x=1' \
   grep -q 'internal error' "$work/err3.txt" && fail "--set '$bad': $(cat "$work/err3.txt")"
 done
 
+# runs that could not work are refused before they start: too many samples (without
+# --allow-large), an interval below the start time's resolution, an overflowing step count
+for bad in 'simulation.output_interval=1e-9' 'simulation.max_steps=1e19' \
+           'simulation.start_time=1e15' 'simulation.step=1e-300'; do
+  extra=()
+  [ "$bad" = 'simulation.start_time=1e15' ] && extra=(--set 'simulation.end_time=1e15+1')
+  [ "$bad" = 'simulation.step=1e-300' ] && extra=(--set simulation.integrator=rk4)
+  "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set "$bad" "${extra[@]}" 2> "$work/err4.txt"
+  code=$?
+  [ $code -eq 2 ] || fail "--set '$bad' must exit 2, not $code: $(cat "$work/err4.txt")"
+done
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set simulation.output_interval=1e-9 2> "$work/err5.txt"
+grep -q -- '--allow-large' "$work/err5.txt" || fail "the sample limit must name --allow-large: $(cat "$work/err5.txt")"
+touch "$work/a_file"
+"$sepdyn" analyze "$src/examples/paper/case1.yaml" -q --no-basin -o "$work/a_file" 2> "$work/err6.txt"
+[ $? -eq 2 ] || fail "analyze -o EXISTING_FILE must exit 2: $(cat "$work/err6.txt")"
+
 "$sepdyn" run "$work/nonexistent.yaml" -q 2> "$work/err2.txt"
 [ $? -eq 2 ] || fail "missing file must exit 2"
 

@@ -10,6 +10,11 @@
 
 namespace sepdyn {
 
+/// Creates `directory` (and its parents) if needed; throws InputError, naming it, when it cannot
+/// be made or is not a folder. The commands call it before they simulate, so that an unusable
+/// -o costs no run.
+void ensure_output_folder(const std::string& directory);
+
 /// Writes the outputs the scenario asks for into `directory` (created if missing) and returns
 /// the paths written. A failed run is written all the same: what was recorded is kept.
 std::vector<std::string> write_outputs(

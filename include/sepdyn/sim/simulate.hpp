@@ -22,6 +22,9 @@ struct SimulationOptions {
   bool stop_at_first_event = false;
   /// Mode switches allowed at one instant (within 1e-10 s) before the run stops as chattering.
   int max_switches_at_one_instant = 20;
+  /// Samples a run may record (0: no limit): every sample stays in memory, so a run of
+  /// 10^7 samples would take gigabytes. `sepdyn run --allow-large` lifts it.
+  double max_samples = 1e6;
   IntegratorOptions integrator;
 };
 
