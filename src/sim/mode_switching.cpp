@@ -228,9 +228,9 @@ ModeChoice choose_consistent_modes(const System& system,
   ModeChoice choice;
   ws.modes = proposed;
   evaluate(system, ws, t, x);
-  choice.proposal_check =
+  const ModeVerdict proposal =
       check_modes(contacts, proposed, ws.constrained, system.tolerances(), system.cone_lateral(ws));
-  if (choice.proposal_check) {
+  if (proposal) {
     choice.modes = proposed;
     choice.found = true;
     return choice;

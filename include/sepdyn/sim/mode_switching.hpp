@@ -38,7 +38,6 @@ struct ContactEvent {
 struct ModeChoice {
   bool found = false;
   ModeSet modes;                      ///< the consistent set nearest the proposal
-  ModeVerdict proposal_check;         ///< why the proposal itself failed (None: it held)
   std::vector<ModeSet> alternatives;  ///< other sets as near and as consistent
 };
 
