@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(sepdyn_test_support STATIC support/test_models.cpp)
+add_library(sepdyn_test_support STATIC support/test_models.cpp support/recorded_gaps.cpp)
 # the allocation counter replaces malloc for the whole binary: linked as an object into every
 # test (a static library would drop it from binaries that never name it)
 add_library(sepdyn_alloc_counter OBJECT support/alloc_counter.cpp)

@@ -55,6 +55,10 @@ int run(const std::string& file,
     for (const auto& w : written) std::cerr << " " << w;
     std::cerr << "\n";
   }
+  if (!result.stopped_by.empty()) {
+    std::printf("stopped: t = %.6f s  %s\n", tr.at(tr.num_rows() - 1, 0),
+                result.stopped_by.c_str());
+  }
   if (!result.completed) {
     std::cerr << "sepdyn: simulation failed " << result.error
               << "; the samples recorded before the failure are kept in " << out_dir << "\n";

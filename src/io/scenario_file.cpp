@@ -1,8 +1,10 @@
 #include "sepdyn/io/scenario_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -25,6 +27,7 @@ auto non_negative = [](double v) { return v >= 0.0; };
 struct Context {
   std::string directory;  // for relative table files
   double disturbance_period = 0.0;
+  std::vector<ContactSpec> model_contacts;  // contacts a built-in model supplies
 };
 
 // ---- motion profiles -------------------------------------------------------------------------
@@ -121,7 +124,7 @@ BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context
 
 void add_base(ModelBuilder& b, const std::optional<Reader>& base, Context& ctx) {
   if (!base) return;
-  base->expect_keys({"x", "y", "tilt", "spin", "spin_radius"});
+  base->expect_keys({"x", "y", "tilt", "spin", "spin_radius", "extent"});
   const std::pair<const char*, BaseAxis> axes[] = {
       {"x", BaseAxis::X}, {"y", BaseAxis::Y}, {"tilt", BaseAxis::Tilt}, {"spin", BaseAxis::Spin}};
   for (const auto& [key, axis] : axes) {
@@ -145,7 +148,7 @@ Model parse_model(const Reader& root, Context& ctx) {
   const Reader m = root.child("model");
   const auto base = root.optional_child("base");
   if (m.has("builtin")) {
-    m.expect_keys({"builtin", "parameters"});
+    m.expect_keys({"builtin", "parameters", "body_contacts"});
     m.choice("builtin", {"paper-biped"});
     PaperBipedParameters p;
     if (auto q = m.optional_child("parameters")) {
@@ -178,6 +181,19 @@ Model parse_model(const Reader& root, Context& ctx) {
     if (base && base->has("spin_radius")) {
       base->fail("spin_radius", "given",
                  "the paper biped takes its axis distance from model.parameters.r");
+    }
+    if (m.has("body_contacts")) {
+      BodyContactFriction friction;
+      bool wanted = true;
+      if (m.node()["body_contacts"].IsMap()) {
+        const Reader bc = m.child("body_contacts");
+        bc.expect_keys({"friction", "limb_friction"});
+        friction.platform = bc.number("friction", friction.platform, non_negative, "must be >= 0");
+        friction.limbs = bc.number("limb_friction", friction.limbs, non_negative, "must be >= 0");
+      } else {
+        wanted = m.flag("body_contacts", false);
+      }
+      if (wanted) ctx.model_contacts = paper_biped_body_contacts(p, friction);
     }
     ModelBuilder b = paper_biped_builder(p);
     add_base(b, base, ctx);
@@ -237,8 +253,35 @@ Model parse_model(const Reader& root, Context& ctx) {
 
 // ---- contacts ----------------------------------------------------------------------------------
 
-std::vector<ContactSpec> parse_contacts(const Reader& root) {
+// The platform's surface y = 0 spans base.extent (x in the base frame, m): a contact on it
+// (surface the base, normal +y, at y = 0) that gives no extent of its own ends there.
+void apply_base_extent(const Reader& root,
+                       std::vector<ContactSpec>& contacts,
+                       const std::vector<bool>& own_extent) {
+  const auto base = root.optional_child("base");
+  if (!base || !base->has("extent")) return;
+  const Vector2 e = base->vector2("extent");
+  if (!(e[0] < e[1])) {
+    base->fail("extent", "[" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + "]",
+               "[x_min, x_max] with x_min < x_max (m, the platform's surface in its frame)");
+  }
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    ContactSpec& c = contacts[i];
+    if (own_extent[i] || !c.surface.empty() || c.normal != Vector2::UnitY() ||
+        c.base_point[1] != 0.0)
+      continue;
+    if (c.base_point[0] < e[0] || c.base_point[0] > e[1]) {
+      base->fail("extent", "[" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + "]",
+                 "contact " + c.name + " is at x = " + std::to_string(c.base_point[0]) +
+                     ", off the platform");
+    }
+    c.extent = {e[0] - c.base_point[0], e[1] - c.base_point[0]};
+  }
+}
+
+std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) {
   std::vector<ContactSpec> out;
+  std::vector<bool> own_extent;
   for (const Reader& c : root.list("contacts")) {
     c.expect_keys({"name", "point", "surface", "at", "normal", "friction_static",
                    "friction_kinetic", "mode", "unilateral", "extent", "restitution",
@@ -247,13 +290,16 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
     s.name = c.text("name");
     s.point = c.text("point", s.name);
     if (c.has("surface")) s.surface = c.text("surface");
-    s.base_point = c.vector2("at");
     s.normal = c.vector2("normal", Vector2::UnitY());
     s.friction_static = c.number("friction_static", 1.0, non_negative, "must be >= 0");
     s.friction_kinetic =
         c.number("friction_kinetic", s.friction_static, non_negative, "must be >= 0");
     const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
     s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
+    // where a stuck contact holds its point is the file's to say; a separated one touches down
+    // wherever it lands (at only sets the surface's line and where its extent is measured from)
+    s.base_point =
+        s.mode == ContactMode::Stuck ? c.vector2("at") : c.vector2("at", Vector2::Zero());
     s.unilateral = c.flag("unilateral", true);
     s.restitution = c.number(
         "restitution", 0.0, [](double e) { return e >= 0.0 && e <= 1.0; },
@@ -279,8 +325,20 @@ std::vector<ContactSpec> parse_contacts(const Reader& root) {
                "[start, end] with start < end and start <= 0 <= end (m along the surface from "
                "'at')");
     }
+    own_extent.push_back(c.has("extent"));
     out.push_back(s);
   }
+  // a built-in model's own contacts (the biped's body contacts) follow the file's; a file's
+  // contact of the same name replaces the model's
+  for (const ContactSpec& m : ctx.model_contacts) {
+    const bool replaced =
+        std::any_of(out.begin(), out.end(), [&](const ContactSpec& c) { return c.name == m.name; });
+    if (replaced) continue;
+    out.push_back(m);
+    own_extent.push_back(m.extent[0] != -std::numeric_limits<double>::infinity() ||
+                         m.extent[1] != std::numeric_limits<double>::infinity());
+  }
+  apply_base_extent(root, out, own_extent);
   return out;
 }
 
@@ -401,7 +459,7 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
                   "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting",
-                  "friction_check"});
+                  "friction_check", "stop_when"});
   o.start_time = s->number("start_time", 0.0);
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
@@ -422,6 +480,17 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   system.friction_check = s->choice("friction_check", {"total", "in-plane"}, "total") == "total"
                               ? SystemOptions::FrictionCheck::Total
                               : SystemOptions::FrictionCheck::InPlane;
+  for (const Reader& c : s->list("stop_when")) {
+    c.expect_keys({"column", "below", "above"});
+    StopCondition stop;
+    stop.column = c.text("column");
+    if (!c.has("below") && !c.has("above")) {
+      c.fail("below", "missing", "a stop condition needs `below`, `above` or both");
+    }
+    if (c.has("below")) stop.below = c.number("below");
+    if (c.has("above")) stop.above = c.number("above");
+    o.stop_when.push_back(stop);
+  }
   return o;
 }
 
@@ -452,7 +521,7 @@ ScenarioFile parse_scenario(const std::string& text,
   s.description = root.text("description", "");
 
   Model model = parse_model(root, ctx);
-  const auto contacts = parse_contacts(root);
+  const auto contacts = parse_contacts(root, ctx);
   auto controller = parse_controller(root, model);
   SystemOptions system_options;
   s.simulation = parse_simulation(root, system_options);

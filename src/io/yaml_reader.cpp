@@ -292,8 +292,14 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       }
       const std::size_t index = std::stoul(digits);
       if (!current.IsSequence() || index >= current.size()) {
-        throw InputError("--set '" + assignment + "': " + path + " has no element " +
-                         parts[i].substr(1) + "]");
+        std::string list;
+        for (std::size_t k = 0; k < i; ++k)
+          list += (k && parts[k][0] != '[' ? "." : "") + parts[k] + (parts[k][0] == '[' ? "]" : "");
+        throw InputError("--set '" + cut(assignment) + "': " + list + " has no element [" + digits +
+                         "] (" +
+                         (current.IsSequence() ? "it has " + std::to_string(current.size())
+                                               : std::string("it is not a list in the file")) +
+                         "; --set changes the elements a list has, write new ones in the file)");
       }
       next = current[index];
     } else {

@@ -71,6 +71,39 @@ std::vector<ContactSpec> paper_double_support(double half_stance) {
   return {f2, f3};
 }
 
+std::vector<ContactSpec> paper_biped_body_contacts(const PaperBipedParameters& p,
+                                                   const BodyContactFriction& friction) {
+  std::vector<ContactSpec> out;
+  const auto add = [&](std::string name, std::string point, std::string surface, Vector2 at,
+                       Vector2 normal, Vector2 extent, double mu) {
+    ContactSpec c;
+    c.name = std::move(name);
+    c.point = std::move(point);
+    c.surface = std::move(surface);
+    c.base_point = at;
+    c.normal = normal;
+    if (extent != Vector2::Zero()) c.extent = extent;
+    c.friction_static = c.friction_kinetic = mu;
+    c.mode = ContactMode::Separated;
+    out.push_back(std::move(c));
+  };
+  add("hip", "hip", "", Vector2::Zero(), Vector2::UnitY(), Vector2::Zero(), friction.platform);
+  add("head", "head", "", Vector2::Zero(), Vector2::UnitY(), Vector2::Zero(), friction.platform);
+  // a link's frame: origin at the hip, +y along the link (the tangent of normal +x is -y, of -x
+  // +y), so the extents cover the link from the hip to its end
+  add("legs_pos", "foot2", "leg3", Vector2::Zero(), Vector2::UnitX(), {-p.l3, 0.0}, friction.limbs);
+  add("legs_neg", "foot2", "leg3", Vector2::Zero(), -Vector2::UnitX(), {0.0, p.l3}, friction.limbs);
+  for (const char* leg : {"2", "3"}) {
+    const std::string mid = std::string("mid") + leg;
+    // the torso's frame is at its centre of mass, the hip k1 below it
+    add(mid + "_torso_pos", mid, "torso", {0.0, -p.k1}, Vector2::UnitX(), {-2 * p.k1, 0.0},
+        friction.limbs);
+    add(mid + "_torso_neg", mid, "torso", {0.0, -p.k1}, -Vector2::UnitX(), {0.0, 2 * p.k1},
+        friction.limbs);
+  }
+  return out;
+}
+
 std::vector<ContactSpec> paper_single_support() {
   ContactSpec f2;
   f2.name = "foot2";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/contact/out_of_plane.hpp"
@@ -199,6 +200,48 @@ void append_sample(
   SEPDYN_DEMAND(out == end);
 }
 
+namespace {
+
+// The columns of the stop conditions, checked against the trajectory's names.
+std::vector<std::size_t> stop_columns(const std::vector<StopCondition>& stops,
+                                      const Trajectory& tr) {
+  std::vector<std::size_t> columns;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const std::string field = "simulation.stop_when[" + std::to_string(i) + "]";
+    const auto& names = tr.names();
+    const auto found = std::find(names.begin(), names.end(), stops[i].column);
+    if (found == names.end()) {
+      std::string known;
+      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(field + ".column = " + stops[i].column +
+                       ": not a column of this run (columns: " + known + ")");
+    }
+    check_input(stops[i].below < stops[i].above, field + ".below", stops[i].below,
+                "must be below `above` (" + std::to_string(stops[i].above) + ")");
+    columns.push_back(static_cast<std::size_t>(found - names.begin()));
+  }
+  return columns;
+}
+
+// The first stop condition the last sample meets, described; empty if none.
+std::string met_stop(const std::vector<StopCondition>& stops,
+                     const std::vector<std::size_t>& columns,
+                     const Trajectory& tr) {
+  const std::size_t row = tr.num_rows() - 1;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const double v = tr.at(row, columns[i]);
+    const bool below = v<stops[i].below, above = v> stops[i].above;
+    if (!below && !above) continue;
+    std::ostringstream out;
+    out << stops[i].column << " = " << v << (below ? " < " : " > ")
+        << (below ? stops[i].below : stops[i].above) << " (simulation.stop_when[" << i << "])";
+    return out.str();
+  }
+  return {};
+}
+
+}  // namespace
+
 SimulationResult simulate(const System& system,
                           const Eigen::VectorXd& x0,
                           const SimulationOptions& options,
@@ -222,6 +265,7 @@ SimulationResult simulate(const System& system,
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
   result.trajectory = make_trajectory(system);
+  const std::vector<std::size_t> stop_at = stop_columns(options.stop_when, result.trajectory);
   Workspace ws = system.make_workspace();
   auto integrator = make_integrator(system, options.integrator);
   Eigen::VectorXd x = x0;
@@ -254,11 +298,13 @@ SimulationResult simulate(const System& system,
     if (!result.events.empty()) integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
     record_sample(system, t0, x, ws, result.trajectory);
+    result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
     result.stopped_at_event = options.stop_at_first_event && !result.events.empty();
     // a run of switches without time advancing is a chattering loop, not physics
     int switches_here = 0;
     double last_event = -INFINITY;
-    for (long i = 1; !result.stopped_at_event && i <= samples + 1; ++i) {
+    for (long i = 1; !result.stopped_at_event && result.stopped_by.empty() && i <= samples + 1;
+         ++i) {
       // the last sample lands on end_time even when it is not a multiple of the interval
       const double next = i <= samples ? t0 + static_cast<double>(i) * dt : t1;
       const double eps = 1e-12 * std::max(1.0, std::abs(next));
@@ -308,6 +354,7 @@ SimulationResult simulate(const System& system,
         ws.modes = integrator->workspace().modes;
         record_sample(system, t, x, ws, result.trajectory);
       }
+      result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
       if (progress) progress(t, t1);
     }
     result.completed = true;

@@ -87,7 +87,7 @@ TEST(ScenarioFile, OverridesChangeFields) {
   EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"controller.kp"}); },
               ThrowsMessage<InputError>(HasSubstr("--set 'controller.kp': expected key=value")));
   EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"contacts[5].at=[0,0]"}); },
-              ThrowsMessage<InputError>(HasSubstr("has no element 5")));
+              ThrowsMessage<InputError>(HasSubstr("contacts has no element [5] (it has 2")));
   // an override with a misspelt key is caught like any unknown key
   expect_error(kCase1, "controller.kpp = '600': unknown key (expected one of: type, kp, kd)",
                {"controller.kpp=600"});
@@ -160,6 +160,50 @@ TEST(ScenarioFile, ProjectionMovesTheStateOntoTheContacts) {
   // both feet back on their pins: the legs return to the symmetric stance
   EXPECT_NEAR(f.scenario.q0[3] + f.scenario.q0[4], 2 * std::numbers::pi, 1e-9);
   EXPECT_NEAR(std::sin(f.scenario.q0[3]), std::sin(std::numbers::pi / 4), 1e-9);
+}
+
+}  // namespace
+}  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// the biped's own contacts come after the file's, separated; base.extent ends the platform
+// contacts that give no extent of their own, measured from their own points
+TEST(ScenarioFile, BodyContactsAndThePlatformsExtent) {
+  const ScenarioFile f = parse_scenario(with("  spin:\n", "  extent: [-2, 1]\n  spin:\n"),
+                                        "case.yaml", {"model.body_contacts.friction=0.8"});
+  const auto& contacts = f.scenario.system->contacts();
+  ASSERT_EQ(contacts.size(), 10u);
+  EXPECT_EQ(contacts[2].spec.name, "hip");
+  EXPECT_EQ(contacts[2].spec.mode, ContactMode::Separated);
+  EXPECT_DOUBLE_EQ(contacts[2].spec.friction_static, 0.8);
+  EXPECT_DOUBLE_EQ(contacts[2].spec.extent[1], 1.0);
+  const double s = std::sin(std::numbers::pi / 4);
+  EXPECT_NEAR(contacts[0].spec.extent[0], -2.0 - s, 1e-15);  // foot2 at x = s
+  EXPECT_NEAR(contacts[0].spec.extent[1], 1.0 - s, 1e-15);
+  EXPECT_EQ(contacts[4].spec.surface, "leg3");  // legs_pos: foot2 against leg3
+}
+
+TEST(ScenarioFileErrors, StopConditionsAndExtents) {
+  expect_error(with("  spin:\n", "  extent: [1, -1]\n  spin:\n"),
+               "base.extent = [1.000000, -1.000000]: [x_min, x_max] with x_min < x_max");
+  expect_error(with("  spin:\n", "  extent: [-0.5, 0.5]\n  spin:\n"),
+               "contact foot2 is at x = 0.707107, off the platform");
+  const std::string sim = "simulation: {end_time: 1, output_interval: 0.1}";
+  expect_error(with(sim, "simulation: {end_time: 1, stop_when: [{column: com_y}]}"),
+               "simulation.stop_when[0].below = missing: a stop condition needs `below`, `above`");
+  expect_error(kCase1,
+               "model.body_contacts.grip = '1': unknown key (expected one of: friction, "
+               "limb_friction)",
+               {"model.body_contacts.grip=1"});
+  expect_error(kCase1, "simulation.stop_when has no element [0] (it is not a list in the file",
+               {"simulation.stop_when[0].column=com_y"});
+  const ScenarioFile f = parse_scenario(
+      with(sim, "simulation: {end_time: 1, stop_when: [{column: com_z, below: 0}]}"), "case.yaml");
+  EXPECT_THAT([&] { run(f.scenario); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("simulation.stop_when[0].column = com_z: not a column of this run")));
 }
 
 }  // namespace

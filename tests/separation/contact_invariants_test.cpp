@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "support/recorded_gaps.hpp"
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
@@ -50,6 +51,18 @@ void expect_physical_contacts(const ScenarioFile& file, const SimulationResult& 
         ASSERT_LE(ft * tr.at(i, slip), 1e-9 * std::max(1.0, std::abs(fn)))
             << file.source << ": " << n << "'s friction does work at t = " << t;
       }
+    }
+  }
+  // no point passes through its surface (a link through the platform, a leg through the other):
+  // between two samples over the surface its gap does not go from outside to inside
+  const auto gaps = test::recorded_gaps(system, tr);
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    for (std::size_t row = 1; row < gaps.size(); ++row) {
+      const test::RecordedGap &before = gaps[row - 1][c], &after = gaps[row][c];
+      if (!before.over_surface || !after.over_surface) continue;
+      ASSERT_FALSE(before.normal > 1e-6 && after.normal < -1e-6)
+          << file.source << ": " << system.contacts()[c].spec.name
+          << " passes through at t = " << tr.at(row, 0);
     }
   }
   std::set<std::pair<double, std::string>> seen;
@@ -102,6 +115,45 @@ TEST(ContactInvariants, TheSpinUpsSlipThatTurnsBackIsALiftOff) {
   EXPECT_EQ(foot3[1].kind, EventKind::LiftOff);
   EXPECT_EQ(foot3[1].from, ContactMode::Sliding);
   EXPECT_LT(foot3[1].time - foot3[0].time, 1e-3);
+}
+
+// the spin-up's fall, to its end: the outer foot slides off the platform's edge and the outer
+// leg swings through the inner one (with nothing between them, th2 - th3 reaches +1.03 rad);
+// with the body's contacts the legs meet in a plastic impact that loses energy, move together
+// (th2 = th3), and the run ends completed, when the centre of mass is below the platform
+TEST(ContactInvariants, TheSpinUpsLegsMeetInsteadOfPassingThrough) {
+  const std::string path = std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/spin-up.yaml";
+  const auto crossing = [](const SimulationResult& r) {
+    double most = -INFINITY;
+    for (std::size_t i = 0; i < r.trajectory.num_rows(); ++i)
+      most = std::max(most, r.trajectory.at(i, "th2") - r.trajectory.at(i, "th3"));
+    return most;
+  };
+  const ScenarioFile bare = load_scenario(path, {"model.body_contacts=false"});
+  const SimulationResult through = run(bare.scenario);
+  ASSERT_TRUE(through.completed) << through.error;
+  EXPECT_GT(crossing(through), 0.5);  // the defect the body contacts remove
+
+  const ScenarioFile file = load_scenario(path);
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  expect_physical_contacts(file, r);
+  EXPECT_LT(crossing(r), 1e-9);
+  const ContactEvent* legs = nullptr;
+  for (const auto& e : r.events) {
+    if (e.contact.rfind("legs_", 0) == 0 && !legs) legs = &e;
+  }
+  ASSERT_NE(legs, nullptr);
+  EXPECT_EQ(legs->kind, EventKind::Impact);
+  EXPECT_GT(legs->energy_lost, 1.0);
+  EXPECT_NE(r.stopped_by.find("com_y"), std::string::npos) << r.stopped_by;
+  const std::size_t last = r.trajectory.num_rows() - 1;
+  EXPECT_LT(r.trajectory.at(last, "com_y"), -0.5);
+  EXPECT_LT(r.trajectory.at(last, 0), 30.0);
+  // off the edge: the outer foot left the platform sliding, beyond x = 1
+  bool off_edge = false;
+  for (const auto& e : r.events) off_edge = off_edge || e.kind == EventKind::OffEdge;
+  EXPECT_TRUE(off_edge);
 }
 
 // case 1 kicked backwards (th1d = -12 rad/s) would start with foot2 stuck and pulling the

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/recorded_gaps.hpp"
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
@@ -277,13 +278,20 @@ TEST(Events, Rk4FindsTheSameEvents) {
 namespace sepdyn {
 namespace {
 
+// every point with a platform contact stays above the platform wherever it is over it (beyond
+// the edge, as in the spin-up's fall, it may go lower)
 TEST(Events, NoScenarioPenetratesThePlatform) {
-  for (const char* name : {"drop", "slip", "spin-up", "hop"}) {
+  for (const char* name : {"drop", "slip", "spin-up", "hop", "slide-off"}) {
     const ScenarioRun r = run_example(name);
-    const Trajectory& tr = r.result.trajectory;
-    for (const Contact& c : r.file.scenario.system->contacts()) {
-      for (double gap : tr.series(c.spec.name + ".gap"))
-        ASSERT_GT(gap, -1e-9) << name << " " << c.spec.name;
+    const System& system = *r.file.scenario.system;
+    const auto gaps = test::recorded_gaps(system, r.result.trajectory);
+    for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+      if (system.contacts()[c].surface != 0) continue;
+      for (std::size_t row = 0; row < gaps.size(); ++row) {
+        if (!gaps[row][c].over_surface) continue;
+        ASSERT_GT(gaps[row][c].normal, -1e-9) << name << " " << system.contacts()[c].spec.name
+                                              << " at t = " << r.result.trajectory.at(row, 0);
+      }
     }
   }
 }

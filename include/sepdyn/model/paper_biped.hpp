@@ -49,6 +49,22 @@ std::vector<ContactSpec> paper_double_support(double half_stance);
 /// Contact foot2 pinned at x = 0 (single support on the right foot).
 std::vector<ContactSpec> paper_single_support();
 
+/// Friction of the biped's body contacts (paper_biped_body_contacts).
+struct BodyContactFriction {
+  double platform = 1.0;  ///< hip and head against the platform
+  double limbs = 0.3;     ///< a leg against the other leg or the torso
+};
+
+/// The contacts that keep the biped's links out of the platform and out of each other, all
+/// separated at the start, for falls: the hip and the head against the platform (with the feet,
+/// the ends of every link: a straight link first touches a plane with an end); foot2 against
+/// either side of leg3 (the legs share the hip, so this is the legs meeting along their whole
+/// length); the middle of each leg against either side of the torso (a leg swung up to the
+/// torso). Named hip, head, legs_pos, legs_neg, mid2_torso_pos, ... (pos/neg: the side, +x or
+/// -x of the surface link's frame).
+std::vector<ContactSpec> paper_biped_body_contacts(const PaperBipedParameters& p = {},
+                                                   const BodyContactFriction& friction = {});
+
 /// Full coordinates (dim 6, beta = 0) of the biped standing with the hip above the platform
 /// origin offset, feet at +-half_stance: th2 = pi - asin(half_stance / l2), th3 = pi + asin(...).
 Eigen::VectorXd paper_double_support_pose(const PaperBipedParameters& p,

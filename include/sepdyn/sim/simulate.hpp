@@ -3,6 +3,7 @@
 /// The simulation loop: integrate, sample at a fixed output interval, record every sample.
 
 #include <functional>
+#include <limits>
 #include <string>
 
 #include "sepdyn/sim/integrator.hpp"
@@ -10,6 +11,15 @@
 #include "sepdyn/sim/trajectory.hpp"
 
 namespace sepdyn {
+
+/// Ends a run at the first sample where a recorded column leaves a range: the centre of mass
+/// below the platform (the body has left its edge), a fall, a speed limit. Checked at every
+/// output sample, so the stop time is known to the output interval.
+struct StopCondition {
+  std::string column;  ///< a column of the run's time series (make_trajectory)
+  double below = -std::numeric_limits<double>::infinity();  ///< stop when the value is below
+  double above = std::numeric_limits<double>::infinity();   ///< or above this
+};
 
 /// Settings of a run.
 struct SimulationOptions {
@@ -25,6 +35,8 @@ struct SimulationOptions {
   /// Samples a run may record (0: no limit): every sample stays in memory, so a run of
   /// 10^7 samples would take gigabytes. `sepdyn run --allow-large` lifts it.
   double max_samples = 1e6;
+  /// The run ends, completed, at the first sample that meets one of these.
+  std::vector<StopCondition> stop_when;
   IntegratorOptions integrator;
 };
 
@@ -38,6 +50,9 @@ struct SimulationResult {
   std::vector<ContactEvent> events;  ///< every contact event, in time order
   double failed_at = 0.0;            ///< simulated time of the failure, s
   bool stopped_at_event = false;     ///< ended early by SimulationOptions::stop_at_first_event
+  /// Which SimulationOptions::stop_when ended the run, and with what value ("com_y = -0.52 <
+  /// -0.5"); empty if none did.
+  std::string stopped_by;
 };
 
 /// Called after each sample with (t, end_time); may be empty.
