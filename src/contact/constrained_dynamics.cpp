@@ -115,6 +115,8 @@ SolveStatus constrained_dynamics(const Model& model,
   std::optional<SolveStatus> solved;
   if (all_stuck) {
     solved = assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out);
+    // redundant rows (a box flat on two stuck corners): the general path's least-norm solve
+    if (solved == SolveStatus::ConstraintsSingular) solved.reset();
   }
   if (!solved) {
     assemble_constrained_system(contacts, modes, data, tau, qdd_prescribed, baumgarte, out);

@@ -7,6 +7,10 @@
 namespace sepdyn {
 namespace {
 
+// A Schur pivot this small against its diagonal entry means a row that the others determine (two
+// stuck corners of a box on a plane hold one slip twice): rounding, not stiffness.
+constexpr double kRedundantPivot = 1e-10;
+
 // Small dense LDL^T (L unit lower) with compile-time sizes, in scalar loops on plain arrays.
 // Eigen's LLT, even on fixed-size matrices, solves matrix right-hand sides through its blocked
 // triangular kernels, whose set-up dominates at N <= 8 (measured: 0.45 us of a 0.9 us right-hand
@@ -20,9 +24,10 @@ struct SmallLdlt {
   double inverse_pivot[N];
 
   // a(i, j) for j <= i: the lower triangle of a symmetric matrix. false unless every pivot is
-  // positive (the matrix is positive definite)
+  // above `relative` times its diagonal entry (positive definite, and not within rounding of
+  // singular when relative > 0)
   template <typename Lower>
-  bool factor(const Lower& a) {
+  bool factor(const Lower& a, double relative = 0.0) {
     double t[N];  // row j of L times D
 #pragma GCC unroll 8
     for (int j = 0; j < N; ++j) {
@@ -32,7 +37,7 @@ struct SmallLdlt {
         t[k] = l[j][k] * pivot[k];
         d -= l[j][k] * t[k];
       }
-      if (!(d > 0.0)) return false;
+      if (!(d > relative * a(j, j))) return false;
       pivot[j] = d;
       inverse_pivot[j] = 1.0 / d;
 #pragma GCC unroll 8
@@ -115,7 +120,7 @@ SolveStatus solve_small(const Mass& mass,
       for (int i = 0; i < N; ++i) s += v[r][i] * dv[c][i];
       return s;
     };
-    if (!S.factor(schur)) return SolveStatus::ConstraintsSingular;
+    if (!S.factor(schur, kRedundantPivot)) return SolveStatus::ConstraintsSingular;
     S.forward(lambda);
     S.backward(lambda);
 #pragma GCC unroll 8
@@ -184,13 +189,26 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
     return SolveStatus::Ok;
   }
   // minv_jt holds M^-1 W^T (= M^-1 J^T when no contact slides)
+  out.redundant = false;
   out.minv_jt = out.mass_llt.solve(out.force_directions.transpose());
   out.schur.noalias() = out.jacobian * out.minv_jt;
   out.rhs.noalias() += out.jacobian * out.free_acceleration;
   if (out.symmetric) {
     out.schur_llt.compute(out.schur);
-    if (out.schur_llt.info() != Eigen::Success) return SolveStatus::ConstraintsSingular;
-    out.lambda = -out.schur_llt.solve(out.rhs);
+    bool redundant = out.schur_llt.info() != Eigen::Success;
+    const auto& l = out.schur_llt.matrixLLT();
+    for (int i = 0; !redundant && i < out.num_rows; ++i)
+      redundant = !(l(i, i) * l(i, i) > kRedundantPivot * out.schur(i, i));
+    if (!redundant) {
+      out.lambda = -out.schur_llt.solve(out.rhs);
+    } else {
+      // statically indeterminate (more stuck rows than the motion they fix): the accelerations
+      // are still unique, the forces are not; take the least-norm forces that give them
+      out.schur_cod.compute(out.schur);
+      if (out.schur_cod.rank() == 0) return SolveStatus::ConstraintsSingular;
+      out.lambda = -out.schur_cod.solve(out.rhs);
+      out.redundant = true;
+    }
   } else {
     out.schur_lu.compute(out.schur);
     // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it
@@ -238,7 +256,11 @@ SolveStatus schur_solve(ConstrainedData& out) {
   const auto n = out.mass_dd.rows();
   const int rows = out.num_rows;
   if (out.symmetric && n >= 1 && n <= kFixedN && rows <= kFixedR && rows % 2 == 0) {
-    return kKernels[n - 1][rows / 2].solve(out);
+    out.redundant = false;
+    const SolveStatus s = kKernels[n - 1][rows / 2].solve(out);
+    // redundant rows: the general solve takes the least-norm forces (the kernel left the
+    // assembled inputs as they were)
+    if (s != SolveStatus::ConstraintsSingular) return s;
   }
   return solve_dynamic(out);
 }

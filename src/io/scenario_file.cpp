@@ -144,65 +144,108 @@ AngleOptions parse_angle(const Reader& r) {
   return a;
 }
 
-Model parse_model(const Reader& root, Context& ctx) {
-  const Reader m = root.child("model");
-  const auto base = root.optional_child("base");
-  if (m.has("builtin")) {
-    m.expect_keys({"builtin", "parameters", "body_contacts"});
-    m.choice("builtin", {"paper-biped"});
-    PaperBipedParameters p;
-    if (auto q = m.optional_child("parameters")) {
-      q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
-                      "ankle_actuators"});
-      auto len = [&](const char* k, double d) {
-        return q->number(k, d, positive, "must be > 0 (m)");
-      };
-      auto mass = [&](const char* k, double d) {
-        return q->number(k, d, positive, "must be > 0 (kg)");
-      };
-      auto inertia = [&](const char* k, double d) {
-        return q->number(k, d, non_negative, "must be >= 0 (kg m^2)");
-      };
-      p.r = q->number("r", p.r);
-      p.l2 = len("l2", p.l2);
-      p.l3 = len("l3", p.l3);
-      p.k1 = len("k1", p.k1);
-      p.k2 = len("k2", p.k2);
-      p.k3 = len("k3", p.k3);
-      p.I1 = inertia("I1", p.I1);
-      p.I2 = inertia("I2", p.I2);
-      p.I3 = inertia("I3", p.I3);
-      p.m1 = mass("m1", p.m1);
-      p.m2 = mass("m2", p.m2);
-      p.m3 = mass("m3", p.m3);
-      p.g = q->number("g", p.g, non_negative, "must be >= 0 (m/s^2)");
-      p.ankle_actuators = q->flag("ankle_actuators", false);
-    }
-    if (base && base->has("spin_radius")) {
-      base->fail("spin_radius", "given",
-                 "the paper biped takes its axis distance from model.parameters.r");
-    }
-    if (m.has("body_contacts")) {
-      BodyContactFriction friction;
-      bool wanted = true;
-      if (m.node()["body_contacts"].IsMap()) {
-        const Reader bc = m.child("body_contacts");
-        bc.expect_keys({"friction", "limb_friction"});
-        friction.platform = bc.number("friction", friction.platform, non_negative, "must be >= 0");
-        friction.limbs = bc.number("limb_friction", friction.limbs, non_negative, "must be >= 0");
-      } else {
-        wanted = m.flag("body_contacts", false);
-      }
-      if (wanted) ctx.model_contacts = paper_biped_body_contacts(p, friction);
-    }
-    ModelBuilder b = paper_biped_builder(p);
-    add_base(b, base, ctx);
-    return b.build();
+// The paper biped's parameters and its own contacts, from a `builtin: paper-biped` map.
+ModelBuilder parse_paper_biped(const Reader& m, const std::optional<Reader>& base, Context& ctx) {
+  m.choice("builtin", {"paper-biped"});
+  PaperBipedParameters p;
+  if (auto q = m.optional_child("parameters")) {
+    q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
+                    "ankle_actuators"});
+    auto len = [&](const char* k, double d) {
+      return q->number(k, d, positive, "must be > 0 (m)");
+    };
+    auto mass = [&](const char* k, double d) {
+      return q->number(k, d, positive, "must be > 0 (kg)");
+    };
+    auto inertia = [&](const char* k, double d) {
+      return q->number(k, d, non_negative, "must be >= 0 (kg m^2)");
+    };
+    p.r = q->number("r", p.r);
+    p.l2 = len("l2", p.l2);
+    p.l3 = len("l3", p.l3);
+    p.k1 = len("k1", p.k1);
+    p.k2 = len("k2", p.k2);
+    p.k3 = len("k3", p.k3);
+    p.I1 = inertia("I1", p.I1);
+    p.I2 = inertia("I2", p.I2);
+    p.I3 = inertia("I3", p.I3);
+    p.m1 = mass("m1", p.m1);
+    p.m2 = mass("m2", p.m2);
+    p.m3 = mass("m3", p.m3);
+    p.g = q->number("g", p.g, non_negative, "must be >= 0 (m/s^2)");
+    p.ankle_actuators = q->flag("ankle_actuators", false);
   }
-  m.expect_keys({"name", "base_name", "gravity", "bodies", "joints", "points", "actuators"});
-  ModelBuilder b(m.text("name", "model"), m.text("base_name", "platform"));
-  b.set_gravity(m.number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
-  if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
+  if (base && base->has("spin_radius")) {
+    base->fail("spin_radius", "given",
+               "the paper biped takes its axis distance from model.parameters.r");
+  }
+  if (m.has("body_contacts")) {
+    BodyContactFriction friction;
+    bool wanted = true;
+    if (m.node()["body_contacts"].IsMap()) {
+      const Reader bc = m.child("body_contacts");
+      bc.expect_keys({"friction", "limb_friction"});
+      friction.platform = bc.number("friction", friction.platform, non_negative, "must be >= 0");
+      friction.limbs = bc.number("limb_friction", friction.limbs, non_negative, "must be >= 0");
+    } else {
+      wanted = m.flag("body_contacts", false);
+    }
+    if (wanted) ctx.model_contacts = paper_biped_body_contacts(p, friction);
+  }
+  return paper_biped_builder(p);
+}
+
+// A joint of a described tree: revolute to a parent, or a root joint to the base with all of
+// (x, y, angle), a subset (`coordinates: {x: xc}`: the others fixed at `at` and `offset`), or
+// none (`type: fixed`).
+void parse_joint(ModelBuilder& b, const Reader& j) {
+  j.expect_keys({"type", "parent", "child", "parent_point", "child_point", "coordinate",
+                 "coordinates", "reference", "sense", "offset", "at"});
+  const std::string type = j.choice("type", {"revolute", "floating", "fixed"});
+  const AngleOptions angle = parse_angle(j);
+  const Vector2 child_point = j.vector2("child_point", Vector2::Zero());
+  if (type == "revolute") {
+    for (const char* key : {"coordinates", "at"}) {
+      if (j.has(key)) j.fail(key, "given", "a revolute joint has one `coordinate` and no `at`");
+    }
+    b.add_revolute(j.text("parent"), j.text("child"), j.vector2("parent_point", Vector2::Zero()),
+                   child_point, j.text("coordinate"), angle);
+    return;
+  }
+  if (j.has("parent") || j.has("coordinate")) {
+    j.fail(j.has("parent") ? "parent" : "coordinate", "given",
+           "a " + type + " joint joins its child to the base, with `coordinates`");
+  }
+  std::string x, y, a;
+  if (type == "floating") {
+    if (!j.has("coordinates")) j.fail("coordinates", "missing", "[x, y, angle] or {x:, y:, angle:}");
+    if (j.node()["coordinates"].IsMap()) {
+      const Reader c = j.child("coordinates");
+      c.expect_keys({"x", "y", "angle"});
+      x = c.text("x", "");
+      y = c.text("y", "");
+      a = c.text("angle", "");
+      if (x.empty() && y.empty() && a.empty())
+        j.fail("coordinates", "{}", "name at least one of x, y, angle (or use type: fixed)");
+    } else {
+      const auto names = j.texts("coordinates");
+      if (names.size() != 3)
+        j.fail("coordinates", std::to_string(names.size()) + " names",
+               "expected [x, y, angle], or a map of some of them");
+      x = names[0];
+      y = names[1];
+      a = names[2];
+    }
+  } else if (j.has("coordinates")) {
+    j.fail("coordinates", "given", "a fixed joint has none (use type: floating for some)");
+  }
+  const bool every = !x.empty() && !y.empty() && !a.empty();
+  if (every && j.has("at")) j.fail("at", "given", "only a joint with fixed coordinates takes one");
+  b.add_planar(j.text("child"), x, y, a, child_point, angle, j.vector2("at", Vector2::Zero()));
+}
+
+// The bodies, joints, points and actuators of a described tree, added to `b`.
+void parse_tree(ModelBuilder& b, const Reader& m) {
   for (const Reader& body : m.list("bodies", true)) {
     body.expect_keys({"name", "mass", "inertia", "inertia_vertical", "com"});
     BodySpec s;
@@ -216,22 +259,7 @@ Model parse_model(const Reader& root, Context& ctx) {
     s.com = body.vector2("com", Vector2::Zero());
     b.add_body(s);
   }
-  for (const Reader& j : m.list("joints", true)) {
-    j.expect_keys({"type", "parent", "child", "parent_point", "child_point", "coordinate",
-                   "coordinates", "reference", "sense", "offset"});
-    const std::string type = j.choice("type", {"revolute", "floating"});
-    const AngleOptions angle = parse_angle(j);
-    if (type == "floating") {
-      const auto names = j.texts("coordinates");
-      if (names.size() != 3)
-        j.fail("coordinates", std::to_string(names.size()) + " names", "expected [x, y, angle]");
-      b.add_floating(j.text("child"), names[0], names[1], names[2],
-                     j.vector2("child_point", Vector2::Zero()), angle);
-    } else {
-      b.add_revolute(j.text("parent"), j.text("child"), j.vector2("parent_point", Vector2::Zero()),
-                     j.vector2("child_point", Vector2::Zero()), j.text("coordinate"), angle);
-    }
-  }
+  for (const Reader& j : m.list("joints", true)) parse_joint(b, j);
   for (const Reader& pt : m.list("points")) {
     pt.expect_keys({"name", "body", "at"});
     b.add_point(pt.text("name"), pt.text("body"), pt.vector2("at"));
@@ -243,6 +271,67 @@ Model parse_model(const Reader& root, Context& ctx) {
                         ? AngleSense::Clockwise
                         : AngleSense::CounterClockwise});
   }
+}
+
+// `subsystems:`, a list of trees on the base, each a built-in model or described: one model,
+// coupled only by the contacts. At most one may be built in (its names are not prefixed).
+ModelBuilder parse_subsystems(const Reader& root,
+                              const std::optional<Reader>& base,
+                              Context& ctx,
+                              std::vector<std::string>& names) {
+  const std::vector<Reader> list = root.list("subsystems", true);
+  if (list.empty()) root.fail("subsystems", "[]", "list at least one subsystem");
+  std::optional<ModelBuilder> builder;
+  for (const Reader& sub : list) {
+    const std::string name = sub.text("name");
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      sub.fail("name", name, "is the name of another subsystem; names must be unique");
+    names.push_back(name);
+    if (!sub.has("builtin")) continue;
+    if (builder) sub.fail("builtin", "a second", "at most one subsystem may be a built-in model");
+    sub.expect_keys({"name", "builtin", "parameters", "body_contacts"});
+    builder = parse_paper_biped(sub, base, ctx);
+  }
+  if (!builder) {
+    builder.emplace(root.text("name", "model"), "platform");
+    if (base) builder->set_spin_radius(base->number("spin_radius", 0.0));
+  }
+  for (const Reader& sub : list) {
+    if (sub.has("builtin")) continue;
+    sub.expect_keys({"name", "bodies", "joints", "points", "actuators"});
+    parse_tree(*builder, sub);
+  }
+  return std::move(*builder);
+}
+
+Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& subsystems) {
+  const auto base = root.optional_child("base");
+  if (root.has("subsystems")) {
+    if (root.has("model")) root.fail("model", "given", "give `model` or `subsystems`, not both");
+    ModelBuilder b = parse_subsystems(root, base, ctx, subsystems);
+    if (const auto g = root.optional_child("world")) {
+      g->expect_keys({"gravity"});
+      b.set_gravity(g->number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
+    }
+    add_base(b, base, ctx);
+    try {
+      return b.build();
+    } catch (const InputError& e) {
+      throw InputError(root.where("subsystems") + ": " + e.what());
+    }
+  }
+  const Reader m = root.child("model");
+  if (m.has("builtin")) {
+    m.expect_keys({"builtin", "parameters", "body_contacts"});
+    ModelBuilder b = parse_paper_biped(m, base, ctx);
+    add_base(b, base, ctx);
+    return b.build();
+  }
+  m.expect_keys({"name", "base_name", "gravity", "bodies", "joints", "points", "actuators"});
+  ModelBuilder b(m.text("name", "model"), m.text("base_name", "platform"));
+  b.set_gravity(m.number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
+  if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
+  parse_tree(b, m);
   add_base(b, base, ctx);
   try {
     return b.build();
@@ -294,8 +383,10 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
     s.friction_static = c.number("friction_static", 1.0, non_negative, "must be >= 0");
     s.friction_kinetic =
         c.number("friction_kinetic", s.friction_static, non_negative, "must be >= 0");
-    const std::string mode = c.choice("mode", {"stuck", "separated"}, "stuck");
-    s.mode = mode == "stuck" ? ContactMode::Stuck : ContactMode::Separated;
+    const std::string mode = c.choice("mode", {"stuck", "sliding", "separated"}, "stuck");
+    s.mode = mode == "stuck"     ? ContactMode::Stuck
+             : mode == "sliding" ? ContactMode::Sliding
+                                 : ContactMode::Separated;
     // where a stuck contact holds its point is the file's to say; a separated one touches down
     // wherever it lands (at only sets the surface's line and where its extent is measured from)
     s.base_point =
@@ -514,13 +605,14 @@ ScenarioFile parse_scenario(const std::string& text,
   Context ctx;
   ctx.directory = std::filesystem::path(source).parent_path().string();
   const Reader root(root_node, "", source, &out.resolved);
-  root.expect_keys({"name", "description", "model", "base", "contacts", "controller", "initial",
-                    "simulation", "outputs"});
+  root.expect_keys({"name", "description", "model", "subsystems", "world", "base", "contacts",
+                    "controller", "initial", "simulation", "outputs"});
   Scenario& s = out.scenario;
   s.name = root.text("name", std::filesystem::path(source).stem().string());
   s.description = root.text("description", "");
 
-  Model model = parse_model(root, ctx);
+  std::vector<std::string> subsystems;
+  Model model = parse_model(root, ctx, subsystems);
   const auto contacts = parse_contacts(root, ctx);
   auto controller = parse_controller(root, model);
   SystemOptions system_options;

@@ -126,6 +126,19 @@ ModelBuilder& ModelBuilder::add_floating(const std::string& child,
   return *this;
 }
 
+ModelBuilder& ModelBuilder::add_planar(const std::string& child,
+                                       const std::string& x_name,
+                                       const std::string& y_name,
+                                       const std::string& angle_name,
+                                       Vector2 child_point,
+                                       AngleOptions angle,
+                                       Vector2 fixed) {
+  add_floating(child, x_name, y_name, angle_name, child_point, angle);
+  joints_.back().planar = true;
+  joints_.back().fixed = fixed;
+  return *this;
+}
+
 ModelBuilder& ModelBuilder::add_revolute(const std::string& parent,
                                          const std::string& child,
                                          Vector2 parent_point,
@@ -322,17 +335,26 @@ Model ModelBuilder::build() const {
     body.parent = index_of[j.parent];
     const int self = static_cast<int>(m.bodies_.size());
     if (j.floating) {
-      const int kx = add_coordinate(j.x_name, false, f + ".x");
-      const int ky = add_coordinate(j.y_name, false, f + ".y");
-      body.origin_terms.push_back({0, Vector2::Zero(), kx, Vector2::UnitX()});
-      body.origin_terms.push_back({0, Vector2::Zero(), ky, Vector2::UnitY()});
+      check_input(finite(j.fixed), f + ".at", str(j.fixed), "must be finite");
+      // a fixed translation is a constant term where the coordinate's would be
+      for (const auto& [name, axis, field] :
+           {std::tuple{&j.x_name, 0, ".x"}, std::tuple{&j.y_name, 1, ".y"}}) {
+        const Vector2 direction = axis == 0 ? Vector2::UnitX() : Vector2::UnitY();
+        if (j.planar && name->empty()) {
+          body.origin_terms.push_back({0, direction * j.fixed[axis], -1, Vector2::Zero()});
+        } else {
+          body.origin_terms.push_back(
+              {0, Vector2::Zero(), add_coordinate(*name, false, f + field), direction});
+        }
+      }
     } else {
       body.origin_terms.push_back({body.parent, j.parent_point, -1, Vector2::Zero()});
     }
     if (j.child_point != Vector2::Zero()) {
       body.origin_terms.push_back({self, -j.child_point, -1, Vector2::Zero()});
     }
-    const int ka = add_coordinate(j.angle_name, true, f + ".angle");
+    const bool fixed_angle = j.planar && j.angle_name.empty();
+    const int ka = fixed_angle ? -1 : add_coordinate(j.angle_name, true, f + ".angle");
     AngleTerms terms;
     double offset = j.angle.offset;
     const bool relative = j.angle.reference == AngleReference::Relative;
@@ -340,7 +362,7 @@ Model ModelBuilder::build() const {
       terms = angle_terms[body.parent];
       offset += angle_offsets[body.parent];
     }
-    terms[ka] += static_cast<double>(static_cast<int>(j.angle.sense));
+    if (ka >= 0) terms[ka] += static_cast<double>(static_cast<int>(j.angle.sense));
     angle_terms.push_back(terms);
     angle_offsets.push_back(offset);
     index_of[spec.name] = self;
@@ -351,6 +373,29 @@ Model ModelBuilder::build() const {
                 "every body needs a joint (add_floating or add_revolute)");
   }
   m.num_body_coordinates_ = static_cast<int>(m.coordinates_.size());
+  // a subsystem (a tree on the base) with coordinates but neither mass nor inertia has no
+  // dynamics: its mass matrix would be singular
+  {
+    std::vector<double> weight(m.bodies_.size(), 0.0);
+    std::vector<int> root(m.bodies_.size(), 0);
+    for (std::size_t b = 1; b < m.bodies_.size(); ++b) {
+      const int parent = m.bodies_[b].parent;
+      root[b] = parent == 0 ? static_cast<int>(b) : root[static_cast<std::size_t>(parent)];
+      weight[static_cast<std::size_t>(root[b])] += m.bodies_[b].mass + m.bodies_[b].inertia;
+    }
+    for (std::size_t b = 1; b < m.bodies_.size(); ++b) {
+      if (root[b] != static_cast<int>(b)) continue;
+      bool moves = false;
+      for (std::size_t d = b; d < m.bodies_.size(); ++d) {
+        if (root[d] != static_cast<int>(b)) continue;
+        for (const TranslationTerm& t : m.bodies_[d].origin_terms) moves |= t.coordinate >= 0;
+        moves |= !angle_terms[d].empty();
+      }
+      check_input(!moves || weight[b] > 0.0, "model.bodies." + m.bodies_[b].name, "mass 0",
+                  "the subsystem rooted at " + m.bodies_[b].name +
+                      " moves but has no mass or inertia (its mass matrix would be singular)");
+    }
+  }
 
   // base coordinates, in axis order
   for (BaseAxis axis : {BaseAxis::X, BaseAxis::Y, BaseAxis::Tilt, BaseAxis::Spin}) {

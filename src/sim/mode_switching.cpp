@@ -330,8 +330,18 @@ std::vector<ContactEvent> resolve_initial_modes(const System& system,
                                                 Workspace& ws,
                                                 double t,
                                                 const Eigen::VectorXd& x) {
-  const ModeSet before = ws.modes;
   evaluate(system, ws, t, x);
+  // a contact given as sliding slides the way its point moves at the start
+  bool directed = false;
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    if (ws.modes.mode[c] != ContactMode::Sliding || ws.modes.slip[c] != 0) continue;
+    const double v = ws.constrained.contacts[c].gap_rate[0];
+    if (v == 0.0) continue;  // no direction yet: the choice below finds the consistent one
+    ws.modes.slip[c] = v > 0.0 ? 1 : -1;
+    directed = true;
+  }
+  if (directed) evaluate(system, ws, t, x);
+  const ModeSet before = ws.modes;
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
   const ModeVerdict first = check_modes(system.contacts(), before, ws.constrained,
                                         system.tolerances(), system.cone_lateral(ws));

@@ -294,8 +294,9 @@ SimulationResult simulate(const System& system,
     integrator->reset(t0, x);
     // modes that cannot hold at the start (a foot that would pull, a shear outside the cone)
     // become the consistent ones, as an event at the start
+    // (and a contact given as sliding takes its slip direction from the start's velocity)
     result.events = resolve_initial_modes(system, integrator->workspace(), t0, x);
-    if (!result.events.empty()) integrator->reset(t0, x);
+    integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
     record_sample(system, t0, x, ws, result.trajectory);
     result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);

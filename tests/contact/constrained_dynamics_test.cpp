@@ -137,28 +137,40 @@ TEST(ConstrainedDynamics, TheSmallKernelAndTheGeneralAssemblyAgree) {
   ASSERT_GT(small.contact_force[0].norm(), 1.0);
 }
 
-TEST(ConstrainedDynamics, SingularConstraintsAreReported) {
-  // two stuck contacts on one point duplicate their rows: J M^-1 J^T is singular
+// two stuck contacts on one point duplicate their rows: J M^-1 J^T is singular, the motion is
+// still determined (the one contact's), and the forces are not; the solve takes the least-norm
+// ones, an equal share of the single contact's force each
+TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsForce) {
   const Model model = test::feature_model();
   auto specs = tip_contact();
   ContactSpec dup = specs[0];
   dup.name = "again";
   specs.push_back(dup);
-  const auto contacts = compile_contacts(model, specs);
+  const auto one = compile_contacts(model, tip_contact());
+  const auto two = compile_contacts(model, specs);
   const int n = model.num_coordinates();
   Data data(model);
-  ConstrainedData out(model, contacts.size());
+  ConstrainedData single(model, 1), both(model, 2);
   forward_kinematics(model, data, test::random_vector(n, 51), test::random_vector(n, 52));
-  EXPECT_EQ(constrained_dynamics(model, data, contacts, {ContactMode::Stuck, ContactMode::Stuck},
-                                 VectorN::Zero(n), VectorN::Zero(n), 0.0, out),
-            SolveStatus::ConstraintsSingular);
+  const VectorN tau = test::random_vector(n, 53);
+  ASSERT_EQ(constrained_dynamics(model, data, one, {ContactMode::Stuck}, tau, VectorN::Zero(n),
+                                 0.0, single),
+            SolveStatus::Ok);
+  ASSERT_EQ(constrained_dynamics(model, data, two, {ContactMode::Stuck, ContactMode::Stuck}, tau,
+                                 VectorN::Zero(n), 0.0, both),
+            SolveStatus::Ok);
+  EXPECT_TRUE(both.redundant);
+  EXPECT_FALSE(single.redundant);
+  EXPECT_TRUE(test::MatrixNear(both.qdd, single.qdd, 1e-9));
+  EXPECT_TRUE(test::MatrixNear(both.contact_force[0], 0.5 * single.contact_force[0], 1e-9));
+  EXPECT_TRUE(test::MatrixNear(both.contact_force[1], 0.5 * single.contact_force[0], 1e-9));
   // a separated contact adds no rows
   EXPECT_EQ(
-      constrained_dynamics(model, data, contacts, {ContactMode::Stuck, ContactMode::Separated},
-                           VectorN::Zero(n), VectorN::Zero(n), 0.0, out),
+      constrained_dynamics(model, data, two, {ContactMode::Stuck, ContactMode::Separated}, tau,
+                           VectorN::Zero(n), 0.0, both),
       SolveStatus::Ok);
-  EXPECT_EQ(out.num_rows, 2);
-  EXPECT_EQ(out.contact_force[1], Vector2::Zero());
+  EXPECT_EQ(both.num_rows, 2);
+  EXPECT_EQ(both.contact_force[1], Vector2::Zero());
 }
 
 }  // namespace

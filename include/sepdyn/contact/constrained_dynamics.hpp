@@ -21,6 +21,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "sepdyn/contact/contact.hpp"
 
@@ -58,6 +59,9 @@ struct ConstrainedData {
   MatrixC schur;     ///< J_d M_dd^-1 J_d^T
   Eigen::LLT<MatrixC> schur_llt;
   Eigen::PartialPivLU<MatrixC> schur_lu;  ///< used when a contact slides
+  /// Used when the stuck rows are redundant (statically indeterminate): least-norm forces.
+  Eigen::CompleteOrthogonalDecomposition<MatrixC> schur_cod;
+  bool redundant = false;  ///< the last solve took the least-norm forces
   VectorN free_force;                     ///< f_d
   VectorN free_acceleration;              ///< M_dd^-1 f_d
   VectorC lambda;                         ///< multipliers of the active rows

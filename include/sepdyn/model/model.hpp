@@ -231,6 +231,17 @@ class ModelBuilder {
                              const std::string& angle_name,
                              Vector2 child_point = Vector2::Zero(),
                              AngleOptions angle = {});
+  /// Joins `child` to the base by a planar joint with any subset of the floating joint's
+  /// coordinates: an empty name fixes that one, x or y of `child_point` at `fixed` (base frame,
+  /// m), the angle at `angle.offset`. A cart on a rail is (x), a welded body (). The root of a
+  /// subsystem: a board, a box, a cart (docs/model.md).
+  ModelBuilder& add_planar(const std::string& child,
+                           const std::string& x_name,
+                           const std::string& y_name,
+                           const std::string& angle_name,
+                           Vector2 child_point = Vector2::Zero(),
+                           AngleOptions angle = {},
+                           Vector2 fixed = Vector2::Zero());
   /// Joins `child` to `parent` (a body or the base) by a revolute joint at `parent_point` (parent
   /// frame) = `child_point` (child frame), with angle coordinate `angle_name`.
   ModelBuilder& add_revolute(const std::string& parent,
@@ -256,7 +267,9 @@ class ModelBuilder {
 
  private:
   struct JointSpec {
-    bool floating = false;
+    bool floating = false;  ///< a planar joint to the base (empty coordinate names are fixed)
+    bool planar = false;    ///< added by add_planar: names may be empty
+    Vector2 fixed = Vector2::Zero();
     std::string parent, child;
     Vector2 parent_point = Vector2::Zero(), child_point = Vector2::Zero();
     std::string x_name, y_name, angle_name;

@@ -1,0 +1,135 @@
+// Several subsystems coupled only by contact, against closed forms: the block sliding on a cart
+// (Coulomb friction between two free bodies, momentum conserved, the stick time and common speed
+// by hand), and the scenario rules of subsystems and their root joints.
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/io/scenario_file.hpp"
+
+namespace sepdyn {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+constexpr double kG = 9.81, kMu = 0.3, kBlock = 1.0, kCart = 4.0, kV0 = 2.0;
+
+ScenarioFile block_on_cart(const std::vector<std::string>& sets = {}) {
+  return load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/block-on-cart.yaml",
+                       sets);
+}
+
+// friction mu m g decelerates the block and accelerates the cart: the relative speed falls at
+// mu g (1 + m/M) until it is zero, then both move at the momentum's speed
+TEST(BlockOnCart, SticksWhenFrictionHasEqualisedTheSpeeds) {
+  const ScenarioFile file = block_on_cart();
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  const double t_stick = kV0 / (kMu * kG * (1 + kBlock / kCart));
+  const double v_common = kBlock * kV0 / (kBlock + kCart);
+  ASSERT_EQ(r.events.size(), 2u);  // both corners stick at once
+  for (const ContactEvent& e : r.events) {
+    EXPECT_EQ(e.kind, EventKind::Stick);
+    EXPECT_NEAR(e.time, t_stick, 1e-7);
+  }
+  const Trajectory& tr = r.trajectory;
+  const std::size_t last = tr.num_rows() - 1;
+  EXPECT_NEAR(tr.at(last, "xkd"), v_common, 1e-9);
+  EXPECT_NEAR(tr.at(last, "xcd"), v_common, 1e-9);
+  // the slide: the relative distance v0^2 / (2 a_rel), then none
+  const double slide = kV0 * kV0 / (2 * kMu * kG * (1 + kBlock / kCart));
+  EXPECT_NEAR(tr.at(last, "xk") - tr.at(last, "xc"), slide, 1e-7);
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    const double t = tr.at(i, 0);
+    // no external horizontal force: the momentum stays m v0
+    EXPECT_NEAR(kBlock * tr.at(i, "xkd") + kCart * tr.at(i, "xcd"), kBlock * kV0, 1e-9) << t;
+    const double nr = tr.at(i, "rear.normal"), nf = tr.at(i, "front.normal");
+    EXPECT_NEAR(nr + nf, kBlock * kG, 1e-8) << t;
+    if (t < t_stick - 1e-6) {
+      // sliding: the friction at the bottom face tips the block forward, so moment balance about
+      // its centre loads the front corner: nf - nr = mu (nf + nr); the shears are -mu N each
+      EXPECT_NEAR(nf - nr, kMu * kBlock * kG, 1e-8) << t;
+      EXPECT_NEAR(tr.at(i, "rear.shear"), -kMu * nr, 1e-8) << t;
+      EXPECT_NEAR(tr.at(i, "front.shear"), -kMu * nf, 1e-8) << t;
+      EXPECT_NEAR(tr.at(i, "xcd"), kMu * kG * kBlock / kCart * t, 1e-8) << t;
+    } else if (t > t_stick + 1e-6) {
+      // riding together at constant speed: no shear, the weight shared equally. Two stuck
+      // corners hold one slip twice (statically indeterminate): the least-norm shears. (The
+      // drift stabilisation's correction of the stick's micro-metre offsets decays from 1e-6 N)
+      EXPECT_NEAR(nr, nf, 1e-5) << t;
+      EXPECT_NEAR(tr.at(i, "rear.shear"), 0.0, 1e-5) << t;
+    }
+  }
+  // friction turned the kinetic energy lost into heat: 1/2 m v0^2 - 1/2 (m + M) v^2 = 1.6 J
+  const double lost = 0.5 * kBlock * kV0 * kV0 - 0.5 * (kBlock + kCart) * v_common * v_common;
+  EXPECT_NEAR(tr.at(last, "friction_dissipation"), lost, 1e-7);
+  EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-7);
+}
+
+// the same block on a cart that cannot move (its rail welded: type fixed) stops at mu g
+TEST(BlockOnCart, OnAWeldedCartTheBlockStopsAtMuG) {
+  const ScenarioFile file =
+      block_on_cart({"subsystems[0].joints[0]={type: fixed, child: cart, at: [0, 0]}"});
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_NEAR(r.events[0].time, kV0 / (kMu * kG), 1e-7);
+  EXPECT_EQ(file.scenario.system->model().num_coordinates(), 3);  // the block's alone
+}
+
+std::string described(const std::string& cart_joint, const std::string& extra = "") {
+  return R"(name: t
+subsystems:
+  - name: cart
+    bodies: [{name: cart, mass: 4}]
+    joints: [)" +
+         cart_joint + R"(]
+  - name: block
+    bodies: [{name: block, mass: 1, inertia: 0.01}]
+    joints: [{type: floating, child: block, coordinates: [xk, yk, thk]}]
+    points: [{name: p, body: block, at: [0, -0.1]}]
+)" + extra +
+         R"(initial: {q: {yk: 0.1}}
+simulation: {end_time: 0.1}
+)";
+}
+
+void expect_error(const std::string& text, const std::string& message) {
+  EXPECT_THAT([&] { parse_scenario(text, "case.yaml"); },
+              ThrowsMessage<InputError>(HasSubstr(message)));
+}
+
+TEST(SubsystemErrors, EachNamesTheFieldAndTheRule) {
+  const std::string rail = "{type: floating, child: cart, coordinates: {x: xc}}";
+  EXPECT_NO_THROW(parse_scenario(described(rail), "case.yaml"));
+  expect_error(described(rail) + "model: {builtin: paper-biped}\n",
+               "model = given: give `model` or `subsystems`, not both");
+  std::string twice = described(rail);
+  twice.replace(twice.find("- name: block"), 13, "- name: cart");
+  expect_error(twice, "subsystems[1].name = cart: is the name of another subsystem");
+  std::string massless = described(rail);
+  massless.replace(massless.find("mass: 4"), 7, "mass: 0");
+  expect_error(massless,
+               "model.bodies.cart = mass 0: the subsystem rooted at cart moves but has "
+               "no mass or inertia");
+  expect_error(described("{type: fixed, child: cart, coordinates: [a, b, c]}"),
+               "coordinates = given: a fixed joint has none");
+  expect_error(described("{type: floating, child: cart, coordinates: {}}"),
+               "name at least one of x, y, angle (or use type: fixed)");
+  expect_error(described("{type: floating, child: cart, coordinates: [a, b, c], at: [0, 1]}"),
+               "at = given: only a joint with fixed coordinates takes one");
+  expect_error(described("{type: floating, child: cart, parent: block, coordinates: {x: xc}}"),
+               "parent = given: a floating joint joins its child to the base");
+  expect_error(described(rail, "contacts: [{name: p, surface: wagon, at: [0, 0]}]\n"), "wagon");
+  // a massless cart welded to the world does not move: allowed
+  std::string welded = described("{type: fixed, child: cart}");
+  welded.replace(welded.find("mass: 4"), 7, "mass: 0");
+  EXPECT_NO_THROW(parse_scenario(welded, "case.yaml"));
+}
+
+}  // namespace
+}  // namespace sepdyn
