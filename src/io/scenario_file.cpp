@@ -144,8 +144,12 @@ AngleOptions parse_angle(const Reader& r) {
   return a;
 }
 
-// The paper biped's parameters and its own contacts, from a `builtin: paper-biped` map.
-ModelBuilder parse_paper_biped(const Reader& m, const std::optional<Reader>& base, Context& ctx) {
+// The paper biped's parameters from a `builtin: paper-biped` map; its own contacts, their names
+// prefixed as its model's, go to ctx.
+PaperBipedParameters parse_paper_biped(const Reader& m,
+                                       const std::optional<Reader>& base,
+                                       Context& ctx,
+                                       const std::string& prefix = "") {
   m.choice("builtin", {"paper-biped"});
   PaperBipedParameters p;
   if (auto q = m.optional_child("parameters")) {
@@ -190,9 +194,12 @@ ModelBuilder parse_paper_biped(const Reader& m, const std::optional<Reader>& bas
     } else {
       wanted = m.flag("body_contacts", false);
     }
-    if (wanted) ctx.model_contacts = paper_biped_body_contacts(p, friction);
+    if (wanted) {
+      for (ContactSpec& c : paper_biped_body_contacts(p, friction, prefix))
+        ctx.model_contacts.push_back(std::move(c));
+    }
   }
-  return paper_biped_builder(p);
+  return p;
 }
 
 // A joint of a described tree: revolute to a parent, or a root joint to the base with all of
@@ -218,7 +225,8 @@ void parse_joint(ModelBuilder& b, const Reader& j) {
   }
   std::string x, y, a;
   if (type == "floating") {
-    if (!j.has("coordinates")) j.fail("coordinates", "missing", "[x, y, angle] or {x:, y:, angle:}");
+    if (!j.has("coordinates"))
+      j.fail("coordinates", "missing", "[x, y, angle] or {x:, y:, angle:}");
     if (j.node()["coordinates"].IsMap()) {
       const Reader c = j.child("coordinates");
       c.expect_keys({"x", "y", "angle"});
@@ -274,34 +282,45 @@ void parse_tree(ModelBuilder& b, const Reader& m) {
 }
 
 // `subsystems:`, a list of trees on the base, each a built-in model or described: one model,
-// coupled only by the contacts. At most one may be built in (its names are not prefixed).
+// coupled only by the contacts. A built-in model's names are prefixed by its subsystem's name
+// and a slash (rider2/th1), so that it can be listed twice; a described tree's are its own.
 ModelBuilder parse_subsystems(const Reader& root,
                               const std::optional<Reader>& base,
                               Context& ctx,
                               std::vector<std::string>& names) {
   const std::vector<Reader> list = root.list("subsystems", true);
   if (list.empty()) root.fail("subsystems", "[]", "list at least one subsystem");
-  std::optional<ModelBuilder> builder;
+  ModelBuilder b(root.text("name", "model"), "platform");
+  std::optional<PaperBipedParameters> first;  // the built-ins share the axis and gravity
   for (const Reader& sub : list) {
     const std::string name = sub.text("name");
     if (std::find(names.begin(), names.end(), name) != names.end())
       sub.fail("name", name, "is the name of another subsystem; names must be unique");
     names.push_back(name);
-    if (!sub.has("builtin")) continue;
-    if (builder) sub.fail("builtin", "a second", "at most one subsystem may be a built-in model");
-    sub.expect_keys({"name", "builtin", "parameters", "body_contacts"});
-    builder = parse_paper_biped(sub, base, ctx);
+    if (sub.has("builtin")) {
+      sub.expect_keys({"name", "builtin", "parameters", "body_contacts"});
+      const PaperBipedParameters p = parse_paper_biped(sub, base, ctx, name + "/");
+      if (first && (p.r != first->r || p.g != first->g)) {
+        sub.fail("parameters", "r = " + std::to_string(p.r) + ", g = " + std::to_string(p.g),
+                 "every built-in on one platform shares its axis distance r and gravity g");
+      }
+      if (!first) {
+        first = p;
+        b.set_gravity(p.g).set_spin_radius(p.r);
+      }
+      add_paper_biped(b, p, name + "/");
+    } else {
+      sub.expect_keys({"name", "bodies", "joints", "points", "actuators"});
+      parse_tree(b, sub);
+    }
   }
-  if (!builder) {
-    builder.emplace(root.text("name", "model"), "platform");
-    if (base) builder->set_spin_radius(base->number("spin_radius", 0.0));
+  if (!first && base) b.set_spin_radius(base->number("spin_radius", 0.0));
+  if (const auto g = root.optional_child("world")) {
+    g->expect_keys({"gravity"});
+    if (first) g->fail("gravity", "given", "a built-in model sets gravity (its parameters.g)");
+    b.set_gravity(g->number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
   }
-  for (const Reader& sub : list) {
-    if (sub.has("builtin")) continue;
-    sub.expect_keys({"name", "bodies", "joints", "points", "actuators"});
-    parse_tree(*builder, sub);
-  }
-  return std::move(*builder);
+  return b;
 }
 
 Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& subsystems) {
@@ -309,10 +328,6 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
   if (root.has("subsystems")) {
     if (root.has("model")) root.fail("model", "given", "give `model` or `subsystems`, not both");
     ModelBuilder b = parse_subsystems(root, base, ctx, subsystems);
-    if (const auto g = root.optional_child("world")) {
-      g->expect_keys({"gravity"});
-      b.set_gravity(g->number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
-    }
     add_base(b, base, ctx);
     try {
       return b.build();
@@ -323,7 +338,7 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
   const Reader m = root.child("model");
   if (m.has("builtin")) {
     m.expect_keys({"builtin", "parameters", "body_contacts"});
-    ModelBuilder b = parse_paper_biped(m, base, ctx);
+    ModelBuilder b = paper_biped_builder(parse_paper_biped(m, base, ctx));
     add_base(b, base, ctx);
     return b.build();
   }
@@ -454,9 +469,11 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
     return std::make_unique<ZeroController>();
   }
   if (type == "hip-pd") {
-    r.expect_keys({"type", "kp", "kd"});
+    r.expect_keys({"type", "kp", "kd", "subsystem"});
     const double kp = r.number("kp", 400.0), kd = r.number("kd", 40.0);
-    return located(r, "type", [&] { return paper_hip_pd(model, kp, kd); });
+    const std::string prefix = r.has("subsystem") ? r.text("subsystem") + "/" : "";
+    return located(r, r.has("subsystem") ? "subsystem" : "type",
+                   [&] { return paper_hip_pd(model, kp, kd, prefix); });
   }
   if (type == "ankle-pd") {
     r.expect_keys({"type", "actuator", "coordinate", "kp", "kd", "upright", "reference"});

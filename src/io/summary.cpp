@@ -147,6 +147,8 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
       if (normal[r] > 0.0) mu = std::max(mu, std::abs(shear[r]) / normal[r]);
     }
     contacts[c.spec.name] = {
+        {"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
+        {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
         {"min_normal_N", number_or_null(min_normal)},
         {"friction_needed", min_normal > 0.0 ? nlohmann::json(mu) : nlohmann::json()},
         {"loses_contact", min_normal <= 0.0}};

@@ -23,34 +23,39 @@ BaseCoordinateSpec paper_spin_sine_rate() {
   return s;
 }
 
+void add_paper_biped(ModelBuilder& b, const PaperBipedParameters& p, const std::string& prefix) {
+  const auto n = [&](const char* name) { return prefix + name; };
+  b.add_body({.name = n("torso"), .mass = p.m1, .inertia = p.I1, .com = {0.0, 0.0}});
+  b.add_body({.name = n("leg2"), .mass = p.m2, .inertia = p.I2, .com = {0.0, p.k2}});
+  b.add_body({.name = n("leg3"), .mass = p.m3, .inertia = p.I3, .com = {0.0, p.k3}});
+  // absolute angles from +y towards +x: clockwise in the x-right, y-up plane
+  const AngleOptions absolute_cw{AngleReference::Absolute, AngleSense::Clockwise, 0.0};
+  b.add_floating(n("torso"), n("x"), n("y"), n("th1"), Vector2::Zero(), absolute_cw);
+  // a leg's frame sits at the hip and points along the leg (th = pi: straight down)
+  b.add_revolute(n("torso"), n("leg2"), {0.0, -p.k1}, Vector2::Zero(), n("th2"), absolute_cw);
+  b.add_revolute(n("torso"), n("leg3"), {0.0, -p.k1}, Vector2::Zero(), n("th3"), absolute_cw);
+  b.add_point(n("hip"), n("torso"), {0.0, -p.k1});
+  b.add_point(n("head"), n("torso"), {0.0, p.k1});
+  b.add_point(n("foot2"), n("leg2"), {0.0, p.l2});
+  b.add_point(n("foot3"), n("leg3"), {0.0, p.l3});
+  // the legs' midpoints, for contacts of one leg against the other
+  b.add_point(n("mid2"), n("leg2"), {0.0, p.l2 / 2});
+  b.add_point(n("mid3"), n("leg3"), {0.0, p.l3 / 2});
+  // E's columns: u12 on the torso against leg 2, u13 on leg 3 against the torso, u23 on leg 2
+  // against leg 3, each positive towards +th (clockwise)
+  b.add_actuator({n("u12"), n("torso"), n("leg2"), AngleSense::Clockwise});
+  b.add_actuator({n("u13"), n("leg3"), n("torso"), AngleSense::Clockwise});
+  b.add_actuator({n("u23"), n("leg2"), n("leg3"), AngleSense::Clockwise});
+  if (p.ankle_actuators) {
+    b.add_actuator({n("ankle2"), n("leg2"), b.base_name(), AngleSense::Clockwise});
+    b.add_actuator({n("ankle3"), n("leg3"), b.base_name(), AngleSense::Clockwise});
+  }
+}
+
 ModelBuilder paper_biped_builder(const PaperBipedParameters& p) {
   ModelBuilder b("paper-biped", "platform");
   b.set_gravity(p.g).set_spin_radius(p.r);
-  b.add_body({.name = "torso", .mass = p.m1, .inertia = p.I1, .com = {0.0, 0.0}});
-  b.add_body({.name = "leg2", .mass = p.m2, .inertia = p.I2, .com = {0.0, p.k2}});
-  b.add_body({.name = "leg3", .mass = p.m3, .inertia = p.I3, .com = {0.0, p.k3}});
-  // absolute angles from +y towards +x: clockwise in the x-right, y-up plane
-  const AngleOptions absolute_cw{AngleReference::Absolute, AngleSense::Clockwise, 0.0};
-  b.add_floating("torso", "x", "y", "th1", Vector2::Zero(), absolute_cw);
-  // a leg's frame sits at the hip and points along the leg (th = pi: straight down)
-  b.add_revolute("torso", "leg2", {0.0, -p.k1}, Vector2::Zero(), "th2", absolute_cw);
-  b.add_revolute("torso", "leg3", {0.0, -p.k1}, Vector2::Zero(), "th3", absolute_cw);
-  b.add_point("hip", "torso", {0.0, -p.k1});
-  b.add_point("head", "torso", {0.0, p.k1});
-  b.add_point("foot2", "leg2", {0.0, p.l2});
-  b.add_point("foot3", "leg3", {0.0, p.l3});
-  // the legs' midpoints, for contacts of one leg against the other
-  b.add_point("mid2", "leg2", {0.0, p.l2 / 2});
-  b.add_point("mid3", "leg3", {0.0, p.l3 / 2});
-  // E's columns: u12 on the torso against leg 2, u13 on leg 3 against the torso, u23 on leg 2
-  // against leg 3, each positive towards +th (clockwise)
-  b.add_actuator({"u12", "torso", "leg2", AngleSense::Clockwise});
-  b.add_actuator({"u13", "leg3", "torso", AngleSense::Clockwise});
-  b.add_actuator({"u23", "leg2", "leg3", AngleSense::Clockwise});
-  if (p.ankle_actuators) {
-    b.add_actuator({"ankle2", "leg2", "platform", AngleSense::Clockwise});
-    b.add_actuator({"ankle3", "leg3", "platform", AngleSense::Clockwise});
-  }
+  add_paper_biped(b, p);
   return b;
 }
 
@@ -72,14 +77,15 @@ std::vector<ContactSpec> paper_double_support(double half_stance) {
 }
 
 std::vector<ContactSpec> paper_biped_body_contacts(const PaperBipedParameters& p,
-                                                   const BodyContactFriction& friction) {
+                                                   const BodyContactFriction& friction,
+                                                   const std::string& prefix) {
   std::vector<ContactSpec> out;
   const auto add = [&](std::string name, std::string point, std::string surface, Vector2 at,
                        Vector2 normal, Vector2 extent, double mu) {
     ContactSpec c;
-    c.name = std::move(name);
-    c.point = std::move(point);
-    c.surface = std::move(surface);
+    c.name = prefix + name;
+    c.point = prefix + point;
+    c.surface = surface.empty() ? surface : prefix + surface;
     c.base_point = at;
     c.normal = normal;
     if (extent != Vector2::Zero()) c.extent = extent;

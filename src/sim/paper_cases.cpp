@@ -7,15 +7,19 @@
 
 namespace sepdyn {
 
-std::unique_ptr<Controller> paper_hip_pd(const Model& model, double kp, double kd) {
+std::unique_ptr<Controller> paper_hip_pd(const Model& model,
+                                         double kp,
+                                         double kd,
+                                         const std::string& prefix) {
   const int n = model.num_coordinates(), nu = model.num_actuators();
-  const int th1 = model.coordinate_index("th1");
+  const int th1 = model.coordinate_index(prefix + "th1");
+  const int u12 = model.actuator_index(prefix + "u12"), u13 = model.actuator_index(prefix + "u13");
   Eigen::MatrixXd Kp = Eigen::MatrixXd::Zero(nu, n), Kd = Eigen::MatrixXd::Zero(nu, n);
   // u12 = -(kp th1 + kd th1d), u13 = +(kp th1 + kd th1d): net torso torque -2 (kp th1 + kd th1d)
-  Kp(model.actuator_index("u12"), th1) = kp;
-  Kd(model.actuator_index("u12"), th1) = kd;
-  Kp(model.actuator_index("u13"), th1) = -kp;
-  Kd(model.actuator_index("u13"), th1) = -kd;
+  Kp(u12, th1) = kp;
+  Kd(u12, th1) = kd;
+  Kp(u13, th1) = -kp;
+  Kd(u13, th1) = -kd;
   return std::make_unique<LinearFeedback>(model, Kp, Kd, Eigen::VectorXd::Zero(n),
                                           Eigen::VectorXd::Zero(nu));
 }

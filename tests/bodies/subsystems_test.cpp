@@ -9,6 +9,8 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/summary.hpp"
+#include "sepdyn/model/paper_biped.hpp"
 
 namespace sepdyn {
 namespace {
@@ -68,6 +70,10 @@ TEST(BlockOnCart, SticksWhenFrictionHasEqualisedTheSpeeds) {
   const double lost = 0.5 * kBlock * kV0 * kV0 - 0.5 * (kBlock + kCart) * v_common * v_common;
   EXPECT_NEAR(tr.at(last, "friction_dissipation"), lost, 1e-7);
   EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-7);
+  // the summary names both bodies of every contact
+  const nlohmann::json summary = make_summary(file, r);
+  EXPECT_EQ(summary["contacts"]["rear"]["body"], "block");
+  EXPECT_EQ(summary["contacts"]["rear"]["surface"], "cart");
 }
 
 // the same block on a cart that cannot move (its rail welded: type fixed) stops at mu g
@@ -129,6 +135,55 @@ TEST(SubsystemErrors, EachNamesTheFieldAndTheRule) {
   std::string welded = described("{type: fixed, child: cart}");
   welded.replace(welded.find("mass: 4"), 7, "mass: 0");
   EXPECT_NO_THROW(parse_scenario(welded, "case.yaml"));
+}
+
+}  // namespace
+}  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// the moment of inertia about the spin axis of one paper biped at a sample: sum m rho^2 + I over
+// its three links (isotropic links, docs/paper-biped.md), rho = r + x of each centre of mass
+double biped_axis_inertia(const Trajectory& tr, std::size_t row, const std::string& prefix) {
+  const PaperBipedParameters p;
+  const double x = tr.at(row, prefix + "x"), th1 = tr.at(row, prefix + "th1");
+  const double hip = x - p.k1 * std::sin(th1);
+  const double rho1 = p.r + x, rho2 = p.r + hip + p.k2 * std::sin(tr.at(row, prefix + "th2")),
+               rho3 = p.r + hip + p.k3 * std::sin(tr.at(row, prefix + "th3"));
+  return p.m1 * rho1 * rho1 + p.m2 * rho2 * rho2 + p.m3 * rho3 * rho3 + p.I1 + p.I2 + p.I3;
+}
+
+// two built-in bipeds as two subsystems on one dynamic platform: nothing but the servo turns
+// the axis, so its load is the rate of the whole angular momentum about it,
+// d/dt ((I_p + I_1 + I_2) betad), each rider's inertia from its own coordinates; rider 2's share
+// is a quarter of the bodies'
+TEST(TwoRiders, TheServoCarriesBothRidersAngularMomentum) {
+  const ScenarioFile file =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/two-riders.yaml");
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.events.empty());  // all four feet hold
+  const Trajectory& tr = r.trajectory;
+  const double platform = 200.0, dt = 0.01;
+  const auto momentum = [&](std::size_t row, bool second) {
+    const double bodies = biped_axis_inertia(tr, row, "rider1/") +
+                          (second ? biped_axis_inertia(tr, row, "rider2/") : 0.0);
+    return (platform + bodies) * tr.at(row, "betad");
+  };
+  for (const double t : {2.5, 5.0, 7.5}) {
+    const auto row = static_cast<std::size_t>(std::lround(t / dt));
+    ASSERT_NEAR(tr.at(row, 0), t, 1e-9);
+    const double rate = (momentum(row + 1, true) - momentum(row - 1, true)) / (2 * dt);
+    EXPECT_NEAR(tr.at(row, "base.beta.drive"), rate, 1e-3 * std::abs(rate)) << t;
+    // without rider 2's part the load would be a fifth lower
+    const double without = (momentum(row + 1, false) - momentum(row - 1, false)) / (2 * dt);
+    EXPECT_GT(rate - without, 0.15 * rate) << t;
+  }
+  // rider 1 at the end of the ramp stands as in case 1 (betad = 1 rad/s, docs/paper-cases.md)
+  const std::size_t last = tr.num_rows() - 1;
+  EXPECT_NEAR(tr.at(last, "betad"), 1.0, 1e-3);
+  EXPECT_NEAR(tr.at(last, "rider1/foot2.normal"), 501.0, 1.0);
 }
 
 }  // namespace

@@ -89,7 +89,8 @@ TEST(ScenarioFile, OverridesChangeFields) {
   EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"contacts[5].at=[0,0]"}); },
               ThrowsMessage<InputError>(HasSubstr("contacts has no element [5] (it has 2")));
   // an override with a misspelt key is caught like any unknown key
-  expect_error(kCase1, "controller.kpp = '600': unknown key (expected one of: type, kp, kd)",
+  expect_error(kCase1,
+               "controller.kpp = '600': unknown key (expected one of: type, kp, kd, subsystem)",
                {"controller.kpp=600"});
 }
 

@@ -220,6 +220,7 @@ class Model {
 class ModelBuilder {
  public:
   explicit ModelBuilder(std::string model_name, std::string base_name = "platform");
+  const std::string& base_name() const { return base_name_; }
 
   /// Adds a body; it gets its joint from add_floating or add_revolute.
   ModelBuilder& add_body(BodySpec body);

@@ -8,6 +8,7 @@
 /// beta the platform's spin about the vertical axis x = -r. Link 1 is the torso, 2 the right
 /// (outer) leg, 3 the left (inner) leg; all meet at the hip = (x - k1 sin th1, y - k1 cos th1).
 
+#include <string>
 #include <vector>
 
 #include "sepdyn/contact/contact.hpp"
@@ -37,6 +38,12 @@ BaseCoordinateSpec paper_spin_sine_rate();
 /// The biped's bodies, joints, points and actuators, with the spin radius r set and no base
 /// coordinate yet: add them, then build().
 ModelBuilder paper_biped_builder(const PaperBipedParameters& p = {});
+/// Adds the biped's bodies, joints, points and actuators to `b`, every name prefixed (a second
+/// rider: "rider2/" gives rider2/torso, rider2/th1, rider2/foot2, rider2/u12). Gravity and the
+/// spin radius are the builder's.
+void add_paper_biped(ModelBuilder& b,
+                     const PaperBipedParameters& p,
+                     const std::string& prefix = "");
 
 /// The biped with the given spin coordinate. Actuators u12, u13, u23 are the paper's internal
 /// hip torques with generalized force E U, E = [[1,-1,0],[-1,0,1],[0,1,-1]] on (th1, th2, th3).
@@ -63,7 +70,8 @@ struct BodyContactFriction {
 /// torso). Named hip, head, legs_pos, legs_neg, mid2_torso_pos, ... (pos/neg: the side, +x or
 /// -x of the surface link's frame).
 std::vector<ContactSpec> paper_biped_body_contacts(const PaperBipedParameters& p = {},
-                                                   const BodyContactFriction& friction = {});
+                                                   const BodyContactFriction& friction = {},
+                                                   const std::string& prefix = "");
 
 /// Full coordinates (dim 6, beta = 0) of the biped standing with the hip above the platform
 /// origin offset, feet at +-half_stance: th2 = pi - asin(half_stance / l2), th3 = pi + asin(...).

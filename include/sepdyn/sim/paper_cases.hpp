@@ -13,6 +13,9 @@ namespace sepdyn {
 Scenario paper_double_support_case(int number, const PaperBipedParameters& p = {});
 
 /// The hip PD of cases 1-2 as a LinearFeedback on the biped's coordinates.
-std::unique_ptr<Controller> paper_hip_pd(const Model& model, double kp = 400.0, double kd = 40.0);
+std::unique_ptr<Controller> paper_hip_pd(const Model& model,
+                                         double kp = 400.0,
+                                         double kd = 40.0,
+                                         const std::string& prefix = "");
 
 }  // namespace sepdyn
