@@ -158,11 +158,43 @@ nlohmann::json make_report_data(const ScenarioFile& file,
   return d;
 }
 
+namespace {
+
+// Text as HTML character data: the five characters that could open or close markup, escaped.
+std::string escape_html(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string render_report(const nlohmann::json& data, const std::string& title) {
   std::string page = report_assets::kTemplate;
   replace(page, "/*UPLOT_CSS*/", report_assets::kUplotCss);
   replace(page, "/*UPLOT_JS*/", report_assets::kUplotJs);
-  replace(page, "@TITLE@", title);
+  replace(page, "@TITLE@", escape_html(title));
   // keep "</script>" inside strings from closing the script element
   std::string json = data.dump();
   for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)

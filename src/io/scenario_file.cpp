@@ -12,8 +12,10 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/control/ankle.hpp"
+#include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/sim/initial_state.hpp"
+#include "sepdyn/sim/mode_switching.hpp"
 #include "sepdyn/sim/paper_cases.hpp"
 
 namespace sepdyn {
@@ -602,6 +604,59 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   return o;
 }
 
+// What `run` would reject at its first evaluation, found while loading (so that `check` finds
+// it too): non-finite values, a coordinate that moves no mass, contacts whose rows are
+// singular, starting modes of which no combination is consistent.
+void check_initial_evaluation(const Scenario& s, const std::string& where) {
+  const System& system = *s.system;
+  const Eigen::VectorXd x = s.initial_state();
+  for (int i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      const int nd = static_cast<int>(system.dynamic_coordinates().size());
+      const std::string what = i < 2 * nd ? system.model()
+                                                    .coordinates()[static_cast<std::size_t>(
+                                                        system.dynamic_coordinates()[i % nd])]
+                                                    .name +
+                                                (i < nd ? "" : "d")
+                                          : "a servo integral";
+      throw InputError(where + ": initial." + (i < nd ? "q." : "qd.") + what + " = " +
+                       std::to_string(x[i]) + ": must be finite");
+    }
+  }
+  Workspace ws = system.make_workspace();
+  Eigen::VectorXd xdot(x.size());
+  const double t0 = s.simulation.start_time;
+  if (!system.derivative(t0, x.data(), xdot.data(), ws)) {
+    const Model& model = system.model();
+    if (ws.status == SolveStatus::MassMatrixNotPositiveDefinite) {
+      const MatrixN& M = mass_matrix(model, ws.data);
+      std::string names;
+      for (const int k : system.dynamic_coordinates()) {
+        if (!(M(k, k) > 0.0)) names += (names.empty() ? "" : ", ") + model.coordinates()[k].name;
+      }
+      throw InputError(where + ": the mass matrix at the start is singular: " +
+                       (names.empty() ? std::string("its coordinates move no independent mass")
+                                      : "coordinate " + names + " moves no mass or inertia") +
+                       " (give the bodies mass, inertia, or fix the coordinate)");
+    }
+    if (ws.status == SolveStatus::ConstraintsSingular) {
+      throw InputError(where +
+                       ": the contacts' constraint rows are singular at the start (a "
+                       "sliding contact with no consistent normal force, or contacts "
+                       "that fix nothing)");
+    }
+    throw InputError(where +
+                     ": the dynamics at the start are not finite (a profile, a "
+                     "parameter or an initial value too large?)");
+  }
+  Eigen::VectorXd probe = x;
+  try {
+    resolve_initial_modes(system, ws, t0, probe);  // throws when no modes are consistent
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 ScenarioFile parse_scenario(const std::string& text,
@@ -609,13 +664,19 @@ ScenarioFile parse_scenario(const std::string& text,
                             const std::vector<std::string>& overrides) {
   YAML::Node root_node;
   try {
-    root_node = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw InputError(source + ":" + std::to_string(documents[1].Mark().line + 1) +
+                       ": a second YAML document (after ---): a scenario file holds one");
+    }
+    if (!documents.empty()) root_node = documents.front();
   } catch (const YAML::Exception& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root_node.IsMap())
     throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
   for (const auto& o : overrides) io::apply_override(root_node, o);
+  io::check_structure(root_node, source);
 
   ScenarioFile out;
   out.source = source;
@@ -681,6 +742,7 @@ ScenarioFile parse_scenario(const std::string& text,
       throw InputError(msg.str());
     }
   }
+  check_initial_evaluation(s, root.where("initial"));
   for (int k = 0; k < n; ++k) {
     out.resolved["initial"]["q"][s.system->model().coordinates()[k].name] = s.q0[k];
     out.resolved["initial"]["qd"][s.system->model().coordinates()[k].name] = s.qd0[k];

@@ -3,6 +3,7 @@
 #include <muParser.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "sepdyn/common/error.hpp"
@@ -256,6 +257,73 @@ std::vector<std::string> Reader::texts(const std::string& key) const {
   }
   record(key) = v;
   return v;
+}
+
+namespace {
+
+// true if `text` is well-formed UTF-8 (no overlong forms, no surrogates, at most U+10FFFF)
+bool valid_utf8(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const unsigned char* end = p + text.size();
+  while (p < end) {
+    const unsigned c = *p;
+    int extra = 0;
+    unsigned minimum = 0, code = 0;
+    if (c < 0x80) {
+      ++p;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, minimum = 0x80, code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, minimum = 0x800, code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, minimum = 0x10000, code = c & 0x07;
+    } else {
+      return false;
+    }
+    if (end - p <= extra) return false;
+    for (int k = 1; k <= extra; ++k) {
+      if ((p[k] & 0xC0) != 0x80) return false;
+      code = (code << 6) | (p[k] & 0x3F);
+    }
+    if (code < minimum || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    p += extra + 1;
+  }
+  return true;
+}
+
+std::string where(const YAML::Node& node, const std::string& file) {
+  return file + ":" + std::to_string(node.Mark().line + 1);
+}
+
+}  // namespace
+
+void check_structure(const YAML::Node& node, const std::string& file) {
+  if (node.IsScalar()) {
+    if (!valid_utf8(node.Scalar()))
+      throw InputError(where(node, file) + ": text that is not valid UTF-8");
+    return;
+  }
+  if (node.IsSequence()) {
+    for (const auto& element : node) check_structure(element, file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> seen;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) {
+      throw InputError(where(entry.first, file) +
+                       ": a map key must be a plain name, not a list or a map");
+    }
+    check_structure(entry.first, file);
+    const std::string& key = entry.first.Scalar();
+    const auto [at, fresh] = seen.emplace(key, entry.first.Mark().line + 1);
+    if (!fresh) {
+      throw InputError(where(entry.first, file) + ": " + cut(key) +
+                       " is given twice (first on line " + std::to_string(at->second) + ")");
+    }
+    check_structure(entry.second, file);
+  }
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment) {

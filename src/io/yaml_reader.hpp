@@ -71,6 +71,11 @@ class Reader {
 /// atan2, sqrt, exp, ln, abs). Throws InputError with `field` on a parse error.
 double evaluate_expression(const std::string& text, const std::string& field);
 
+/// Rejects what yaml-cpp accepts but a scenario cannot mean: a key given twice in one map (yaml-cpp
+/// keeps one silently), a key that is not a plain scalar (`[a]: 1`), and text that is not UTF-8.
+/// Throws InputError "file:line: ...".
+void check_structure(const YAML::Node& node, const std::string& file);
+
 /// Applies "a.b[2].c=value" overrides to a YAML tree (creating map keys that do not exist).
 void apply_override(YAML::Node& root, const std::string& assignment);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "sepdyn/common/error.hpp"
@@ -81,6 +82,19 @@ Trajectory make_trajectory(const System& system) {
     t.add_column(c.spec.name + ".mode", "0 stuck, 1 sliding, 2 separated");
     t.add_column(c.spec.name + ".gap", "m");
     t.add_column(c.spec.name + ".slip_velocity", "m/s");
+  }
+  // a model name that is also a recorded quantity's (a coordinate called `time`, an actuator
+  // called `energy`, a contact whose `.mode` is a coordinate's name) would make two columns of one
+  // name: refuse it, naming both
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t c = 0; c < t.names().size(); ++c) {
+    const auto [at, fresh] = seen.emplace(t.names()[c], c);
+    if (!fresh) {
+      throw InputError("name '" + t.names()[c] +
+                       "': two recorded columns would have it (a coordinate, actuator or contact "
+                       "named like another or like a recorded quantity: time, energy, com_x, "
+                       "...); rename one");
+    }
   }
   return t;
 }

@@ -209,3 +209,61 @@ TEST(ScenarioFileErrors, StopConditionsAndExtents) {
 
 }  // namespace
 }  // namespace sepdyn
+
+#include <sstream>
+
+#include "sepdyn/io/csv.hpp"
+#include "sepdyn/io/report.hpp"
+
+namespace sepdyn {
+namespace {
+
+// what yaml-cpp lets through and a scenario cannot mean, and what `run` used to find only at
+// t = 0 (exit 3 or 4 after `check` had passed): each is an input error while loading
+TEST(ScenarioFileErrors, CaughtWhileLoadingNotWhileRunning) {
+  expect_error(std::string(kCase1) + "name: again\n",
+               "case.yaml:15: name is given twice (first on line 1)");
+  expect_error(std::string("[a]: 1\n") + kCase1, "case.yaml:1: a map key must be a plain name");
+  expect_error(std::string(kCase1) + "---\nname: b\n", "a second YAML document (after ---)");
+  expect_error(with("name: t", "name: \"\xff\""), "case.yaml:1: text that is not valid UTF-8");
+  expect_error(kCase1, "initial.q.th1 = nan: must be finite", {"initial.q.th1=nan"});
+  expect_error(kCase1, "initial.q.th1 = inf: must be finite", {"initial.q.th1=1/0"});
+  expect_error(kCase1, "the dynamics at the start are not finite",
+               {"base.spin.profile={type: sine, of: rate, amplitude: 1, frequency: 1e308}"});
+  // a point mass free to turn: its angle moves nothing
+  expect_error(R"(name: t
+model:
+  bodies: [{name: b, mass: 1}]
+  joints: [{type: floating, child: b, coordinates: [x, y, a]}]
+)",
+               "coordinate a moves no mass or inertia");
+}
+
+TEST(ScenarioFileErrors, NamesThatWouldBreakTheOutputs) {
+  constexpr char kBody[] = R"(name: t
+model:
+  bodies: [{name: b, mass: 1, inertia: 1}]
+  joints: [{type: floating, child: b, coordinates: [X, Y, A]}]
+simulation: {end_time: 0.1}
+)";
+  std::string text = kBody;
+  text.replace(text.find("[X,"), 3, "[time,");
+  const ScenarioFile clash = parse_scenario(text, "case.yaml");
+  EXPECT_THAT([&] { run(clash.scenario); },
+              ThrowsMessage<InputError>(HasSubstr("name 'time': two recorded columns")));
+  // a comma or a quote in a name is quoted in the CSV header (RFC 4180)
+  text = kBody;
+  text.replace(text.find("[X,"), 3, "[\"x,1\",");
+  text.replace(text.find(" Y,"), 3, " 'y\"q',");
+  const ScenarioFile odd = parse_scenario(text, "case.yaml");
+  std::ostringstream csv;
+  write_csv(run(odd.scenario).trajectory, csv);
+  EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')).substr(0, 20), "time,\"x,1\",\"y\"\"q\",A,");
+  // a scenario's name is text in the report, not markup
+  const std::string page = render_report(nlohmann::json::object(), "</title><script>x</script>");
+  EXPECT_NE(page.find("&lt;/title&gt;&lt;script&gt;x&lt;/script&gt;"), std::string::npos);
+  EXPECT_EQ(page.find("<script>x</script>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sepdyn

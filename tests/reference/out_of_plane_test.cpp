@@ -49,13 +49,13 @@ TEST(OutOfPlane, Case2sEulerLoadsAtTheStartMatchTheHandDerivation) {
 // with the cones holding the lateral load too, case 2's foot2 starts outside its cone (its
 // resultant needs mu = 1.31 > 1) and no mode set can hold: exit 2 naming the foot
 TEST(OutOfPlane, WithTheTotalCheckCase2sOuterFootCannotHoldAtTheStart) {
-  const ScenarioFile file =
-      load_scenario(example("paper/case2"), {"simulation.friction_check=total"});
+  // found while loading, so `sepdyn check` reports it too
   try {
-    run(file.scenario);
+    load_scenario(example("paper/case2"), {"simulation.friction_check=total"});
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
+    EXPECT_NE(what.find("case2.yaml:"), std::string::npos) << what;
     EXPECT_NE(what.find("foot2"), std::string::npos) << what;
     EXPECT_NE(what.find("lateral"), std::string::npos) << what;
   }

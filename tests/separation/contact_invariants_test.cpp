@@ -200,11 +200,10 @@ TEST(ContactInvariants, AStartOutsideTheConeSlipsAtTheStart) {
 // 1 m/s (falling into it, separated; moving into it, held), an input error that names the
 // contact and its fault
 TEST(ContactInvariants, AStartWithNoConsistentModesIsAnInputErrorNamingTheContact) {
-  const ScenarioFile file =
-      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/drop.yaml",
-                    {"initial.q.y=cos(pi/4) + 0.28", "initial.qd.y=-1"});
+  // found while loading, so `sepdyn check` reports it too
   try {
-    run(file.scenario);
+    load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/drop.yaml",
+                  {"initial.q.y=cos(pi/4) + 0.28", "initial.qd.y=-1"});
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
