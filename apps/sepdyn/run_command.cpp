@@ -1,3 +1,5 @@
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -7,6 +9,19 @@
 #include "sepdyn/io/run_outputs.hpp"
 
 namespace cli {
+namespace {
+
+// SIGINT and SIGTERM end the run at its next sample; the outputs are then written as usual,
+// marked interrupted (a lock-free atomic is safe to set in a handler)
+std::atomic<bool> interrupted{false};
+volatile std::sig_atomic_t interrupting_signal = 0;
+extern "C" void on_interrupt(int signal) {
+  interrupting_signal = signal;
+  interrupted.store(true);
+}
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+}  // namespace
 
 int run(const std::string& file,
         const std::string& out_dir,
@@ -15,7 +30,10 @@ int run(const std::string& file,
         bool allow_large) {
   sepdyn::ScenarioFile scenario = load(file, sets);
   if (allow_large) scenario.scenario.simulation.max_samples = 0.0;
-  sepdyn::ensure_output_folder(out_dir);  // before the run, not after it
+  sepdyn::mark_run_started(scenario, out_dir);  // before the run, not after it
+  scenario.scenario.simulation.interrupt = &interrupted;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   if (!quiet)
     std::cerr << "sepdyn: running " << scenario.source << ": " << scenario.scenario.description
               << "\n";
@@ -58,6 +76,11 @@ int run(const std::string& file,
   if (!result.stopped_by.empty()) {
     std::printf("stopped: t = %.6f s  %s\n", tr.at(tr.num_rows() - 1, 0),
                 result.stopped_by.c_str());
+  }
+  if (result.interrupted) {
+    std::cerr << "sepdyn: " << result.error << " by signal " << interrupting_signal
+              << "; what was recorded is in " << out_dir << " (summary.json: interrupted)\n";
+    return 128 + static_cast<int>(interrupting_signal);
   }
   if (!result.completed) {
     std::cerr << "sepdyn: simulation failed " << result.error

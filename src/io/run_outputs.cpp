@@ -18,26 +18,47 @@ void ensure_output_folder(const std::string& directory) {
   }
 }
 
+void mark_run_started(const ScenarioFile& file, const std::string& directory) {
+  ensure_output_folder(directory);
+  const std::filesystem::path dir(directory);
+  nlohmann::json running = {{"completed", false},
+                            {"running", true},
+                            {"source", file.source},
+                            {"note",
+                             "the run writing this folder has not finished; the other "
+                             "files here may be an earlier run's"}};
+  const std::string path = (dir / "summary.json").string(), partial = path + ".partial";
+  write_summary(running, partial);
+  std::filesystem::rename(partial, path);
+}
+
 std::vector<std::string> write_outputs(const ScenarioFile& file,
                                        const SimulationResult& result,
                                        const std::string& directory,
                                        const nlohmann::json& report_extra) {
   ensure_output_folder(directory);
   const std::filesystem::path dir(directory);
+  // every file goes to a .partial name first and is renamed into place once all are written,
+  // the summary last: a folder holds one run's whole set, or a summary that says it does not
   std::vector<std::string> written;
-  if (file.outputs.csv) {
-    written.push_back((dir / "timeseries.csv").string());
-    write_csv(result.trajectory, written.back());
+  std::vector<std::pair<std::string, std::string>> renames;
+  const auto target = [&](const char* name) {
+    written.push_back((dir / name).string());
+    renames.emplace_back(written.back() + ".partial", written.back());
+    return renames.back().first;
+  };
+  try {
+    if (file.outputs.csv) write_csv(result.trajectory, target("timeseries.csv"));
+    const nlohmann::json summary = make_summary(file, result);
+    if (file.outputs.report)
+      write_report(file, result, summary, target("report.html"), report_extra);
+    if (file.outputs.summary) write_summary(summary, target("summary.json"));
+  } catch (...) {
+    std::error_code ignored;
+    for (const auto& [from, to] : renames) std::filesystem::remove(from, ignored);
+    throw;
   }
-  const nlohmann::json summary = make_summary(file, result);
-  if (file.outputs.summary) {
-    written.push_back((dir / "summary.json").string());
-    write_summary(summary, written.back());
-  }
-  if (file.outputs.report) {
-    written.push_back((dir / "report.html").string());
-    write_report(file, result, summary, written.back(), report_extra);
-  }
+  for (const auto& [from, to] : renames) std::filesystem::rename(from, to);
   return written;
 }
 

@@ -65,6 +65,7 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   s["source"] = file.source;
   s["completed"] = result.completed;
   if (!result.stopped_by.empty()) s["stopped_by"] = result.stopped_by;
+  if (result.interrupted) s["interrupted"] = true;
   if (!result.completed) {
     s["error"] = result.error;
     s["failed_at"] = result.failed_at;

@@ -371,11 +371,15 @@ SimulationResult simulate(const System& system,
       }
       result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
       if (progress) progress(t, t1);
+      if (options.interrupt && options.interrupt->load()) {
+        throw SimulationError("interrupted at t = " + std::to_string(t) + " s", t);
+      }
     }
     result.completed = true;
   } catch (const SimulationError& e) {
     result.error = e.what();
     result.failed_at = e.time();
+    result.interrupted = options.interrupt && options.interrupt->load();
   }
   result.stats = integrator->stats();
   // the integrator's evaluations (its solver's, the event checks', the mode switches') and the

@@ -95,4 +95,22 @@ grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be uns
   --design lqr --actuators u12,u13,u23 > "$work/lqr.txt" 2>&1 || fail "design lqr: $(cat "$work/lqr.txt")"
 grep -q 'closed loop stable' "$work/lqr.txt" || fail "LQR closed loop: $(cat "$work/lqr.txt")"
 "$sepdyn" run "$work/lqr/designed.yaml" -q -o "$work/lqr/run" > /dev/null || fail "running the designed scenario"
+
+# SIGINT ends a long run at its next sample: exit 130, what was recorded written, marked
+# interrupted; while it runs, the folder's summary says the run has not finished
+"$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/int" --set simulation.end_time=1e5 \
+  --set simulation.output_interval=1 \
+  > /dev/null 2> "$work/int.txt" &
+pid=$!
+for _ in $(seq 100); do grep -q '"running": true' "$work/int/summary.json" 2>/dev/null && break; sleep 0.1; done
+grep -q '"running": true' "$work/int/summary.json" || fail "a running run must mark its folder"
+sleep 1
+kill -INT $pid
+wait $pid
+code=$?
+[ "$code" = 130 ] || fail "an interrupted run must exit 130, got $code: $(cat "$work/int.txt")"
+grep -q '"interrupted": true' "$work/int/summary.json" || fail "summary.json must say interrupted"
+grep -q '"completed": false' "$work/int/summary.json" || fail "an interrupted run is not completed"
+[ "$(wc -l < "$work/int/timeseries.csv")" -gt 10 ] || fail "the recorded samples must be written"
+ls "$work/int" | grep -q partial && fail "no .partial file may stay behind"
 echo "cli OK"

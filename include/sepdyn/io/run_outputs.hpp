@@ -15,8 +15,15 @@ namespace sepdyn {
 /// -o costs no run.
 void ensure_output_folder(const std::string& directory);
 
+/// Marks `directory` as holding a run in progress: summary.json says `completed: false,
+/// running: true` until write_outputs replaces it, so a run killed outright leaves a folder that
+/// says so rather than an earlier run's summary beside a new run's files.
+void mark_run_started(const ScenarioFile& file, const std::string& directory);
+
 /// Writes the outputs the scenario asks for into `directory` (created if missing) and returns
-/// the paths written. A failed run is written all the same: what was recorded is kept.
+/// the paths written. A failed run is written all the same: what was recorded is kept. Each file
+/// is written under a temporary name and renamed into place when all are written, summary.json
+/// last.
 std::vector<std::string> write_outputs(
     const ScenarioFile& file,
     const SimulationResult& result,

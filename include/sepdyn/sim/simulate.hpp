@@ -2,6 +2,7 @@
 /// \file
 /// The simulation loop: integrate, sample at a fixed output interval, record every sample.
 
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <string>
@@ -37,6 +38,9 @@ struct SimulationOptions {
   double max_samples = 1e6;
   /// The run ends, completed, at the first sample that meets one of these.
   std::vector<StopCondition> stop_when;
+  /// When set and true (a signal handler's flag), the run ends at its next output sample, not
+  /// completed, with SimulationResult::interrupted; what was recorded is kept.
+  const std::atomic<bool>* interrupt = nullptr;
   IntegratorOptions integrator;
 };
 
@@ -53,6 +57,7 @@ struct SimulationResult {
   /// Which SimulationOptions::stop_when ended the run, and with what value ("com_y = -0.52 <
   /// -0.5"); empty if none did.
   std::string stopped_by;
+  bool interrupted = false;  ///< ended by SimulationOptions::interrupt
 };
 
 /// Called after each sample with (t, end_time); may be empty.
