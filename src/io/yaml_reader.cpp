@@ -38,9 +38,10 @@ double evaluate_expression(const std::string& text, const std::string& field) {
     p.SetExpr(text);
     return p.Eval();
   } catch (const mu::Parser::exception_type& e) {
+    // muparser's message quotes the expression or its token: cut both
     throw InputError(detail::field_message(
-        field, "'" + text + "'",
-        "expected a number or an expression such as 3*pi/4 (" + e.GetMsg() + ")"));
+        field, "'" + cut(text) + "'",
+        "expected a number or an expression such as 3*pi/4 (" + cut(e.GetMsg()) + ")"));
   }
 }
 
@@ -63,7 +64,7 @@ std::string Reader::where(const std::string& key) const {
 }
 
 void Reader::fail(const std::string& key, const std::string& value, const std::string& rule) const {
-  throw InputError(where(key) + ": " + field(key) + " = " + value + ": " + rule);
+  throw InputError(where(key) + ": " + field(key) + " = " + cut(value) + ": " + rule);
 }
 
 YAML::Node Reader::at(const std::string& key) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -166,7 +167,20 @@ MotionProfile MotionProfile::table(std::vector<double> time,
   return p;
 }
 
-MotionProfile MotionProfile::table_from_csv(const std::string& path) {
+MotionProfile MotionProfile::table_from_csv(const std::string& path, std::uintmax_t max_bytes) {
+  // a device (/dev/zero) would be read forever and a huge file into memory: only regular files
+  // up to max_bytes
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError("table file '" + path + "': cannot be opened (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError("table file '" + path + "': is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > max_bytes) {
+    throw InputError("table file '" + path + "': " + std::to_string(size) +
+                     " bytes, more than the limit of " + std::to_string(max_bytes));
+  }
   std::ifstream in(path);
   if (!in) throw InputError("table file '" + path + "': cannot be opened");
   std::vector<double> time, value;
@@ -180,8 +194,9 @@ MotionProfile MotionProfile::table_from_csv(const std::string& path) {
     double t = 0.0, v = 0.0;
     if (!(row >> t >> v)) {
       if (time.empty() && line_no == 1) continue;  // header
+      // the line itself is not echoed: the file may be one that should not be shown
       throw InputError("table file '" + path + "', line " + std::to_string(line_no) +
-                       ": expected two numbers 'time,value', got '" + line + "'");
+                       ": expected two numbers 'time,value'");
     }
     time.push_back(t);
     value.push_back(v);

@@ -96,6 +96,12 @@ grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be uns
 grep -q 'closed loop stable' "$work/lqr.txt" || fail "LQR closed loop: $(cat "$work/lqr.txt")"
 "$sepdyn" run "$work/lqr/designed.yaml" -q -o "$work/lqr/run" > /dev/null || fail "running the designed scenario"
 
+# a 20 000-character expression is cut in the message, not echoed whole
+long=$(printf '1+%.0s' $(seq 10000))x
+"$sepdyn" check "$src/examples/paper/case1.yaml" --set "controller.kp=$long" 2> "$work/long.txt"
+[ $? -eq 2 ] || fail "a bad long expression must exit 2"
+[ "$(wc -c < "$work/long.txt")" -lt 400 ] || fail "the message echoes the expression whole"
+
 # SIGINT ends a long run at its next sample: exit 130, what was recorded written, marked
 # interrupted; while it runs, the folder's summary says the run has not finished
 "$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/int" --set simulation.end_time=1e5 \

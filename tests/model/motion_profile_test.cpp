@@ -106,9 +106,22 @@ TEST(MotionProfile, TableFromCsv) {
     std::ofstream out(path);
     out << "time,beta\n0,0\n1,x\n";
   }
-  EXPECT_THAT([&] { MotionProfile::table_from_csv(path); },
+  // the line is named, not echoed (a table file pointed at a secret must not show it)
+  try {
+    MotionProfile::table_from_csv(path);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("line 3: expected two numbers 'time,value'"));
+    EXPECT_THAT(e.what(), ::testing::Not(::testing::HasSubstr("1 x")));
+  }
+  // larger than the limit, or not a regular file: refused before reading
+  EXPECT_THAT([&] { MotionProfile::table_from_csv(path, 4); },
               ::testing::ThrowsMessage<InputError>(
-                  ::testing::HasSubstr("line 3: expected two numbers 'time,value', got '1 x'")));
+                  ::testing::HasSubstr("bytes, more than the limit of 4")));
+  EXPECT_THAT([&] { MotionProfile::table_from_csv("/dev/zero"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("is not a regular file")));
+  EXPECT_THAT([&] { MotionProfile::table_from_csv(::testing::TempDir()); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("is not a regular file")));
   std::remove(path.c_str());
 }
 

@@ -3,6 +3,7 @@
 /// Prescribed motion of a base coordinate (the known kinematics beta(t) of the paper's Eq. 9-11),
 /// with exact first and second derivatives.
 
+#include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
@@ -65,8 +66,11 @@ class MotionProfile {
   static MotionProfile table(std::vector<double> time,
                              std::vector<double> value,
                              const std::string& field = "table");
-  /// Reads a two-column CSV (time, value; an optional header line) into a table profile.
-  static MotionProfile table_from_csv(const std::string& path);
+  /// Reads a two-column CSV (time, value; an optional header line) into a table profile. Only a
+  /// regular file of at most `max_bytes` (default 64 MB); errors name the line, never echo it.
+  static MotionProfile table_from_csv(const std::string& path,
+                                      std::uintmax_t max_bytes = kMaxTableBytes);
+  static constexpr std::uintmax_t kMaxTableBytes = 64u << 20;
 
   /// Sum of two profiles given on the same level.
   MotionProfile& add(const MotionProfile& other);
