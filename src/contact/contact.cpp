@@ -53,6 +53,8 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                 "[start, end] with start < end, start <= 0 <= end (m along the surface from 'at')");
     check_input(std::isfinite(s.restitution) && s.restitution >= 0.0 && s.restitution <= 1.0,
                 fc + ".restitution", s.restitution, "must be in [0, 1] (0: plastic)");
+    check_input(std::isfinite(s.radius) && s.radius >= 0.0, fc + ".wheel.radius", s.radius,
+                "must be finite and > 0 (m)");
     if (s.compliance) {
       const Compliance& k = *s.compliance;
       check_input(std::isfinite(k.stiffness) && k.stiffness > 0.0, fc + ".compliance.stiffness",
@@ -124,10 +126,10 @@ Matrix2 base_rotation(const Data& data) {
 namespace {
 
 template <int N>
-void contact_kinematics_n(const Model& model,
-                          const Data& data,
-                          const Contact& contact,
-                          ContactKinematics& out) {
+void point_kinematics_n(const Model& model,
+                        const Data& data,
+                        const Contact& contact,
+                        ContactKinematics& out) {
   using detail::view;
   const int n = model.num_coordinates();
   // the surface's body: the base, or another body of the tree
@@ -146,6 +148,7 @@ void contact_kinematics_n(const Model& model,
   const Vector2 q_base(contact.tangent.dot(contact.spec.base_point),
                        contact.normal.dot(contact.spec.base_point));
   out.gap = E * d - q_base;
+  out.along = out.gap[0];
   out.jacobian.resize(2, n);  // fixed capacity: no allocation
   auto jacobian = view<N>(out.jacobian);
   // P's Jacobian J_P = J_o + S R c a^T
@@ -174,6 +177,30 @@ void contact_kinematics_n(const Model& model,
   // gdot = E [dv - w S d]; Jdot qd = E [(b_P - b_OB) - 2 w S dv - w^2 d]
   out.gap_rate = E * (dv - w * sd);
   out.bias = E * ((p.bias - base.origin_bias) - 2.0 * w * perp(dv) - (w * w) * d);
+}
+
+// A wheel of radius R rolling on the surface: its point is the wheel's centre. The normal gap is
+// the centre's less R; the tangential one adds R (theta_wheel - theta_surface), the arc rolled,
+// so that its rate is the slip of the wheel's contact point against the surface's,
+// t.(v_centre - v_surface(centre)) + R (w_wheel - w_surface), and a stuck contact rolls without
+// slipping. The angles are linear in q: the extra Jacobian row is constant and adds no Jdot qd.
+template <int N>
+void contact_kinematics_n(const Model& model,
+                          const Data& data,
+                          const Contact& contact,
+                          ContactKinematics& out) {
+  point_kinematics_n<N>(model, data, contact, out);
+  const double R = contact.spec.radius;
+  if (R == 0.0) return;
+  const Body& wheel = model.bodies()[contact.body];
+  const Body& surface = model.bodies()[contact.surface];
+  const BodyKinematics& w = data.bodies[contact.body];
+  const BodyKinematics& s = data.bodies[contact.surface];
+  out.gap[1] -= R;
+  out.gap[0] += R * (w.angle - s.angle);
+  out.gap_rate[0] += R * (w.omega - s.omega);
+  for (const auto& [k, coefficient] : wheel.angle_terms) out.jacobian(0, k) += R * coefficient;
+  for (const auto& [k, coefficient] : surface.angle_terms) out.jacobian(0, k) -= R * coefficient;
 }
 
 }  // namespace

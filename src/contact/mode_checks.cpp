@@ -44,10 +44,10 @@ const char* to_string(ModeFault fault) {
 bool beyond_surface(const Contact& contact,
                     const ContactKinematics& k,
                     const ContactTolerances& tol) {
-  const double d = contact.edge_distance(k.gap[0]);
+  const double d = contact.edge_distance(k.along);
   if (!std::isfinite(d) || d > tol.gap) return false;
   if (d < -tol.gap) return true;
-  const bool low_end = k.gap[0] - contact.spec.extent[0] <= contact.spec.extent[1] - k.gap[0];
+  const bool low_end = k.along - contact.spec.extent[0] <= contact.spec.extent[1] - k.along;
   return low_end ? k.gap_rate[0] <= 0.0 : k.gap_rate[0] >= 0.0;
 }
 

@@ -31,13 +31,14 @@ struct SmallLdlt {
     double t[N];  // row j of L times D
 #pragma GCC unroll 8
     for (int j = 0; j < N; ++j) {
-      double d = a(j, j);
+      const double diagonal = a(j, j);
+      double d = diagonal;
 #pragma GCC unroll 8
       for (int k = 0; k < j; ++k) {
         t[k] = l[j][k] * pivot[k];
         d -= l[j][k] * t[k];
       }
-      if (!(d > relative * a(j, j))) return false;
+      if (!(d > relative * diagonal)) return false;
       pivot[j] = d;
       inverse_pivot[j] = 1.0 / d;
 #pragma GCC unroll 8

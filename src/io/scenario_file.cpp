@@ -390,8 +390,8 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
   std::vector<bool> own_extent;
   for (const Reader& c : root.list("contacts")) {
     c.expect_keys({"name", "point", "surface", "at", "normal", "friction_static",
-                   "friction_kinetic", "mode", "unilateral", "extent", "restitution",
-                   "compliance"});
+                   "friction_kinetic", "mode", "unilateral", "extent", "restitution", "compliance",
+                   "wheel"});
     ContactSpec s;
     s.name = c.text("name");
     s.point = c.text("point", s.name);
@@ -432,6 +432,10 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
                "[" + std::to_string(s.extent[0]) + ", " + std::to_string(s.extent[1]) + "]",
                "[start, end] with start < end and start <= 0 <= end (m along the surface from "
                "'at')");
+    }
+    if (const auto w = c.optional_child("wheel")) {
+      w->expect_keys({"radius"});
+      s.radius = w->number("radius", std::nullopt, positive, "a wheel's radius must be > 0 (m)");
     }
     own_extent.push_back(c.has("extent"));
     out.push_back(s);

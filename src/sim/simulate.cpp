@@ -155,7 +155,7 @@ void append_sample(
       // position of the contact point along the base surface (contacts between bodies are
       // internal: they support nothing)
       if (contact.surface == 0) {
-        const double s = contact.tangent.dot(contact.spec.base_point) + k.gap[0];
+        const double s = contact.tangent.dot(contact.spec.base_point) + k.along;
         normal_sum += f[1];
         normal_moment += f[1] * s;
       }

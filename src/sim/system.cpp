@@ -99,8 +99,8 @@ void System::events(const Workspace& ws, double* g) const {
         // starts sliding at zero speed and turns back crosses it too)
         gc[1] = ws.modes.slip[c] * k.gap_rate[0] + tolerances_.reversal_speed;
         // off the end: the distance to the nearer end of a finite surface reaches 0
-        if (std::isfinite(contacts_[c].edge_distance(k.gap[0])))
-          gc[2] = contacts_[c].edge_distance(k.gap[0]);
+        if (std::isfinite(contacts_[c].edge_distance(k.along)))
+          gc[2] = contacts_[c].edge_distance(k.along);
         break;
       case ContactMode::Separated:
         gc[0] = k.gap[1];  // touchdown: the normal gap closes

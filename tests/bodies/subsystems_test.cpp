@@ -188,3 +188,48 @@ TEST(TwoRiders, TheServoCarriesBothRidersAngularMomentum) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// a disc (I = m R^2 / 2) on a platform tilted by a: rolling, it accelerates at 2/3 g sin(a)
+// with its rim at rest on the surface (x + R theta = 0) and needs tan(a) / 3 of friction; with
+// less, it skids from the start at g (sin a - mu cos a), spun up at mu m g cos(a) R / I
+TEST(Wheel, RollsOrSkidsAsTheClosedFormsSay) {
+  const double a = 0.2, R = 0.3, m = 2.0, I = m * R * R / 2, g = 9.81;
+  const std::string path = std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/wheel.yaml";
+  {
+    const ScenarioFile file = load_scenario(path);
+    const SimulationResult r = run(file.scenario);
+    ASSERT_TRUE(r.completed) << r.error;
+    EXPECT_TRUE(r.events.empty());
+    const Trajectory& tr = r.trajectory;
+    const double accel = -g * std::sin(a) / (1 + I / (m * R * R));
+    for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+      const double t = tr.at(i, 0);
+      EXPECT_NEAR(tr.at(i, "xw"), 0.5 * accel * t * t, 1e-9) << t;
+      EXPECT_NEAR(tr.at(i, "xw") + R * tr.at(i, "thw"), 0.0, 1e-9) << t;
+      EXPECT_NEAR(tr.at(i, "rim.shear") / tr.at(i, "rim.normal"), std::tan(a) / 3, 1e-9) << t;
+      EXPECT_NEAR(tr.at(i, "rim.normal"), m * g * std::cos(a), 1e-8) << t;
+      EXPECT_NEAR(tr.at(i, "energy"), tr.at(0, "energy"), 1e-8) << t;  // rolling loses nothing
+    }
+  }
+  const double mu = 0.05;
+  const ScenarioFile file =
+      load_scenario(path, {"contacts[0].friction_static=" + std::to_string(mu)});
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_TRUE(r.events[0].at_start);
+  EXPECT_EQ(r.events[0].kind, EventKind::SlipOnset);
+  const Trajectory& tr = r.trajectory;
+  const std::size_t last = tr.num_rows() - 1;
+  const double t = tr.at(last, 0);
+  EXPECT_NEAR(tr.at(last, "xw"), -0.5 * g * (std::sin(a) - mu * std::cos(a)) * t * t, 1e-9);
+  EXPECT_NEAR(tr.at(last, "thw"), 0.5 * mu * m * g * std::cos(a) * R / I * t * t, 1e-9);
+  EXPECT_GT(tr.at(last, "friction_dissipation"), 0.0);
+  EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-8);
+}
+
+}  // namespace
+}  // namespace sepdyn

@@ -107,6 +107,50 @@ TEST(ContactKinematics, GapDerivativesAgainstAnotherBodyMatchFiniteDifferences) 
   }
 }
 
+// a wheel's gap adds the arc it has rolled and takes off its radius: its derivatives, on a
+// moving tilting base and against another turning body, still match finite differences, and
+// its tangential rate is the rim's slip against the surface
+TEST(ContactKinematics, AWheelsGapDerivativesMatchFiniteDifferences) {
+  const Model model = test::feature_model();
+  ContactSpec s = tip_contact();
+  s.radius = 0.25;
+  const Contact on_base = compile_contacts(model, {s}).front();
+  expect_gap_derivatives_match_finite_differences(model, on_base);
+  PaperBipedParameters p;
+  const Model biped = paper_biped(p);
+  ContactSpec w;
+  w.name = "wheel";
+  w.point = "foot3";
+  w.surface = "leg2";
+  w.normal = {1.0, 0.0};
+  w.radius = 0.1;
+  expect_gap_derivatives_match_finite_differences(biped, compile_contacts(biped, {w}).front());
+  // the gaps are the point's, less the radius, plus R (theta_wheel - theta_surface)
+  const int n = model.num_coordinates();
+  const Eigen::VectorXd q = test::random_vector(n, 5, 1.0), qd = test::random_vector(n, 6, 1.5);
+  ContactKinematics point, wheel;
+  ContactSpec plain = tip_contact();
+  gap(model, compile_contacts(model, {plain}).front(), q, qd, point);
+  gap(model, on_base, q, qd, wheel);
+  Data data(model);
+  forward_kinematics(model, data, q, qd);
+  const double turned = data.bodies[on_base.body].angle - data.bodies[0].angle;
+  const double turning = data.bodies[on_base.body].omega - data.bodies[0].omega;
+  EXPECT_NEAR(wheel.gap[1], point.gap[1] - 0.25, 1e-14);
+  EXPECT_NEAR(wheel.gap[0], point.gap[0] + 0.25 * turned, 1e-14);
+  EXPECT_NEAR(wheel.gap_rate[0], point.gap_rate[0] + 0.25 * turning, 1e-13);
+  EXPECT_DOUBLE_EQ(wheel.along, point.gap[0]);  // where it is along the surface
+}
+
+TEST(ContactSpecs, AWheelNeedsAPositiveRadius) {
+  const Model model = test::feature_model();
+  ContactSpec s = tip_contact();
+  s.radius = -0.1;
+  EXPECT_THAT([&] { compile_contacts(model, {s}); },
+              testing::ThrowsMessage<InputError>(testing::HasSubstr(
+                  "contacts.tip.wheel.radius = -0.1: must be finite and > 0 (m)")));
+}
+
 // the legs share the hip: the normal gap of leg 3's foot from leg 2's line is l sin(th3 - th2),
 // and its tangential one -l cos(th3 - th2)
 TEST(ContactKinematics, AGapAgainstAnotherLegIsTheAngleBetweenTheLegs) {

@@ -20,7 +20,7 @@ std::vector<std::vector<RecordedGap>> recorded_gaps(const System& system, const 
     forward_kinematics(model, data);
     for (const Contact& c : system.contacts()) {
       contact_kinematics(model, data, c, k);
-      out[row].push_back({k.gap[0], k.gap[1], c.edge_distance(k.gap[0]) >= 0.0});
+      out[row].push_back({k.gap[0], k.gap[1], c.edge_distance(k.along) >= 0.0});
     }
   }
   return out;

@@ -76,6 +76,9 @@ struct ContactSpec {
   /// Compliant instead of rigid: no constraint, the force from the law (an independent
   /// cross-check of the rigid model). Modes, events and impacts do not apply to it.
   std::optional<Compliance> compliance;
+  /// A wheel: `point` is its centre and this its radius (m, > 0); stuck means rolling without
+  /// slipping, sliding is skidding against the contact point's slip. 0: a point contact.
+  double radius = 0.0;
 };
 
 /// The mode of every contact, and the slip direction (+1 or -1 along the tangent, the
@@ -120,6 +123,9 @@ struct ContactKinematics {
   Matrix2N jacobian;                         ///< d gap / dq (2 x n)
   Vector2 bias = Vector2::Zero();            ///< Jdot qd, m/s^2
   Vector2 point_position = Vector2::Zero();  ///< P in S, m
+  /// Where P is along the surface: its distance along the tangent from the contact's point, m
+  /// (gap[0] for a point; a wheel's gap[0] adds the arc it has rolled). What the extent bounds.
+  double along = 0.0;
 };
 
 /// Gap kinematics of `contact`; needs forward_kinematics on `data` first. Allocation-free.
