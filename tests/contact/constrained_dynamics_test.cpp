@@ -153,8 +153,8 @@ TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsFo
   ConstrainedData single(model, 1), both(model, 2);
   forward_kinematics(model, data, test::random_vector(n, 51), test::random_vector(n, 52));
   const VectorN tau = test::random_vector(n, 53);
-  ASSERT_EQ(constrained_dynamics(model, data, one, {ContactMode::Stuck}, tau, VectorN::Zero(n),
-                                 0.0, single),
+  ASSERT_EQ(constrained_dynamics(model, data, one, {ContactMode::Stuck}, tau, VectorN::Zero(n), 0.0,
+                                 single),
             SolveStatus::Ok);
   ASSERT_EQ(constrained_dynamics(model, data, two, {ContactMode::Stuck, ContactMode::Stuck}, tau,
                                  VectorN::Zero(n), 0.0, both),
@@ -165,10 +165,9 @@ TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsFo
   EXPECT_TRUE(test::MatrixNear(both.contact_force[0], 0.5 * single.contact_force[0], 1e-9));
   EXPECT_TRUE(test::MatrixNear(both.contact_force[1], 0.5 * single.contact_force[0], 1e-9));
   // a separated contact adds no rows
-  EXPECT_EQ(
-      constrained_dynamics(model, data, two, {ContactMode::Stuck, ContactMode::Separated}, tau,
-                           VectorN::Zero(n), 0.0, both),
-      SolveStatus::Ok);
+  EXPECT_EQ(constrained_dynamics(model, data, two, {ContactMode::Stuck, ContactMode::Separated},
+                                 tau, VectorN::Zero(n), 0.0, both),
+            SolveStatus::Ok);
   EXPECT_EQ(both.num_rows, 2);
   EXPECT_EQ(both.contact_force[1], Vector2::Zero());
 }

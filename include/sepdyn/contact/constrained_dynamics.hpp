@@ -61,10 +61,10 @@ struct ConstrainedData {
   Eigen::PartialPivLU<MatrixC> schur_lu;  ///< used when a contact slides
   /// Used when the stuck rows are redundant (statically indeterminate): least-norm forces.
   Eigen::CompleteOrthogonalDecomposition<MatrixC> schur_cod;
-  bool redundant = false;  ///< the last solve took the least-norm forces
-  VectorN free_force;                     ///< f_d
-  VectorN free_acceleration;              ///< M_dd^-1 f_d
-  VectorC lambda;                         ///< multipliers of the active rows
+  bool redundant = false;     ///< the last solve took the least-norm forces
+  VectorN free_force;         ///< f_d
+  VectorN free_acceleration;  ///< M_dd^-1 f_d
+  VectorC lambda;             ///< multipliers of the active rows
   int num_rows = 0;
 
   /// Results.
