@@ -244,7 +244,8 @@ std::string met_stop(const std::vector<StopCondition>& stops,
   const std::size_t row = tr.num_rows() - 1;
   for (std::size_t i = 0; i < stops.size(); ++i) {
     const double v = tr.at(row, columns[i]);
-    const bool below = v<stops[i].below, above = v> stops[i].above;
+    const bool below = v < stops[i].below;
+    const bool above = v > stops[i].above;
     if (!below && !above) continue;
     std::ostringstream out;
     out << stops[i].column << " = " << v << (below ? " < " : " > ")
@@ -309,8 +310,9 @@ SimulationResult simulate(const System& system,
     // modes that cannot hold at the start (a foot that would pull, a shear outside the cone)
     // become the consistent ones, as an event at the start
     // (and a contact given as sliding takes its slip direction from the start's velocity)
+    const ModeSet given = integrator->workspace().modes;
     result.events = resolve_initial_modes(system, integrator->workspace(), t0, x);
-    integrator->reset(t0, x);
+    if (integrator->workspace().modes != given) integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
     record_sample(system, t0, x, ws, result.trajectory);
     result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
