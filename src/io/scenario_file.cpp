@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -360,10 +359,8 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
 // ---- contacts ----------------------------------------------------------------------------------
 
 // The platform's surface y = 0 spans base.extent (x in the base frame, m): a contact on it
-// (surface the base, normal +y, at y = 0) that gives no extent of its own ends there.
-void apply_base_extent(const Reader& root,
-                       std::vector<ContactSpec>& contacts,
-                       const std::vector<bool>& own_extent) {
+// (surface the base, normal +y, at y = 0) whose own extent is unbounded (the default) ends there.
+void apply_base_extent(const Reader& root, std::vector<ContactSpec>& contacts) {
   const auto base = root.optional_child("base");
   if (!base || !base->has("extent")) return;
   const Vector2 e = base->vector2("extent");
@@ -371,10 +368,9 @@ void apply_base_extent(const Reader& root,
     base->fail("extent", "[" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + "]",
                "[x_min, x_max] with x_min < x_max (m, the platform's surface in its frame)");
   }
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    ContactSpec& c = contacts[i];
-    if (own_extent[i] || !c.surface.empty() || c.normal != Vector2::UnitY() ||
-        c.base_point[1] != 0.0)
+  for (ContactSpec& c : contacts) {
+    const bool bounded = std::isfinite(c.extent[0]) || std::isfinite(c.extent[1]);
+    if (bounded || !c.surface.empty() || c.normal != Vector2::UnitY() || c.base_point[1] != 0.0)
       continue;
     if (c.base_point[0] < e[0] || c.base_point[0] > e[1]) {
       base->fail("extent", "[" + std::to_string(e[0]) + ", " + std::to_string(e[1]) + "]",
@@ -387,7 +383,6 @@ void apply_base_extent(const Reader& root,
 
 std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) {
   std::vector<ContactSpec> out;
-  std::vector<bool> own_extent;
   for (const Reader& c : root.list("contacts")) {
     c.expect_keys({"name", "point", "surface", "at", "normal", "friction_static",
                    "friction_kinetic", "mode", "unilateral", "extent", "restitution", "compliance",
@@ -437,7 +432,6 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
       w->expect_keys({"radius"});
       s.radius = w->number("radius", std::nullopt, positive, "a wheel's radius must be > 0 (m)");
     }
-    own_extent.push_back(c.has("extent"));
     out.push_back(s);
   }
   // a built-in model's own contacts (the biped's body contacts) follow the file's; a file's
@@ -447,10 +441,8 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
         std::any_of(out.begin(), out.end(), [&](const ContactSpec& c) { return c.name == m.name; });
     if (replaced) continue;
     out.push_back(m);
-    own_extent.push_back(m.extent[0] != -std::numeric_limits<double>::infinity() ||
-                         m.extent[1] != std::numeric_limits<double>::infinity());
   }
-  apply_base_extent(root, out, own_extent);
+  apply_base_extent(root, out);
   return out;
 }
 
