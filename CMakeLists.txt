@@ -6,6 +6,7 @@ option(SEPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(SEPDYN_NAN_INIT "Initialise Eigen matrices with NaN (catches reads of unset entries)" OFF)
 option(SEPDYN_BUILD_TESTS "Build the test suite" ON)
 option(SEPDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SEPDYN_FUZZ "Build the libFuzzer target fuzz/scenario_fuzzer (clang; implies SEPDYN_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,10 +32,22 @@ target_compile_options(sepdyn_options INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(SEPDYN_WERROR)
   target_compile_options(sepdyn_options INTERFACE -Werror)
 endif()
+if(SEPDYN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEPDYN_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(SEPDYN_SANITIZE ON)
+  # coverage for the fuzzer on all project code; the sanitizer runtimes supply the hooks in
+  # every other binary (the tests then run instrumented, which is what CI's clang half wants)
+  target_compile_options(sepdyn_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(SEPDYN_SANITIZE)
-  target_compile_options(sepdyn_options INTERFACE -fsanitize=address,undefined
-                                                  -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(sepdyn_options INTERFACE -fsanitize=address,undefined)
+  # float-cast-overflow is named because GCC's `undefined` group leaves it out: a double too
+  # large for its integer is undefined behaviour that neither compiler reports otherwise
+  set(sanitizers -fsanitize=address,undefined,float-cast-overflow)
+  target_compile_options(sepdyn_options INTERFACE ${sanitizers} -fno-sanitize-recover=all
+                                                  -fno-omit-frame-pointer)
+  target_link_options(sepdyn_options INTERFACE ${sanitizers})
 endif()
 if(SEPDYN_NAN_INIT)
   target_compile_definitions(sepdyn_options INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN)
@@ -42,6 +55,7 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(apps/sepdyn)
+add_subdirectory(fuzz)
 
 if(SEPDYN_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,7 @@
 # Two entry points, both self-sufficient on a fresh Debian machine:
 #   make run   install what is missing, build the command (Release), run the default scenario into out/
 #   make test  the same set-up, then the whole test suite through CTest
+#   make fuzz  the scenario fuzzer (clang's libFuzzer) for FUZZ_SECONDS over fuzz/corpus and examples/
 BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -8,8 +9,12 @@ DEBIAN_PACKAGES := cmake make g++ pkg-config libeigen3-dev libsundials-dev libya
                    libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
                    nlohmann-json3-dev libmuparser-dev libslicot-dev
 CMAKE_FLAGS ?=
+EXTRA_PACKAGES ?=
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 120
+FUZZ_PACKAGES := clang libclang-rt-dev
 
-.PHONY: run test deps configure build bench format clean
+.PHONY: run test fuzz deps configure build bench format clean
 
 # `make run` builds the command alone (about a third of the whole build); `make test` builds all
 run: configure
@@ -19,11 +24,19 @@ run: configure
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
+# an existing FUZZ_DIR is reused as configured (CI fuzzes its clang sanitizer build)
+fuzz:
+	$(MAKE) deps EXTRA_PACKAGES="$(FUZZ_PACKAGES)"
+	test -f $(FUZZ_DIR)/CMakeCache.txt || cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_COMPILER=clang++ -DSEPDYN_FUZZ=ON -DSEPDYN_BUILD_TESTS=OFF -DSEPDYN_BUILD_BENCHMARKS=OFF
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target scenario_fuzzer
+	fuzz/run.sh $(FUZZ_DIR)/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_DIR)/fuzz-work
+
 bench: build
 	$(BUILD_DIR)/bench/sepdyn_bench
 
 deps:
-	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	@missing=""; for p in $(DEBIAN_PACKAGES) $(EXTRA_PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	command -v npm > /dev/null || missing="$$missing npm"; \

@@ -29,6 +29,7 @@ set(SEPDYN_TESTS
   reference/energy_account_test.cpp
   reference/out_of_plane_test.cpp
   io/scenario_file_test.cpp
+  io/csv_test.cpp
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp
   separation/contact_invariants_test.cpp
@@ -49,6 +50,13 @@ foreach(source ${SEPDYN_TESTS})
   target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# every file of the fuzz corpus ends in a result or an InputError, never an internal error
+add_executable(fuzz_corpus_test io/fuzz_corpus_test.cpp)
+target_link_libraries(fuzz_corpus_test PRIVATE sepdyn_test_support sepdyn_fuzz_input
+                      GTest::gtest_main)
+target_compile_definitions(fuzz_corpus_test PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fuzz_corpus_test DISCOVERY_TIMEOUT 60)
 
 # the integrators' private parts, against SUNDIALS directly
 add_executable(erk_order_test sim/erk_order_test.cpp)

@@ -14,7 +14,7 @@ int run(const std::string& file,
         bool quiet,
         bool allow_large = false);
 
-int check(const std::string& file, const std::vector<std::string>& sets);
+int check(const std::string& file, const std::vector<std::string>& sets, bool allow_large);
 
 int compare(const std::string& file,
             const std::string& out_dir,

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "validate a scenario file without running it");
   check_cmd->add_option("file", file, "scenario file")->required();
   check_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
+  check_cmd->add_flag("--allow-large", allow_large, "accept more than 10^6 samples, as run does");
   auto* compare_cmd = app.add_subcommand("compare",
                                          "validate the reduction: the base prescribed, then "
                                          "dynamic over a grid of inertias and servo gains");
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
         std::printf("  %-28s %s\n", s.path, s.description);
       return cli::kOk;
     }
-    if (*check_cmd) return cli::check(file, sets);
+    if (*check_cmd) return cli::check(file, sets, allow_large);
     if (*compare_cmd) return cli::compare(file, out_dir, sets, grid, quiet);
     if (*analyze_cmd) return cli::analyze(file, out_dir, sets, an);
     return cli::run(file, out_dir, sets, quiet, allow_large);

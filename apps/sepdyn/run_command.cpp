@@ -7,11 +7,12 @@
 #include "commands.hpp"
 
 #include "sepdyn/io/run_outputs.hpp"
+#include "sepdyn/sim/simulate.hpp"
 
 namespace cli {
 namespace {
 
-// SIGINT and SIGTERM end the run at its next sample; the outputs are then written as usual,
+// SIGINT and SIGTERM end the run within its next step; the outputs are then written as usual,
 // marked interrupted (a lock-free atomic is safe to set in a handler)
 std::atomic<bool> interrupted{false};
 volatile std::sig_atomic_t interrupting_signal = 0;
@@ -31,6 +32,13 @@ int run(const std::string& file,
   sepdyn::ScenarioFile scenario = load(file, sets);
   if (allow_large) scenario.scenario.simulation.max_samples = 0.0;
   sepdyn::mark_run_started(scenario, out_dir);  // before the run, not after it
+  // the rows go to disk as the run records them (timeseries.csv.partial until the end)
+  const std::unique_ptr<sepdyn::CsvStream> csv = sepdyn::open_csv_stream(scenario, out_dir);
+  if (csv) {
+    scenario.scenario.simulation.on_sample = [&csv](const sepdyn::Trajectory& tr) {
+      csv->append_new_rows(tr);
+    };
+  }
   scenario.scenario.simulation.interrupt = &interrupted;
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -42,7 +50,8 @@ int run(const std::string& file,
     Progress progress(quiet);
     result = sepdyn::run(scenario.scenario, std::ref(progress));
   }
-  const auto written = sepdyn::write_outputs(scenario, result, out_dir);
+  const auto written =
+      sepdyn::write_outputs(scenario, result, out_dir, nlohmann::json::object(), csv.get());
   const auto& tr = result.trajectory;
   if (tr.num_rows() > 0) {
     const std::size_t last = tr.num_rows() - 1;
@@ -90,8 +99,10 @@ int run(const std::string& file,
   return kOk;
 }
 
-int check(const std::string& file, const std::vector<std::string>& sets) {
-  const sepdyn::ScenarioFile s = load(file, sets);
+int check(const std::string& file, const std::vector<std::string>& sets, bool allow_large) {
+  sepdyn::ScenarioFile s = load(file, sets);
+  if (allow_large) s.scenario.simulation.max_samples = 0.0;
+  sepdyn::check_simulation_options(*s.scenario.system, s.scenario.simulation);
   const auto& model = s.scenario.system->model();
   std::printf("%s: valid\n  model %s: %d coordinates (", s.source.c_str(), model.name().c_str(),
               model.num_coordinates());

@@ -1,14 +1,18 @@
 #include "sepdyn/io/csv.hpp"
 
-#include <fstream>
+#include <charconv>
 #include <ostream>
 #include <string>
+#include <system_error>
+#include <utility>
 
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
 
 namespace {
+
+constexpr std::size_t kBlockBytes = 1 << 16;
 
 // A header field as RFC 4180 has it: quoted (with its quotes doubled) when it holds a comma, a
 // quote or a line break, as it may in a name from a scenario file.
@@ -19,24 +23,74 @@ std::string csv_field(const std::string& name) {
   return out + "\"";
 }
 
+void append_header(const Trajectory& trajectory, std::string& out) {
+  const auto& names = trajectory.names();
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (c) out += ',';
+    out += csv_field(names[c]);
+  }
+  out += '\n';
+}
+
+// the shortest text that reads back to the same double (at most 24 characters)
+void append_row(const Trajectory& trajectory, std::size_t row, std::string& out) {
+  char text[32];
+  for (std::size_t c = 0; c < trajectory.num_columns(); ++c) {
+    if (c) out += ',';
+    const auto r = std::to_chars(text, text + sizeof text, trajectory.at(row, c));
+    SEPDYN_DEMAND(r.ec == std::errc());
+    out.append(text, r.ptr);
+  }
+  out += '\n';
+}
+
 }  // namespace
 
-void write_csv(const Trajectory& trajectory, std::ostream& out) {
-  const auto& names = trajectory.names();
-  for (std::size_t c = 0; c < names.size(); ++c) out << (c ? "," : "") << csv_field(names[c]);
-  out << '\n';
-  out.precision(12);
-  for (std::size_t r = 0; r < trajectory.num_rows(); ++r) {
-    for (std::size_t c = 0; c < names.size(); ++c) out << (c ? "," : "") << trajectory.at(r, c);
-    out << '\n';
+CsvStream::CsvStream(std::string path, const Trajectory& trajectory)
+    : path_(std::move(path)), out_(path_, std::ios::binary) {
+  if (!out_) throw InputError("output file '" + path_ + "': cannot be opened for writing");
+  block_.reserve(2 * kBlockBytes);
+  append_header(trajectory, block_);
+  flush_block();
+}
+
+void CsvStream::append_new_rows(const Trajectory& trajectory) {
+  for (; rows_written_ < trajectory.num_rows(); ++rows_written_) {
+    append_row(trajectory, rows_written_, block_);
+    if (block_.size() >= kBlockBytes) flush_block();
   }
 }
 
+void CsvStream::flush_block() {
+  out_.write(block_.data(), static_cast<std::streamsize>(block_.size()));
+  out_.flush();
+  block_.clear();
+}
+
+void CsvStream::close() {
+  if (!out_.is_open()) return;
+  flush_block();
+  out_.close();
+  if (!out_) throw InputError("output file '" + path_ + "': write failed");
+}
+
+void write_csv(const Trajectory& trajectory, std::ostream& out) {
+  std::string text;
+  append_header(trajectory, text);
+  for (std::size_t r = 0; r < trajectory.num_rows(); ++r) {
+    append_row(trajectory, r, text);
+    if (text.size() >= kBlockBytes) {
+      out << text;
+      text.clear();
+    }
+  }
+  out << text;
+}
+
 void write_csv(const Trajectory& trajectory, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  write_csv(trajectory, out);
-  if (!out) throw InputError("output file '" + path + "': write failed");
+  CsvStream csv(path, trajectory);
+  csv.append_new_rows(trajectory);
+  csv.close();
 }
 
 }  // namespace sepdyn

@@ -6,6 +6,7 @@
 #include "sepdyn/io/csv.hpp"
 #include "sepdyn/io/report.hpp"
 #include "sepdyn/io/summary.hpp"
+#include "sepdyn/sim/simulate.hpp"
 
 namespace sepdyn {
 
@@ -32,10 +33,25 @@ void mark_run_started(const ScenarioFile& file, const std::string& directory) {
   std::filesystem::rename(partial, path);
 }
 
+namespace {
+const char* const kCsvName = "timeseries.csv";
+std::string partial_name(const std::filesystem::path& dir, const char* name) {
+  return (dir / name).string() + ".partial";
+}
+}  // namespace
+
+std::unique_ptr<CsvStream> open_csv_stream(const ScenarioFile& file, const std::string& directory) {
+  if (!file.outputs.csv) return nullptr;
+  ensure_output_folder(directory);
+  return std::make_unique<CsvStream>(partial_name(directory, kCsvName),
+                                     make_trajectory(*file.scenario.system));
+}
+
 std::vector<std::string> write_outputs(const ScenarioFile& file,
                                        const SimulationResult& result,
                                        const std::string& directory,
-                                       const nlohmann::json& report_extra) {
+                                       const nlohmann::json& report_extra,
+                                       CsvStream* csv) {
   ensure_output_folder(directory);
   const std::filesystem::path dir(directory);
   // every file goes to a .partial name first and is renamed into place once all are written,
@@ -44,11 +60,17 @@ std::vector<std::string> write_outputs(const ScenarioFile& file,
   std::vector<std::pair<std::string, std::string>> renames;
   const auto target = [&](const char* name) {
     written.push_back((dir / name).string());
-    renames.emplace_back(written.back() + ".partial", written.back());
+    renames.emplace_back(partial_name(dir, name), written.back());
     return renames.back().first;
   };
   try {
-    if (file.outputs.csv) write_csv(result.trajectory, target("timeseries.csv"));
+    if (csv) {
+      SEPDYN_DEMAND(csv->path() == target(kCsvName));
+      csv->append_new_rows(result.trajectory);
+      csv->close();
+    } else if (file.outputs.csv) {
+      write_csv(result.trajectory, target(kCsvName));
+    }
     const nlohmann::json summary = make_summary(file, result);
     if (file.outputs.report)
       write_report(file, result, summary, target("report.html"), report_extra);

@@ -490,7 +490,8 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
   Eigen::MatrixXd Kp = Eigen::MatrixXd::Zero(nu, n), Kd = Eigen::MatrixXd::Zero(nu, n);
   Eigen::VectorXd reference = Eigen::VectorXd::Zero(n), offset = Eigen::VectorXd::Zero(nu);
   if (auto ref = r.optional_child("reference")) {
-    for (const auto& [name, value] : ref->entries()) {
+    for (const auto& [key, value] : ref->entries()) {
+      const std::string& name = key;  // a lambda cannot capture a structured binding (clang 14)
       const int k = located(*ref, name,
                             [&] { return model.coordinate_index(name, ref->path() + "." + name); });
       reference[k] = value.as_number();
@@ -535,7 +536,8 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
       Kd(ia, k) += g.number("kd", 0.0);
     }
     if (auto off = r.optional_child("offset")) {
-      for (const auto& [name, value] : off->entries()) {
+      for (const auto& [key, value] : off->entries()) {
+        const std::string& name = key;  // a lambda cannot capture a structured binding (clang 14)
         const int ia = located(
             *off, name, [&] { return model.actuator_index(name, off->path() + "." + name); });
         offset[ia] = value.as_number();
@@ -658,17 +660,7 @@ void check_initial_evaluation(const Scenario& s, const std::string& where) {
 ScenarioFile parse_scenario(const std::string& text,
                             const std::string& source,
                             const std::vector<std::string>& overrides) {
-  YAML::Node root_node;
-  try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw InputError(source + ":" + std::to_string(documents[1].Mark().line + 1) +
-                       ": a second YAML document (after ---): a scenario file holds one");
-    }
-    if (!documents.empty()) root_node = documents.front();
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  YAML::Node root_node = io::load_one_document(text, source);
   if (!root_node.IsMap())
     throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
   for (const auto& o : overrides) io::apply_override(root_node, o);
@@ -704,7 +696,8 @@ ScenarioFile parse_scenario(const std::string& text,
     for (const char* key : {"q", "qd"}) {
       const auto values = init->optional_child(key);
       if (!values) continue;
-      for (const auto& [name, value] : values->entries()) {
+      for (const auto& [given, value] : values->entries()) {
+        const std::string& name = given;  // a lambda cannot capture a structured binding (clang 14)
         const int k = located(*values, name, [&] {
           return model.coordinate_index(name, values->path() + "." + name);
         });
@@ -739,6 +732,16 @@ ScenarioFile parse_scenario(const std::string& text,
     }
   }
   check_initial_evaluation(s, root.where("initial"));
+  {
+    // the sample limit depends on `--allow-large`: run and check apply it themselves
+    SimulationOptions unlimited = s.simulation;
+    unlimited.max_samples = 0.0;
+    try {
+      check_simulation_options(*s.system, unlimited);
+    } catch (const InputError& e) {
+      throw InputError(root.where("simulation") + ": " + e.what());
+    }
+  }
   for (int k = 0; k < n; ++k) {
     out.resolved["initial"]["q"][s.system->model().coordinates()[k].name] = s.q0[k];
     out.resolved["initial"]["qd"][s.system->model().coordinates()[k].name] = s.qd0[k];

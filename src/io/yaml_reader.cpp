@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn::io {
@@ -297,7 +299,55 @@ std::string where(const YAML::Node& node, const std::string& file) {
   return file + ":" + std::to_string(node.Mark().line + 1);
 }
 
+// Counts the documents the parser reports and remembers where the second one starts.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&,
+                const std::string&,
+                YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&,
+                       const std::string&,
+                       YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&,
+                  const std::string&,
+                  YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
+
+YAML::Node load_one_document(const std::string& text, const std::string& file) {
+  try {
+    // Not YAML::LoadAll: yaml-cpp 0.7's loops forever, allocating, on a stream that starts with a
+    // stray ',' (yaml-cpp issue #1040; found by fuzz/scenario_fuzzer). The parser is asked for
+    // two documents at most.
+    YAML::Node root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    }
+    if (counter.documents > 1 && root.IsMap()) {
+      throw InputError(file + ":" + std::to_string(counter.second.line + 1) +
+                       ": a second YAML document (after ---): a scenario file holds one");
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+}
 
 void check_structure(const YAML::Node& node, const std::string& file) {
   if (node.IsScalar()) {

@@ -71,6 +71,10 @@ class Reader {
 /// atan2, sqrt, exp, ln, abs). Throws InputError with `field` on a parse error.
 double evaluate_expression(const std::string& text, const std::string& field);
 
+/// The one YAML document of a scenario text (a null node if there is none). Throws InputError
+/// "file:line: ..." for text that is not YAML or that holds a second document (after `---`).
+YAML::Node load_one_document(const std::string& text, const std::string& file);
+
 /// Rejects what yaml-cpp accepts but a scenario cannot mean: a key given twice in one map (yaml-cpp
 /// keeps one silently), a key that is not a plain scalar (`[a]: 1`), and text that is not UTF-8.
 /// Throws InputError "file:line: ...".

@@ -173,6 +173,10 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   // a non-finite value in a trial step may be the step's fault; many within one output
   // interval are the model's (a solver would otherwise creep up to the bad time step by step)
   constexpr int kMaxRetries = 20;
+  if (context.interrupt && context.interrupt->load(std::memory_order_relaxed)) {
+    context.interrupted = true;
+    return -1;  // unrecoverable: the solver returns at the last step it completed
+  }
   if (const int k = context.recent.find(t, x); k >= 0) {
     std::copy_n(context.recent.derivative(k), context.scratch.size(), xdot);
     return 0;
@@ -192,7 +196,7 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
 }
 
 SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOptions& options)
-    : context_(system, options.kind == IntegratorKind::ArkodeErk),
+    : context_(system, options.kind == IntegratorKind::ArkodeErk, options.interrupt),
       options_(options),
       n_(system.state_size()) {
   SEPDYN_DEMAND(SUNContext_Create(nullptr, &sun_) == 0);
@@ -218,6 +222,7 @@ void SundialsIntegrator::load(double t0, const Eigen::VectorXd& x0) {
   context_.recent.clear();
   context_.message.clear();
   context_.failures = 0;
+  context_.interrupted = false;
 }
 
 void SundialsIntegrator::finish(int flag,
@@ -226,6 +231,9 @@ void SundialsIntegrator::finish(int flag,
                                 Eigen::VectorXd& x) const {
   // both solvers: -1 is "too much work" (CV_TOO_MUCH_WORK, ARK_TOO_MUCH_WORK)
   constexpr int kTooMuchWork = -1;
+  if (flag < 0 && context_.interrupted) {
+    throw SimulationError("interrupted at t = " + std::to_string(t_) + " s", t_);
+  }
   if (flag == kTooMuchWork) {
     throw SimulationError(std::string(solver) + " failed: more than " +
                               std::to_string(options_.max_steps) +

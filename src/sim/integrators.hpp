@@ -39,8 +39,9 @@ struct RhsContext {
   /// remember_events: keep the event functions with each remembered right-hand side (ARKODE,
   /// whose event check at a step's end is the point of the step's last stage; the other
   /// solvers never ask for a remembered point's events, so they do not pay for them).
-  RhsContext(const System& s, bool remember_events)
+  RhsContext(const System& s, bool remember_events, const std::atomic<bool>* interrupt_flag)
       : system(s),
+        interrupt(interrupt_flag),
         workspace(s.make_workspace()),
         scratch(s.state_size()),
         evaluated_x(s.state_size()),
@@ -48,6 +49,8 @@ struct RhsContext {
         recent(s.state_size(), event_values.size()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
+  const std::atomic<bool>* interrupt;  // IntegratorOptions::interrupt
+  bool interrupted = false;            // a right-hand side refused because it was set
   Workspace workspace;
   Eigen::VectorXd scratch;  // xdot of the last evaluation
   // (t, x) of the last successful evaluation: a point evaluated again (the event functions at

@@ -17,7 +17,7 @@ constexpr int kBisections = 60;
 class Rk4Integrator final : public Integrator {
  public:
   Rk4Integrator(const System& system, const IntegratorOptions& options)
-      : context_(system, false), step_(options.fixed_step) {
+      : context_(system, false, options.interrupt), step_(options.fixed_step) {
     const auto n = system.state_size();
     for (auto* v : {&x_, &k1_, &k2_, &k3_, &k4_, &tmp_, &trial_}) v->setZero(n);
     const auto ne = system.num_events();
@@ -114,6 +114,9 @@ class Rk4Integrator final : public Integrator {
   void eval(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
     if (!context_.holds(t, x.data())) ++stats_.rhs_evaluations;  // counts real evaluations
     if (evaluate_rhs(context_, t, x.data(), xdot.data()) != 0) {
+      if (context_.interrupted) {
+        throw SimulationError("interrupted at t = " + std::to_string(t_) + " s", t_);
+      }
       throw SimulationError("RK4 failed " + context_.message, t);
     }
   }

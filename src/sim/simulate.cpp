@@ -257,10 +257,7 @@ std::string met_stop(const std::vector<StopCondition>& stops,
 
 }  // namespace
 
-SimulationResult simulate(const System& system,
-                          const Eigen::VectorXd& x0,
-                          const SimulationOptions& options,
-                          const ProgressFn& progress) {
+void check_simulation_options(const System& system, const SimulationOptions& options) {
   check_input(std::isfinite(options.start_time), "simulation.start_time", options.start_time,
               "must be finite (s)");
   check_input(std::isfinite(options.end_time) && options.end_time > options.start_time,
@@ -269,6 +266,33 @@ SimulationResult simulate(const System& system,
               "simulation.output_interval", options.output_interval, "must be finite and > 0 (s)");
   check_input(options.max_switches_at_one_instant >= 0, "max_switches_at_one_instant",
               options.max_switches_at_one_instant, "must be >= 0");
+  const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
+  const double count = std::floor((t1 - t0) / dt + 1e-9);
+  check_input(count < 9e18, "simulation.output_interval", dt, "gives too many samples");
+  // the columns' names are checked here too (a coordinate named `time` clashes)
+  const std::size_t columns = make_trajectory(system).num_columns();
+  check_input(
+      options.max_samples <= 0.0 || count <= options.max_samples, "simulation.output_interval", dt,
+      "gives " + std::to_string(static_cast<long long>(count)) +
+          " samples over the run, more than the limit of " +
+          std::to_string(static_cast<long long>(options.max_samples)) + " (about " +
+          std::to_string(static_cast<long long>(count * static_cast<double>(columns) * 8e-6)) +
+          " MB in memory); raise the interval or run with --allow-large");
+  // an interval lost in the start time's rounding would never advance the run
+  check_input(t0 + dt > t0 && t1 - dt < t1, "simulation.output_interval", dt,
+              "is below the resolution of the run's times (start_time " + std::to_string(t0) +
+                  " s): time could not advance");
+  check_input(options.integrator.kind != IntegratorKind::Rk4 ||
+                  (t1 - t0) / options.integrator.fixed_step < 1e12,
+              "simulation.step", options.integrator.fixed_step,
+              "gives more than 1e12 RK4 steps over the run");
+}
+
+SimulationResult simulate(const System& system,
+                          const Eigen::VectorXd& x0,
+                          const SimulationOptions& options,
+                          const ProgressFn& progress) {
+  check_simulation_options(system, options);
   check_input(x0.size() == system.state_size(), "initial state", x0.size(),
               "expected " + std::to_string(system.state_size()) + " entries");
   for (int i = 0; i < x0.size(); ++i) {
@@ -282,27 +306,12 @@ SimulationResult simulate(const System& system,
   result.trajectory = make_trajectory(system);
   const std::vector<std::size_t> stop_at = stop_columns(options.stop_when, result.trajectory);
   Workspace ws = system.make_workspace();
-  auto integrator = make_integrator(system, options.integrator);
+  IntegratorOptions integrator_options = options.integrator;
+  integrator_options.interrupt = options.interrupt;  // stops within a step, not at a sample
+  auto integrator = make_integrator(system, integrator_options);
   Eigen::VectorXd x = x0;
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
   const double count = std::floor((t1 - t0) / dt + 1e-9);
-  check_input(count < 9e18, "simulation.output_interval", dt, "gives too many samples");
-  check_input(options.max_samples <= 0.0 || count <= options.max_samples,
-              "simulation.output_interval", dt,
-              "gives " + std::to_string(static_cast<long long>(count)) +
-                  " samples over the run, more than the limit of " +
-                  std::to_string(static_cast<long long>(options.max_samples)) + " (about " +
-                  std::to_string(static_cast<long long>(
-                      count * static_cast<double>(result.trajectory.num_columns()) * 8e-6)) +
-                  " MB in memory); raise the interval or run with --allow-large");
-  // an interval lost in the start time's rounding would never advance the run
-  check_input(t0 + dt > t0 && t1 - dt < t1, "simulation.output_interval", dt,
-              "is below the resolution of the run's times (start_time " + std::to_string(t0) +
-                  " s): time could not advance");
-  check_input(options.integrator.kind != IntegratorKind::Rk4 ||
-                  (t1 - t0) / options.integrator.fixed_step < 1e12,
-              "simulation.step", options.integrator.fixed_step,
-              "gives more than 1e12 RK4 steps over the run");
   const long samples = static_cast<long>(count);
   double t = t0;
   try {
@@ -315,6 +324,7 @@ SimulationResult simulate(const System& system,
     if (integrator->workspace().modes != given) integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
     record_sample(system, t0, x, ws, result.trajectory);
+    if (options.on_sample) options.on_sample(result.trajectory);
     result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
     result.stopped_at_event = options.stop_at_first_event && !result.events.empty();
     // a run of switches without time advancing is a chattering loop, not physics
@@ -334,6 +344,7 @@ SimulationResult simulate(const System& system,
           // record what triggered, without resolving the new modes
           ws.modes = iws.modes;
           record_sample(system, a.time, x, ws, result.trajectory);
+          if (options.on_sample) options.on_sample(result.trajectory);
           const std::vector<int>& found = integrator->events_found();
           for (int f = 0; f < static_cast<int>(found.size()); ++f) {
             if (found[static_cast<std::size_t>(f)] == 0) continue;
@@ -371,9 +382,10 @@ SimulationResult simulate(const System& system,
         ws.modes = integrator->workspace().modes;
         record_sample(system, t, x, ws, result.trajectory);
       }
+      if (options.on_sample) options.on_sample(result.trajectory);
       result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
       if (progress) progress(t, t1);
-      if (options.interrupt && options.interrupt->load()) {
+      if (options.interrupt && options.interrupt->load()) {  // between steps (RK4's last one)
         throw SimulationError("interrupted at t = " + std::to_string(t) + " s", t);
       }
     }

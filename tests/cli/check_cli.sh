@@ -102,7 +102,7 @@ long=$(printf '1+%.0s' $(seq 10000))x
 [ $? -eq 2 ] || fail "a bad long expression must exit 2"
 [ "$(wc -c < "$work/long.txt")" -lt 400 ] || fail "the message echoes the expression whole"
 
-# SIGINT ends a long run at its next sample: exit 130, what was recorded written, marked
+# SIGINT ends a long run within its next step: exit 130, what was recorded written, marked
 # interrupted; while it runs, the folder's summary says the run has not finished
 "$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/int" --set simulation.end_time=1e5 \
   --set simulation.output_interval=1 \
@@ -112,11 +112,28 @@ for _ in $(seq 100); do grep -q '"running": true' "$work/int/summary.json" 2>/de
 grep -q '"running": true' "$work/int/summary.json" || fail "a running run must mark its folder"
 sleep 1
 kill -INT $pid
-wait $pid
+{ wait $pid; } 2> /dev/null
 code=$?
 [ "$code" = 130 ] || fail "an interrupted run must exit 130, got $code: $(cat "$work/int.txt")"
 grep -q '"interrupted": true' "$work/int/summary.json" || fail "summary.json must say interrupted"
 grep -q '"completed": false' "$work/int/summary.json" || fail "an interrupted run is not completed"
 [ "$(wc -l < "$work/int/timeseries.csv")" -gt 10 ] || fail "the recorded samples must be written"
 ls "$work/int" | grep -q partial && fail "no .partial file may stay behind"
+
+# a run killed outright (SIGKILL) leaves its rows up to the last block on disk, whole rows only,
+# beside a summary that says the run did not finish
+"$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/kill" --set simulation.end_time=1e5 \
+  --set simulation.output_interval=0.1 --allow-large > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do
+  [ "$(wc -l < "$work/kill/timeseries.csv.partial" 2>/dev/null || echo 0)" -gt 200 ] && break
+  sleep 0.1
+done
+kill -KILL $pid 2> /dev/null && {
+  { wait $pid; } 2> /dev/null
+  partial="$work/kill/timeseries.csv.partial"
+  [ "$(wc -l < "$partial")" -gt 200 ] || fail "a run streams its rows to disk as it goes"
+  [ "$(tail -c 1 "$partial" | od -An -c | tr -d ' ')" = '\n' ] || fail "the streamed CSV ends mid-row"
+  grep -q '"running": true' "$work/kill/summary.json" || fail "a killed run's summary must say running"
+}
 echo "cli OK"

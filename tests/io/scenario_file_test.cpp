@@ -248,8 +248,8 @@ simulation: {end_time: 0.1}
 )";
   std::string text = kBody;
   text.replace(text.find("[X,"), 3, "[time,");
-  const ScenarioFile clash = parse_scenario(text, "case.yaml");
-  EXPECT_THAT([&] { run(clash.scenario); },
+  // found while loading (so `sepdyn check` finds it), not when the run starts
+  EXPECT_THAT([&] { parse_scenario(text, "case.yaml"); },
               ThrowsMessage<InputError>(HasSubstr("name 'time': two recorded columns")));
   // a comma or a quote in a name is quoted in the CSV header (RFC 4180)
   text = kBody;

@@ -104,6 +104,50 @@ class BreaksAtHalfASecond final : public Controller {
   std::string describe() const override { return "broken"; }
 };
 
+// An interrupt (a signal handler's flag) stops the run within the integrator's next step, not
+// at the next output sample: with samples 5 s apart, the run flagged at its first sample ends
+// long before the second, and keeps the first.
+TEST(Simulation, AnInterruptStopsWithinTheNextStepNotAtTheNextSample) {
+  for (const IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
+                                    IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+    Scenario s = paper_double_support_case(2);
+    s.simulation.end_time = 10.0;
+    s.simulation.output_interval = 5.0;
+    s.simulation.integrator.kind = kind;
+    std::atomic<bool> flag{false};
+    s.simulation.interrupt = &flag;
+    int samples_seen = 0;
+    s.simulation.on_sample = [&](const Trajectory& tr) {
+      samples_seen = static_cast<int>(tr.num_rows());
+      flag.store(true);
+    };
+    const SimulationResult r = run(s);
+    EXPECT_TRUE(r.interrupted) << to_string(kind);
+    EXPECT_FALSE(r.completed);
+    EXPECT_THAT(r.error, ::testing::HasSubstr("interrupted at t = "));
+    EXPECT_LT(r.failed_at, 0.1) << to_string(kind) << ": stopped at a sample, not a step";
+    EXPECT_LE(r.stats.steps, 1) << to_string(kind);
+    EXPECT_EQ(r.trajectory.num_rows(), 1u);
+    EXPECT_EQ(samples_seen, 1) << "on_sample is called once per recorded sample";
+  }
+}
+
+// on_sample sees every recorded sample once, in order, with the trajectory growing by one row.
+TEST(Simulation, OnSampleSeesEveryRecordedSampleOnce) {
+  Scenario s = paper_double_support_case(1);
+  s.simulation.end_time = 1.0;
+  s.simulation.output_interval = 0.1;
+  std::vector<double> times;
+  s.simulation.on_sample = [&](const Trajectory& tr) {
+    EXPECT_EQ(tr.num_rows(), times.size() + 1);
+    times.push_back(tr.at(tr.num_rows() - 1, 0));
+  };
+  const SimulationResult r = run(s);
+  ASSERT_TRUE(r.completed) << r.error;
+  ASSERT_EQ(times.size(), r.trajectory.num_rows());
+  for (std::size_t i = 0; i < times.size(); ++i) EXPECT_EQ(times[i], r.trajectory.at(i, 0));
+}
+
 TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
   for (IntegratorKind kind :
        {IntegratorKind::CvodeBdf, IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {

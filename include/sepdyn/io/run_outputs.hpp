@@ -2,10 +2,12 @@
 /// \file
 /// Writing a run's folder: timeseries.csv, summary.json, report.html.
 
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "sepdyn/io/csv.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 
 namespace sepdyn {
@@ -23,11 +25,18 @@ void mark_run_started(const ScenarioFile& file, const std::string& directory);
 /// Writes the outputs the scenario asks for into `directory` (created if missing) and returns
 /// the paths written. A failed run is written all the same: what was recorded is kept. Each file
 /// is written under a temporary name and renamed into place when all are written, summary.json
-/// last.
+/// last. `csv`, if given, is the stream the run wrote its rows to (open_csv_stream): it is
+/// finished and renamed into place instead of the CSV being written again.
 std::vector<std::string> write_outputs(
     const ScenarioFile& file,
     const SimulationResult& result,
     const std::string& directory,
-    const nlohmann::json& report_extra = nlohmann::json::object());
+    const nlohmann::json& report_extra = nlohmann::json::object(),
+    CsvStream* csv = nullptr);
+
+/// The stream for a run's timeseries.csv, at its temporary name in `directory`, if the scenario
+/// writes one (else empty). Hook it to SimulationOptions::on_sample and pass it to
+/// write_outputs.
+std::unique_ptr<CsvStream> open_csv_stream(const ScenarioFile& file, const std::string& directory);
 
 }  // namespace sepdyn

@@ -5,6 +5,7 @@
 /// Fehlberg 7(8), adaptive), and a fixed-step RK4
 /// for sweeps where a fixed cost per run matters more than adaptivity.
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -49,6 +50,9 @@ struct IntegratorOptions {
   double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
   long max_steps = 100000;            ///< adaptive methods: steps allowed between two outputs
   ErkMethod erk_method = ErkMethod::Verner65;  ///< ArkodeErk's table
+  /// When set and true (a signal handler's flag), the next right-hand side fails and advance()
+  /// throws SimulationError("interrupted at t = ..."), at the last step the solver completed.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 /// Counters since reset().

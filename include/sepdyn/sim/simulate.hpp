@@ -38,9 +38,12 @@ struct SimulationOptions {
   double max_samples = 1e6;
   /// The run ends, completed, at the first sample that meets one of these.
   std::vector<StopCondition> stop_when;
-  /// When set and true (a signal handler's flag), the run ends at its next output sample, not
-  /// completed, with SimulationResult::interrupted; what was recorded is kept.
+  /// When set and true (a signal handler's flag), the run ends within the integrator's next
+  /// step, not completed, with SimulationResult::interrupted; what was recorded is kept.
   const std::atomic<bool>* interrupt = nullptr;
+  /// Called after each recorded sample with the trajectory (its last row is the new one), e.g.
+  /// to stream it to disk (CsvStream); may be empty.
+  std::function<void(const Trajectory&)> on_sample;
   IntegratorOptions integrator;
 };
 
@@ -92,6 +95,12 @@ void record_sample(const System& system,
 /// (System::derivative).
 void append_sample(
     const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory);
+
+/// Throws InputError for options a run would refuse before its first step: times that are not
+/// finite or not ordered, an interval that gives more than `max_samples` samples or that is lost
+/// in the start time's rounding, more than 1e12 RK4 steps, column names that clash. simulate()
+/// calls it; loading a scenario calls it too, so that `sepdyn check` finds the same.
+void check_simulation_options(const System& system, const SimulationOptions& options);
 
 /// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad
 /// options; a failure during the run ends it and is reported in the result.
