@@ -15,7 +15,7 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time) {
   // spin) has no state at rest: the equilibrium would be a relative one, which is not built
   for (const int k : system.dynamic_coordinates()) {
     const Coordinate& c = system.model().coordinates()[static_cast<std::size_t>(k)];
-    if (!c.is_base) continue;
+    if (c.base < 0) continue;
     const double rate = system.model()
                             .base_coordinates()[static_cast<std::size_t>(c.base)]
                             .spec.profile.sample(time)

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "slicot.hpp"
 #include <Eigen/Dense>
 
 #include "sepdyn/common/error.hpp"
-#include "slicot.hpp"
 
 namespace sepdyn {
 
@@ -22,8 +22,8 @@ Eigen::MatrixXd solve_care(const Eigen::MatrixXd& A,
   const Eigen::MatrixXd G = B * r.solve(B.transpose());
   Eigen::MatrixXd X;
   Eigen::VectorXcd closed_loop;
-  const int info = slicot::care(A, 0.5 * (G + G.transpose()), 0.5 * (Q + Q.transpose()), X,
-                                closed_loop);
+  const int info =
+      slicot::care(A, 0.5 * (G + G.transpose()), 0.5 * (Q + Q.transpose()), X, closed_loop);
   check_input(info != 4 && info != 2 && info != 3, "lqr", "the Hamiltonian",
               "n stable eigenvalues: (A, B) must be stabilisable and (A, Q) detectable");
   check_input(info == 0, "lqr", "SLICOT SB02MD INFO = " + std::to_string(info),

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <random>
 
+#include "slicot.hpp"
 #include <Eigen/Dense>
 
 #include "sepdyn/common/error.hpp"
-#include "slicot.hpp"
 
 namespace sepdyn {
 

@@ -31,7 +31,7 @@ ReductionStudy compare_reduction(const std::string& path,
   const Model& model = reference.scenario.system->model();
   std::vector<std::string> axes;
   for (const BaseCoordinate& b : model.base_coordinates()) {
-    if (b.spec.mode != BaseMode::Prescribed) continue;
+    if (b.spec.mode != BaseMode::Prescribed || !model.coordinates()[b.index].is_base) continue;
     axes.push_back(to_string(b.spec.axis));
     study.base_coordinates.push_back(b.name);
   }

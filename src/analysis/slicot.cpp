@@ -5,16 +5,58 @@
 #include <vector>
 
 extern "C" {
-void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
-             const char* sort, const int* n, double* a, const int* lda, double* g, const int* ldg,
-             double* q, const int* ldq, double* rcond, double* wr, double* wi, double* s,
-             const int* lds, double* u, const int* ldu, int* iwork, double* dwork,
-             const int* ldwork, int* bwork, int* info, std::size_t, std::size_t, std::size_t,
-             std::size_t, std::size_t);
-void sb03md_(const char* dico, const char* job, const char* fact, const char* trana, const int* n,
-             double* a, const int* lda, double* u, const int* ldu, double* c, const int* ldc,
-             double* scale, double* sep, double* ferr, double* wr, double* wi, int* iwork,
-             double* dwork, const int* ldwork, int* info, std::size_t, std::size_t, std::size_t,
+void sb02md_(const char* dico,
+             const char* hinv,
+             const char* uplo,
+             const char* scal,
+             const char* sort,
+             const int* n,
+             double* a,
+             const int* lda,
+             double* g,
+             const int* ldg,
+             double* q,
+             const int* ldq,
+             double* rcond,
+             double* wr,
+             double* wi,
+             double* s,
+             const int* lds,
+             double* u,
+             const int* ldu,
+             int* iwork,
+             double* dwork,
+             const int* ldwork,
+             int* bwork,
+             int* info,
+             std::size_t,
+             std::size_t,
+             std::size_t,
+             std::size_t,
+             std::size_t);
+void sb03md_(const char* dico,
+             const char* job,
+             const char* fact,
+             const char* trana,
+             const int* n,
+             double* a,
+             const int* lda,
+             double* u,
+             const int* ldu,
+             double* c,
+             const int* ldc,
+             double* scale,
+             double* sep,
+             double* ferr,
+             double* wr,
+             double* wi,
+             int* iwork,
+             double* dwork,
+             const int* ldwork,
+             int* info,
+             std::size_t,
+             std::size_t,
+             std::size_t,
              std::size_t);
 }
 
@@ -45,7 +87,10 @@ int care(const Eigen::MatrixXd& A,
   return info;
 }
 
-int lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, Eigen::MatrixXd& X, double& scale) {
+int lyapunov(const Eigen::MatrixXd& A,
+             const Eigen::MatrixXd& C,
+             Eigen::MatrixXd& X,
+             double& scale) {
   const int n = static_cast<int>(A.rows()), ld = std::max(n, 1);
   Eigen::MatrixXd a = A, u(ld, ld);
   X = C;

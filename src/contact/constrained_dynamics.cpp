@@ -14,7 +14,7 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
   for (int k = 0; k < n; ++k) {
     const Coordinate& c = model.coordinates()[k];
     const bool is_prescribed =
-        c.is_base && model.base_coordinates()[c.base].spec.mode == BaseMode::Prescribed;
+        c.base >= 0 && model.base_coordinates()[c.base].spec.mode == BaseMode::Prescribed;
     (is_prescribed ? prescribed : dynamic).push_back(k);
   }
   const int nd = static_cast<int>(dynamic.size());

@@ -94,6 +94,19 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
 
 // ---- model and base ----------------------------------------------------------------------------
 
+// a dynamic drive's damping, stiffness and servo
+void parse_dynamic_drive(const Reader& r, BaseCoordinateSpec& c) {
+  c.damping = r.number("damping", 0.0, non_negative, "must be >= 0");
+  c.stiffness = r.number("stiffness", 0.0, non_negative, "must be >= 0");
+  if (auto s = r.optional_child("servo")) {
+    s->expect_keys({"gain", "kp", "ki", "kd"});
+    c.servo.gain = s->number("gain", std::nullopt, non_negative, "must be >= 0");
+    c.servo.kp = s->number("kp", 1.0, non_negative, "must be >= 0");
+    c.servo.ki = s->number("ki", 0.0, non_negative, "must be >= 0");
+    c.servo.kd = s->number("kd", 0.0, non_negative, "must be >= 0");
+  }
+}
+
 BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context& ctx) {
   r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
   BaseCoordinateSpec c;
@@ -105,19 +118,42 @@ BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context
   if (c.mode == BaseMode::Dynamic) {
     c.inertia = r.number("inertia", std::nullopt, positive,
                          "a dynamic base coordinate needs an inertia > 0");
-    c.damping = r.number("damping", 0.0, non_negative, "must be >= 0");
-    c.stiffness = r.number("stiffness", 0.0, non_negative, "must be >= 0");
-    if (auto s = r.optional_child("servo")) {
-      s->expect_keys({"gain", "kp", "ki", "kd"});
-      c.servo.gain = s->number("gain", std::nullopt, non_negative, "must be >= 0");
-      c.servo.kp = s->number("kp", 1.0, non_negative, "must be >= 0");
-      c.servo.ki = s->number("ki", 0.0, non_negative, "must be >= 0");
-      c.servo.kd = s->number("kd", 0.0, non_negative, "must be >= 0");
-    }
+    parse_dynamic_drive(r, c);
   } else {
     for (const char* key : {"inertia", "damping", "stiffness", "servo"}) {
       if (r.has(key))
         r.fail(key, "given", "only a dynamic base coordinate takes this (set mode: dynamic)");
+    }
+  }
+  return c;
+}
+
+// A joint coordinate's drive, `drive: {xc: {mode, ...}}`: `prescribed` and `dynamic` as a base
+// coordinate's (a dynamic one's inertia, >= 0, adds to its bodies'); `free` (integrated from
+// the initial state, as with no drive) takes nothing else.
+std::optional<BaseCoordinateSpec> parse_coordinate_drive(const Reader& r, Context& ctx) {
+  r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
+  const std::string mode = r.choice("mode", {"free", "prescribed", "dynamic"});
+  if (mode == "free") {
+    for (const char* key : {"profile", "inertia", "damping", "stiffness", "servo"}) {
+      if (r.has(key))
+        r.fail(key, "given",
+               "a free coordinate has no drive: it starts at initial.q and initial.qd (set mode: "
+               "prescribed or dynamic)");
+    }
+    return std::nullopt;
+  }
+  BaseCoordinateSpec c;
+  c.mode = mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed;
+  c.profile =
+      r.has("profile") ? parse_profile(r.child("profile"), ctx) : MotionProfile::constant(0.0);
+  if (c.mode == BaseMode::Dynamic) {
+    c.inertia = r.number("inertia", 0.0, non_negative, "must be >= 0 (added to its bodies')");
+    parse_dynamic_drive(r, c);
+  } else {
+    for (const char* key : {"inertia", "damping", "stiffness", "servo"}) {
+      if (r.has(key))
+        r.fail(key, "given", "only a dynamic coordinate takes this (set mode: dynamic)");
     }
   }
   return c;
@@ -206,9 +242,23 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
 // A joint of a described tree: revolute to a parent, or a root joint to the base with all of
 // (x, y, angle), a subset (`coordinates: {x: xc}`: the others fixed at `at` and `offset`), or
 // none (`type: fixed`).
-void parse_joint(ModelBuilder& b, const Reader& j) {
+void parse_joint(ModelBuilder& b, const Reader& j, Context& ctx) {
   j.expect_keys({"type", "parent", "child", "parent_point", "child_point", "coordinate",
-                 "coordinates", "reference", "sense", "offset", "at"});
+                 "coordinates", "reference", "sense", "offset", "at", "drive"});
+  // `drive: {coordinate: {mode, ...}}`, for the coordinates this joint adds
+  const auto add_drives = [&](const std::vector<std::string>& own) {
+    const auto d = j.optional_child("drive");
+    if (!d) return;
+    std::string list;
+    for (const std::string& o : own) list += (list.empty() ? "" : ", ") + o;
+    for (const auto& [coordinate, spec] : d->entries()) {
+      if (std::find(own.begin(), own.end(), coordinate) == own.end()) {
+        d->fail(coordinate, "given",
+                "a joint drives its own coordinates: " + (list.empty() ? "none" : list));
+      }
+      if (auto drive = parse_coordinate_drive(spec, ctx)) b.drive_coordinate(coordinate, *drive);
+    }
+  };
   const std::string type = j.choice("type", {"revolute", "floating", "fixed"});
   const AngleOptions angle = parse_angle(j);
   const Vector2 child_point = j.vector2("child_point", Vector2::Zero());
@@ -218,6 +268,7 @@ void parse_joint(ModelBuilder& b, const Reader& j) {
     }
     b.add_revolute(j.text("parent"), j.text("child"), j.vector2("parent_point", Vector2::Zero()),
                    child_point, j.text("coordinate"), angle);
+    add_drives({j.text("coordinate")});
     return;
   }
   if (j.has("parent") || j.has("coordinate")) {
@@ -251,10 +302,14 @@ void parse_joint(ModelBuilder& b, const Reader& j) {
   const bool every = !x.empty() && !y.empty() && !a.empty();
   if (every && j.has("at")) j.fail("at", "given", "only a joint with fixed coordinates takes one");
   b.add_planar(j.text("child"), x, y, a, child_point, angle, j.vector2("at", Vector2::Zero()));
+  std::vector<std::string> own;
+  for (const std::string* name : {&x, &y, &a})
+    if (!name->empty()) own.push_back(*name);
+  add_drives(own);
 }
 
 // The bodies, joints, points and actuators of a described tree, added to `b`.
-void parse_tree(ModelBuilder& b, const Reader& m) {
+void parse_tree(ModelBuilder& b, const Reader& m, Context& ctx) {
   for (const Reader& body : m.list("bodies", true)) {
     body.expect_keys({"name", "mass", "inertia", "inertia_vertical", "com"});
     BodySpec s;
@@ -268,7 +323,7 @@ void parse_tree(ModelBuilder& b, const Reader& m) {
     s.com = body.vector2("com", Vector2::Zero());
     b.add_body(s);
   }
-  for (const Reader& j : m.list("joints", true)) parse_joint(b, j);
+  for (const Reader& j : m.list("joints", true)) parse_joint(b, j, ctx);
   for (const Reader& pt : m.list("points")) {
     pt.expect_keys({"name", "body", "at"});
     b.add_point(pt.text("name"), pt.text("body"), pt.vector2("at"));
@@ -312,7 +367,7 @@ ModelBuilder parse_subsystems(const Reader& root,
       add_paper_biped(b, p, name + "/");
     } else {
       sub.expect_keys({"name", "bodies", "joints", "points", "actuators"});
-      parse_tree(b, sub);
+      parse_tree(b, sub, ctx);
     }
   }
   if (!first && base) b.set_spin_radius(base->number("spin_radius", 0.0));
@@ -347,7 +402,7 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
   ModelBuilder b(m.text("name", "model"), m.text("base_name", "platform"));
   b.set_gravity(m.number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
   if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
-  parse_tree(b, m);
+  parse_tree(b, m, ctx);
   add_base(b, base, ctx);
   try {
     return b.build();
@@ -706,6 +761,11 @@ ScenarioFile parse_scenario(const std::string& text,
           values->fail(name, "given",
                        "a base coordinate starts on its profile; change base." +
                            std::string(c.name == "beta" ? "spin" : c.name) + ".profile instead");
+        }
+        if (c.base >= 0) {
+          values->fail(name, "given",
+                       "a driven coordinate starts on its profile; change its drive's profile "
+                       "instead");
         }
         (std::string(key) == "q" ? s.q0 : s.qd0)[k] = value.as_number();
       }

@@ -187,19 +187,21 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
                          {"foot_half_width_needed_m", half_width}};
   }
   // the base's drives: the peak load and the peak power each supplies
-  nlohmann::json base;
+  nlohmann::json base, drives;  // the driven subsystem coordinates apart from the base's
   for (const BaseCoordinate& b : model.base_coordinates()) {
     const std::string& name = model.coordinates()[b.index].name;
-    const auto load = tr.series("base." + name + ".drive");
+    const auto load = tr.series(drive_column_prefix(model, b) + ".drive");
     const auto rate = tr.series(name + "d");
     double peak_load = 0.0, peak_power = 0.0;
     for (std::size_t r = 0; r < load.size(); ++r) {
       if (std::abs(load[r]) > std::abs(peak_load)) peak_load = load[r];
       if (std::abs(load[r] * rate[r]) > std::abs(peak_power)) peak_power = load[r] * rate[r];
     }
-    base[name] = {{"peak_drive", peak_load}, {"peak_drive_power_W", peak_power}};
+    (model.coordinates()[b.index].is_base ? base : drives)[name] = {
+        {"peak_drive", peak_load}, {"peak_drive_power_W", peak_power}};
   }
   if (!base.empty()) s["base"] = base;
+  if (!drives.empty()) s["drives"] = drives;
   // the work-energy account at the end, and the largest residual of the balance on the way
   if (system.account_offset() >= 0) {
     double residual = 0.0;

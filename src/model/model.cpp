@@ -168,6 +168,12 @@ ModelBuilder& ModelBuilder::add_actuator(ActuatorSpec actuator) {
   return *this;
 }
 
+ModelBuilder& ModelBuilder::drive_coordinate(const std::string& coordinate,
+                                             BaseCoordinateSpec drive) {
+  drives_.emplace_back(coordinate, std::move(drive));
+  return *this;
+}
+
 ModelBuilder& ModelBuilder::add_base_coordinate(BaseCoordinateSpec coordinate) {
   base_.push_back(std::move(coordinate));
   return *this;
@@ -237,6 +243,21 @@ MatrixN split_mass_pairs(std::vector<Body>& bodies,
 
 }  // namespace
 
+namespace {
+// a dynamic drive's damping, stiffness and servo gains
+void check_drive(const BaseCoordinateSpec& c, const std::string& f) {
+  check_input(std::isfinite(c.damping) && c.damping >= 0.0, f + ".damping", c.damping,
+              "must be finite and >= 0");
+  check_input(std::isfinite(c.stiffness) && c.stiffness >= 0.0, f + ".stiffness", c.stiffness,
+              "must be finite and >= 0");
+  check_input(std::isfinite(c.servo.gain) && c.servo.gain >= 0.0, f + ".servo.gain", c.servo.gain,
+              "must be finite and >= 0");
+  for (auto [name, v] : {std::pair{"kp", c.servo.kp}, {"ki", c.servo.ki}, {"kd", c.servo.kd}}) {
+    check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v, "must be finite and >= 0");
+  }
+}
+}  // namespace
+
 Model ModelBuilder::build() const {
   Model m;
   m.name_ = name_;
@@ -287,16 +308,7 @@ Model ModelBuilder::build() const {
     if (c.mode == BaseMode::Dynamic) {
       check_input(std::isfinite(c.inertia) && c.inertia > 0.0, f + ".inertia", c.inertia,
                   "a dynamic base coordinate needs a finite inertia > 0");
-      check_input(std::isfinite(c.damping) && c.damping >= 0.0, f + ".damping", c.damping,
-                  "must be finite and >= 0");
-      check_input(std::isfinite(c.stiffness) && c.stiffness >= 0.0, f + ".stiffness", c.stiffness,
-                  "must be finite and >= 0");
-      check_input(std::isfinite(c.servo.gain) && c.servo.gain >= 0.0, f + ".servo.gain",
-                  c.servo.gain, "must be finite and >= 0");
-      for (auto [name, v] : {std::pair{"kp", c.servo.kp}, {"ki", c.servo.ki}, {"kd", c.servo.kd}}) {
-        check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v,
-                    "must be finite and >= 0");
-      }
+      check_drive(c, f);
     }
   }
 
@@ -373,8 +385,25 @@ Model ModelBuilder::build() const {
                 "every body needs a joint (add_floating or add_revolute)");
   }
   m.num_body_coordinates_ = static_cast<int>(m.coordinates_.size());
-  // a subsystem (a tree on the base) with coordinates but neither mass nor inertia has no
-  // dynamics: its mass matrix would be singular
+  // the driven body coordinates, validated now, compiled after the base's
+  std::vector<int> driven(m.coordinates_.size(), 0);  // 1 prescribed, 2 dynamic
+  for (const auto& [name, drive] : drives_) {
+    const std::string f = "model.drive." + name;
+    const int k = m.coordinate_index(name, f);
+    check_input(driven[static_cast<std::size_t>(k)] == 0, f, "repeated",
+                "a coordinate may have one drive");
+    if (drive.mode == BaseMode::Dynamic) {
+      check_input(std::isfinite(drive.inertia) && drive.inertia >= 0.0, f + ".inertia",
+                  drive.inertia, "must be finite and >= 0 (added to its bodies' own)");
+      check_drive(drive, f);
+    }
+    driven[static_cast<std::size_t>(k)] = drive.mode == BaseMode::Prescribed ? 1 : 2;
+  }
+  const auto integrated = [&driven](int k) {
+    return k >= 0 && driven[static_cast<std::size_t>(k)] != 1;
+  };
+  // a subsystem (a tree on the base) with integrated coordinates but neither mass nor inertia
+  // has no dynamics: its mass matrix would be singular (a prescribed one needs none)
   {
     std::vector<double> weight(m.bodies_.size(), 0.0);
     std::vector<int> root(m.bodies_.size(), 0);
@@ -388,8 +417,9 @@ Model ModelBuilder::build() const {
       bool moves = false;
       for (std::size_t d = b; d < m.bodies_.size(); ++d) {
         if (root[d] != static_cast<int>(b)) continue;
-        for (const TranslationTerm& t : m.bodies_[d].origin_terms) moves |= t.coordinate >= 0;
-        moves |= !angle_terms[d].empty();
+        for (const TranslationTerm& t : m.bodies_[d].origin_terms)
+          moves |= integrated(t.coordinate);
+        for (const auto& term : angle_terms[d]) moves |= integrated(term.first);
       }
       check_input(!moves || weight[b] > 0.0, "model.bodies." + m.bodies_[b].name, "mass 0",
                   "the subsystem rooted at " + m.bodies_[b].name +
@@ -424,6 +454,11 @@ Model ModelBuilder::build() const {
       }
       m.base_.push_back(std::move(bc));
     }
+  }
+  for (const auto& [name, drive] : drives_) {
+    BaseCoordinate bc{drive, name, m.coordinate_index(name, "model.drive." + name)};
+    m.coordinates_[static_cast<std::size_t>(bc.index)].base = static_cast<int>(m.base_.size());
+    m.base_.push_back(std::move(bc));
   }
   const int n = m.num_coordinates();
   check_input(n <= kMaxCoordinates, "model.coordinates", n,

@@ -40,6 +40,11 @@ void append_events(std::vector<ContactEvent>& events, const std::vector<ContactE
 
 }  // namespace
 
+std::string drive_column_prefix(const Model& model, const BaseCoordinate& drive) {
+  const Coordinate& c = model.coordinates()[static_cast<std::size_t>(drive.index)];
+  return c.is_base ? "base." + c.name : c.name;
+}
+
 Trajectory make_trajectory(const System& system) {
   const Model& m = system.model();
   Trajectory t;
@@ -65,10 +70,10 @@ Trajectory make_trajectory(const System& system) {
     t.add_column("lateral_moment_yaw", "N m");
   }
   for (const BaseCoordinate& b : m.base_coordinates()) {
-    const std::string& name = m.coordinates()[b.index].name;
+    const std::string prefix = drive_column_prefix(m, b);
     const char* unit = m.coordinates()[b.index].is_angle ? "N m" : "N";
-    t.add_column("base." + name + ".drive", unit);
-    if (b.spec.mode == BaseMode::Dynamic) t.add_column("base." + name + ".reaction", unit);
+    t.add_column(prefix + ".drive", unit);
+    if (b.spec.mode == BaseMode::Dynamic) t.add_column(prefix + ".reaction", unit);
   }
   if (system.account_offset() >= 0) {
     t.add_column("work_actuators", "J");

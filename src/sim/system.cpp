@@ -132,7 +132,7 @@ System::System(Model model,
               "simulation.baumgarte", options_.baumgarte, "must be finite and >= 0 (1/s)");
   for (int k = 0; k < model_.num_coordinates(); ++k) {
     const Coordinate& c = model_.coordinates()[k];
-    if (!c.is_base) {
+    if (c.base < 0) {  // free
       dynamic_.push_back(k);
       continue;
     }
@@ -154,7 +154,7 @@ System::System(Model model,
   const int nd = static_cast<int>(dynamic_.size());
   for (int k : dynamic_) {
     const Coordinate& c = model_.coordinates()[k];
-    if (!c.is_base) continue;
+    if (c.base < 0) continue;
     const BaseCoordinate& b = model_.base_coordinates()[c.base];
     if (b.spec.servo.gain > 0.0) {
       servos_.push_back({k, 2 * nd + static_cast<int>(servos_.size()), &b});

@@ -3,6 +3,7 @@
 // by hand), and the scenario rules of subsystems and their root joints.
 
 #include <cmath>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -229,6 +230,166 @@ TEST(Wheel, RollsOrSkidsAsTheClosedFormsSay) {
   EXPECT_NEAR(tr.at(last, "thw"), 0.5 * mu * m * g * std::cos(a) * R / I * t * t, 1e-9);
   EXPECT_GT(tr.at(last, "friction_dissipation"), 0.0);
   EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-8);
+}
+
+}  // namespace
+}  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// A block (1 kg, 0.2 m square, mu = 0.3) on a cart whose rail coordinate xc is driven:
+// `drive` is the cart joint's drive map.
+std::string driven_cart(const std::string& drive, double cart_mass = 4.0) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "name: conveyor\n"
+       "subsystems:\n"
+       "  - name: cart\n"
+       "    bodies: [{name: cart, mass: "
+    << cart_mass << ", inertia: " << (cart_mass > 0 ? 1.4 : 0.0)
+    << "}]\n"
+       "    joints: [{type: floating, child: cart, coordinates: {x: xc}, at: [0, 0],\n"
+       "              drive: "
+    << drive
+    << "}]\n"
+       "  - name: block\n"
+       "    bodies: [{name: block, mass: 1, inertia: (0.2^2 + 0.2^2) / 12}]\n"
+       "    joints: [{type: floating, child: block, coordinates: [xk, yk, thk]}]\n"
+       "    points: [{name: rear, body: block, at: [-0.1, -0.1]},\n"
+       "             {name: front, body: block, at: [0.1, -0.1]}]\n"
+       "contacts:\n"
+       "  - {name: rear, surface: cart, at: [-0.1, 0], extent: [-0.9, 1.1], friction_static: "
+       "0.3}\n"
+       "  - {name: front, surface: cart, at: [0.1, 0], extent: [-1.1, 0.9], friction_static: "
+       "0.3}\n"
+       "initial: {q: {xk: 0, yk: 0.1}}\n"
+       "simulation: {end_time: 1, output_interval: 0.01, integrator: cvode-bdf, rtol: 1e-10, "
+       "atol: 1e-12}\n";
+  return s.str();
+}
+
+std::string accelerating(double a) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "{xc: {mode: prescribed, profile: {type: polynomial, coefficients: [0, 0, " << a / 2
+    << "]}}}";
+  return s.str();
+}
+
+// a cart prescribed at constant acceleration a: below mu g the block rides along, held by a
+// shear m a, and the cart's drive supplies (M + m) a; above it the block slides back, pushed
+// forward by mu m g, and the drive supplies M a + mu m g
+TEST(DrivenCoordinates, APrescribedCartCarriesOrLosesItsBlockAsNewtonSays) {
+  for (const double a : {1.0, 4.0}) {
+    // examples/bodies/conveyor.yaml is the sliding one
+    const ScenarioFile file =
+        load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/conveyor.yaml",
+                      {"subsystems[0].joints[0].drive.xc.profile.coefficients=[0, 0, " +
+                       std::to_string(a / 2) + "]"});
+    EXPECT_EQ(file.scenario.system->dynamic_coordinates().size(), 3u) << "xc is not integrated";
+    const SimulationResult r = run(file.scenario);
+    ASSERT_TRUE(r.completed) << r.error;
+    const Trajectory& tr = r.trajectory;
+    const bool slides = a > kMu * kG;
+    for (std::size_t i = 1; i < tr.num_rows(); ++i) {
+      const double t = tr.at(i, 0);
+      EXPECT_NEAR(tr.at(i, "xc"), 0.5 * a * t * t, 1e-12) << t;
+      const double shear = tr.at(i, "rear.shear") + tr.at(i, "front.shear");
+      const double block_acceleration = slides ? kMu * kG : a;
+      EXPECT_NEAR(shear, kBlock * block_acceleration, 1e-7) << a << " at " << t;
+      EXPECT_NEAR(tr.at(i, "rear.normal") + tr.at(i, "front.normal"), kBlock * kG, 1e-7);
+      EXPECT_NEAR(tr.at(i, "xk") - tr.at(i, "xc"), 0.5 * (block_acceleration - a) * t * t, 1e-7);
+      EXPECT_NEAR(tr.at(i, "xc.drive"), kCart * a + kBlock * block_acceleration, 1e-7) << t;
+    }
+    const nlohmann::json summary = make_summary(file, r);
+    EXPECT_NEAR(summary["drives"]["xc"]["peak_drive"].get<double>(),
+                kCart * a + kBlock * (slides ? kMu * kG : a), 1e-7);
+  }
+}
+
+// the base is one such subsystem: a block on the base moved by base.x, and the same block on a
+// massless cart whose xc is prescribed with the same profile, give the same forces and the same
+// motion (the block's base-frame coordinates plus xb are its world ones)
+TEST(DrivenCoordinates, AMasslessPrescribedCartIsTheBaseMovedByItsProfile) {
+  const double a = 4.0;
+  const ScenarioFile cart = parse_scenario(driven_cart(accelerating(a), 0.0), "cart.yaml");
+  std::string on_base = driven_cart("{}");
+  const std::string cart_entry =
+      on_base.substr(on_base.find("  - name: cart"),
+                     on_base.find("  - name: block") - on_base.find("  - name: cart"));
+  on_base.erase(on_base.find(cart_entry), cart_entry.size());
+  for (std::size_t at; (at = on_base.find("surface: cart, ")) != std::string::npos;)
+    on_base.erase(at, std::string("surface: cart, ").size());
+  std::ostringstream base;
+  base.precision(17);
+  base << "base: {x: {mode: prescribed, profile: {type: polynomial, coefficients: [0, 0, " << a / 2
+       << "]}}}\n";
+  on_base += base.str();
+  const ScenarioFile platform = parse_scenario(on_base, "base.yaml");
+  const SimulationResult rc = run(cart.scenario), rb = run(platform.scenario);
+  ASSERT_TRUE(rc.completed) << rc.error;
+  ASSERT_TRUE(rb.completed) << rb.error;
+  ASSERT_EQ(rc.trajectory.num_rows(), rb.trajectory.num_rows());
+  ASSERT_EQ(rc.events.size(), rb.events.size());
+  for (std::size_t e = 0; e < rc.events.size(); ++e)
+    EXPECT_NEAR(rc.events[e].time, rb.events[e].time, 1e-10);
+  for (std::size_t i = 0; i < rc.trajectory.num_rows(); ++i) {
+    const double t = rc.trajectory.at(i, 0);
+    EXPECT_NEAR(rc.trajectory.at(i, "xk"), rb.trajectory.at(i, "xk") + rb.trajectory.at(i, "xb"),
+                1e-10)
+        << t;
+    for (const char* column :
+         {"yk", "thk", "rear.shear", "front.shear", "rear.normal", "front.normal"}) {
+      EXPECT_NEAR(rc.trajectory.at(i, column), rb.trajectory.at(i, column), 1e-10)
+          << column << " at " << t;
+    }
+  }
+}
+
+// a dynamic drive adds its inertia I, damping c and stiffness k to the cart's own mass M:
+// from the profile's rate v0, x = v0 tau (1 - exp(-t / tau)) with tau = (M + I) / c, or
+// x = v0 / w sin(w t) with w = sqrt(k / (M + I))
+TEST(DrivenCoordinates, ADynamicDriveAddsInertiaDampingAndStiffness) {
+  const double M = 4.0, I = 1.0, v0 = 1.0;
+  for (const bool damped : {true, false}) {
+    const double c = 2.0, k = 20.0;
+    std::ostringstream drive;
+    drive << "{xc: {mode: dynamic, inertia: " << I << (damped ? ", damping: 2" : ", stiffness: 20")
+          << ", profile: {type: constant_rate, value: 0, rate: " << v0 << "}}}";
+    std::string text = driven_cart(drive.str());
+    // the cart alone
+    text.erase(text.find("  - name: block"), text.find("contacts:") - text.find("  - name: block"));
+    text.erase(text.find("contacts:"), text.find("simulation:") - text.find("contacts:"));
+    const ScenarioFile file = parse_scenario(text, "damped.yaml");
+    const SimulationResult r = run(file.scenario);
+    ASSERT_TRUE(r.completed) << r.error;
+    const Trajectory& tr = r.trajectory;
+    for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+      const double t = tr.at(i, 0);
+      const double tau = (M + I) / c, w = std::sqrt(k / (M + I));
+      const double expected =
+          damped ? v0 * tau * (1 - std::exp(-t / tau)) : v0 / w * std::sin(w * t);
+      EXPECT_NEAR(tr.at(i, "xc"), expected, 1e-8) << t;
+      EXPECT_NEAR(tr.at(i, "xc.drive"), 0.0, 1e-12) << "no servo";
+    }
+  }
+}
+
+TEST(DrivenCoordinates, BadDrivesNameTheFieldAndTheRule) {
+  expect_error(driven_cart("{xc: {mode: free, profile: {type: constant, value: 1}}}"),
+               "profile = given: a free coordinate has no drive");
+  expect_error(driven_cart("{xk: {mode: prescribed}}"),
+               "xk = given: a joint drives its own coordinates: xc");
+  expect_error(driven_cart("{xc: {mode: prescribed, damping: 1}}"),
+               "damping = given: only a dynamic coordinate takes this");
+  expect_error(driven_cart("{xc: {mode: dynamic, inertia: -1}}"), "inertia = -1");
+  expect_error(driven_cart("{xc: {mode: glide}}"), "glide");
+  std::string start = driven_cart(accelerating(1.0));
+  start.replace(start.find("{xk: 0"), 6, "{xc: 1, xk: 0");
+  expect_error(start, "xc = given: a driven coordinate starts on its profile");
+  // a massless cart must be prescribed: free, it has no dynamics
+  expect_error(driven_cart("{xc: {mode: free}}", 0.0), "moves but has no mass or inertia");
 }
 
 }  // namespace

@@ -144,7 +144,8 @@ struct Point {
   Vector2 local = Vector2::Zero();  ///< in the body frame, m
 };
 
-/// A compiled base coordinate.
+/// A compiled driven coordinate: a base coordinate (Coordinate::is_base), or a body coordinate
+/// given a drive (ModelBuilder::drive_coordinate; its spec's axis is meaningless).
 struct BaseCoordinate {
   BaseCoordinateSpec spec;
   std::string name;
@@ -156,7 +157,9 @@ struct Coordinate {
   std::string name;
   bool is_angle = false;  ///< rad (else m)
   bool is_base = false;
-  int base = -1;  ///< index into Model::base_coordinates(), -1 for body coordinates
+  /// Index into Model::base_coordinates() of its drive: every base coordinate has one, a body
+  /// coordinate has one if driven (ModelBuilder::drive_coordinate), else -1 (free).
+  int base = -1;
 };
 
 /// The immutable model. Build with ModelBuilder.
@@ -257,6 +260,12 @@ class ModelBuilder {
   ModelBuilder& add_actuator(ActuatorSpec actuator);
   /// Adds a base coordinate (at most one per axis).
   ModelBuilder& add_base_coordinate(BaseCoordinateSpec coordinate);
+  /// Drives a body coordinate (a subsystem's root coordinate: a conveyor's cart, a servoed
+  /// slider) as a base coordinate is driven: `prescribed` by its profile (its rows move to the
+  /// right-hand side, Eq. 9-11), or `dynamic`, with the spec's inertia (>= 0, added to its
+  /// bodies' own), damping, stiffness and servo (Eq. 14). `axis` is ignored. At most one drive
+  /// per coordinate.
+  ModelBuilder& drive_coordinate(const std::string& coordinate, BaseCoordinateSpec drive);
   /// Distance of the spin axis from the plane's x = 0 (axis at x = -radius), m.
   ModelBuilder& set_spin_radius(double radius);
   /// Gravitational acceleration, m/s^2, >= 0, along -y.
@@ -282,6 +291,7 @@ class ModelBuilder {
   std::vector<std::tuple<std::string, std::string, Vector2>> points_;
   std::vector<ActuatorSpec> actuators_;
   std::vector<BaseCoordinateSpec> base_;
+  std::vector<std::pair<std::string, BaseCoordinateSpec>> drives_;
   double spin_radius_ = 0.0;
   double gravity_ = 9.81;
 };

@@ -83,6 +83,10 @@ using ProgressFn = std::function<void(double, double)>;
 /// less the works plus the dissipation, zero but for the integration error).
 Trajectory make_trajectory(const System& system);
 
+/// The prefix of a driven coordinate's columns, `<prefix>.drive` and `<prefix>.reaction`:
+/// `base.<name>` for a base coordinate, `<name>` for a driven body coordinate.
+std::string drive_column_prefix(const Model& model, const BaseCoordinate& drive);
+
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
 /// SimulationError if the state is not finite or the evaluation fails.
 void record_sample(const System& system,
