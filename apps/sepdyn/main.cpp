@@ -92,7 +92,14 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   analyze_cmd->add_flag("-q,--quiet", an.quiet, "no progress");
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are successes; every usage error is invalid input (exit 2), not
+    // CLI11's own codes
+    const int code = app.exit(e);
+    return code == 0 ? cli::kOk : cli::kInputError;
+  }
   try {
     if (*list_cmd) {
       std::printf(

@@ -126,7 +126,7 @@ ls "$work/int" | grep -q partial && fail "no .partial file may stay behind"
   --set simulation.output_interval=0.1 --allow-large > /dev/null 2>&1 &
 pid=$!
 for _ in $(seq 100); do
-  [ "$(wc -l < "$work/kill/timeseries.csv.partial" 2>/dev/null || echo 0)" -gt 200 ] && break
+  [ "$(wc -l 2> /dev/null < "$work/kill/timeseries.csv.partial" || echo 0)" -gt 200 ] && break
   sleep 0.1
 done
 kill -KILL $pid 2> /dev/null && {
@@ -136,4 +136,12 @@ kill -KILL $pid 2> /dev/null && {
   [ "$(tail -c 1 "$partial" | od -An -c | tr -d ' ')" = '\n' ] || fail "the streamed CSV ends mid-row"
   grep -q '"running": true' "$work/kill/summary.json" || fail "a killed run's summary must say running"
 }
+# every usage error is exit 2 (not CLI11's own codes); --help is exit 0
+for args in "run --bogus" "frob" "" "analyze --design nope" "check" "run -o"; do
+  "$sepdyn" $args > /dev/null 2>&1
+  code=$?
+  [ "$code" = 2 ] || fail "usage error '$args' must exit 2, got $code"
+done
+"$sepdyn" run --help > /dev/null || fail "--help must exit 0"
+
 echo "cli OK"
