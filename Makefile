@@ -1,5 +1,5 @@
 # Two entry points, both self-sufficient on a fresh Debian machine:
-#   make run   install what is missing, build the command (Release), run the default scenario into out/
+#   make run   install what is missing, build the command (Release), run the default scenario into out/paper-case1/
 #   make test  the same set-up, then the whole test suite through CTest
 #   make fuzz  the scenario fuzzer (clang's libFuzzer) for FUZZ_SECONDS over fuzz/corpus and examples/
 BUILD_DIR ?= build
@@ -19,7 +19,7 @@ FUZZ_PACKAGES := clang libclang-rt-dev
 # `make run` builds the command alone (about a third of the whole build); `make test` builds all
 run: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target sepdyn_cli
-	$(BUILD_DIR)/apps/sepdyn/sepdyn run -o out
+	$(BUILD_DIR)/apps/sepdyn/sepdyn run --force
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

@@ -85,7 +85,7 @@ foreach(name vector_ops_test dense_lu_solver_test)
   target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endforeach()
 
-add_test(NAME cli_run_default COMMAND sepdyn_cli run -q -o ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_test(NAME cli_run_default COMMAND sepdyn_cli run -q --force -o ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_run_default PROPERTIES PASS_REGULAR_EXPRESSION "foot3: shear")
 
 # the command
@@ -103,7 +103,7 @@ file(GLOB_RECURSE SEPDYN_EXAMPLE_FILES ${PROJECT_SOURCE_DIR}/examples/*.yaml)
 foreach(example ${SEPDYN_EXAMPLE_FILES})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/examples ${example})
   string(REGEX REPLACE "[/.]" "_" name ${rel})
-  add_test(NAME example_${name} COMMAND sepdyn_cli run ${example} -q -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${name})
+  add_test(NAME example_${name} COMMAND sepdyn_cli run ${example} -q --force -o ${CMAKE_CURRENT_BINARY_DIR}/examples/${name})
 endforeach()
 
 # the report in a real browser (Chromium headless), when one is installed

@@ -140,11 +140,11 @@ void design(const std::string& file,
 }  // namespace
 
 int analyze(const std::string& file,
-            const std::string& out_dir,
+            const OutputFolder& output,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options) {
   const sepdyn::ScenarioFile s = load(file, sets);
-  sepdyn::ensure_output_folder(out_dir);  // before the work, not after it
+  const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
   if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
   const double t = s.scenario.simulation.start_time;
   const sepdyn::System& system = *s.scenario.system;

@@ -1,9 +1,12 @@
 #include "command_support.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
 #include "builtin_scenarios.hpp"
+
+#include "sepdyn/io/run_outputs.hpp"
 
 namespace cli {
 
@@ -13,6 +16,24 @@ sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string
     return sepdyn::parse_scenario(d.text, d.path, overrides);
   }
   return sepdyn::load_scenario(file, overrides);
+}
+
+std::string results_folder(const OutputFolder& folder,
+                           const sepdyn::ScenarioFile& scenario,
+                           const char* suffix) {
+  std::string path = folder.path;
+  if (path.empty()) {
+    std::string name = scenario.scenario.name.empty() ? "scenario" : scenario.scenario.name;
+    for (char& c : name) {
+      const bool plain =
+          std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+      if (!plain) c = '-';
+    }
+    if (name.find_first_not_of('.') == std::string::npos) name = "scenario";  // not . or ..
+    path = "out/" + name + suffix;
+  }
+  sepdyn::prepare_output_folder(path, folder.force);
+  return path;
 }
 
 std::string scenario_text(const std::string& file) {

@@ -21,6 +21,19 @@ sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string
 // the scenario's text (empty: the built-in default)
 std::string scenario_text(const std::string& file);
 
+// -o and --force as given
+struct OutputFolder {
+  std::string path;  // empty: out/<scenario name><suffix>
+  bool force = false;
+};
+
+// the folder a command writes, made ready for it (sepdyn::prepare_output_folder): -o, or
+// out/<scenario name><suffix> (the name with anything but letters, digits, '.', '_' and '-'
+// replaced by '-')
+std::string results_folder(const OutputFolder& folder,
+                           const sepdyn::ScenarioFile& scenario,
+                           const char* suffix);
+
 // prints progress on stderr once a run has taken more than a second
 class Progress {
  public:

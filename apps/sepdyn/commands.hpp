@@ -4,12 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "command_support.hpp"
+
 #include "sepdyn/analysis/reduction.hpp"
 
 namespace cli {
 
 int run(const std::string& file,
-        const std::string& out_dir,
+        const OutputFolder& output,
         const std::vector<std::string>& sets,
         bool quiet,
         bool allow_large = false);
@@ -17,7 +19,7 @@ int run(const std::string& file,
 int check(const std::string& file, const std::vector<std::string>& sets, bool allow_large);
 
 int compare(const std::string& file,
-            const std::string& out_dir,
+            const OutputFolder& output,
             const std::vector<std::string>& sets,
             const sepdyn::ReductionGrid& grid,
             bool quiet);
@@ -35,7 +37,7 @@ struct AnalyzeOptions {
 };
 
 int analyze(const std::string& file,
-            const std::string& out_dir,
+            const OutputFolder& output,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options);
 

@@ -14,11 +14,13 @@
 namespace cli {
 
 int compare(const std::string& file,
-            const std::string& out_dir,
+            const OutputFolder& output,
             const std::vector<std::string>& sets,
             const sepdyn::ReductionGrid& grid,
             bool quiet) {
   if (file.empty()) throw sepdyn::InputError("compare: a scenario file is required");
+  const sepdyn::ScenarioFile scenario = sepdyn::load_scenario(file, sets);
+  const std::string out_dir = results_folder(output, scenario, "-compare");  // before the work
   const auto start = std::chrono::steady_clock::now();
   const sepdyn::ReductionStudy study =
       sepdyn::compare_reduction(file, sets, grid, [&](double done, double total) {
@@ -29,7 +31,6 @@ int compare(const std::string& file,
           if (done == total) std::fprintf(stderr, "\n");
         }
       });
-  const sepdyn::ScenarioFile scenario = sepdyn::load_scenario(file, sets);
   const sepdyn::SimulationResult prescribed = sepdyn::run(scenario.scenario);
   const nlohmann::json json = sepdyn::reduction_json(study);
   auto written = sepdyn::write_outputs(scenario, prescribed, out_dir, {{"compare", json}});

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"
-      "  sepdyn run                                   paper case 1 (built in) into out/\n"
+      "  sepdyn run                                   paper case 1 (built in) into "
+      "out/paper-case1/\n"
       "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
       "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
       "  sepdyn check examples/paper/case2.yaml\n"
@@ -31,13 +32,16 @@ int main(int argc, char** argv) {
       "to "
       "analyse (no equilibrium), 4 internal "
       "error");
-  std::string file, out_dir = "out";
+  std::string file;
+  cli::OutputFolder output;
   std::vector<std::string> sets;
   bool quiet = false, allow_large = false;
   auto* run_cmd =
       app.add_subcommand("run", "run a scenario; write timeseries.csv, summary.json, report.html");
   run_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
-  run_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  run_cmd->add_option("-o,--output", output.path, "output folder (default: out/<scenario name>)");
+  run_cmd->add_flag("--force", output.force,
+                    "replace the results of an earlier run in the folder (sepdyn's files only)");
   run_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   run_cmd->add_flag("-q,--quiet", quiet, "print only the final values");
   run_cmd->add_flag("--allow-large", allow_large,
@@ -51,7 +55,11 @@ int main(int argc, char** argv) {
                                          "dynamic over a grid of inertias and servo gains");
   sepdyn::ReductionGrid grid;
   compare_cmd->add_option("file", file, "scenario file")->required();
-  compare_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  compare_cmd->add_option("-o,--output", output.path,
+                          "output folder (default: out/<scenario name>-compare)");
+  compare_cmd->add_flag(
+      "--force", output.force,
+      "replace the results of an earlier run in the folder (sepdyn's files only)");
   compare_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   compare_cmd->add_option("--inertias", grid.inertias, "platform inertias (kg m^2 or kg)")
       ->delimiter(',');
@@ -61,7 +69,11 @@ int main(int argc, char** argv) {
       "analyze",
       "equilibrium, linearisation in the contact mode's minimal coordinates, eigenvalues");
   analyze_cmd->add_option("file", file, "scenario file (default: the built-in paper case 1)");
-  analyze_cmd->add_option("-o,--output", out_dir, "output folder")->capture_default_str();
+  analyze_cmd->add_option("-o,--output", output.path,
+                          "output folder (default: out/<scenario name>-analyze)");
+  analyze_cmd->add_flag(
+      "--force", output.force,
+      "replace the results of an earlier run in the folder (sepdyn's files only)");
   analyze_cmd->add_option("--set", sets, "override a field: key.path=value (repeatable)");
   cli::AnalyzeOptions an;
   analyze_cmd
@@ -111,9 +123,9 @@ int main(int argc, char** argv) {
       return cli::kOk;
     }
     if (*check_cmd) return cli::check(file, sets, allow_large);
-    if (*compare_cmd) return cli::compare(file, out_dir, sets, grid, quiet);
-    if (*analyze_cmd) return cli::analyze(file, out_dir, sets, an);
-    return cli::run(file, out_dir, sets, quiet, allow_large);
+    if (*compare_cmd) return cli::compare(file, output, sets, grid, quiet);
+    if (*analyze_cmd) return cli::analyze(file, output, sets, an);
+    return cli::run(file, output, sets, quiet, allow_large);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";
     return cli::kInputError;

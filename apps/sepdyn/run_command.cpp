@@ -25,12 +25,15 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 }  // namespace
 
 int run(const std::string& file,
-        const std::string& out_dir,
+        const OutputFolder& output,
         const std::vector<std::string>& sets,
         bool quiet,
         bool allow_large) {
   sepdyn::ScenarioFile scenario = load(file, sets);
   if (allow_large) scenario.scenario.simulation.max_samples = 0.0;
+  // a run refused (the sample limit, say) leaves the folder as it was
+  sepdyn::check_simulation_options(*scenario.scenario.system, scenario.scenario.simulation);
+  const std::string out_dir = results_folder(output, scenario, "");
   sepdyn::mark_run_started(scenario, out_dir);  // before the run, not after it
   // the rows go to disk as the run records them (timeseries.csv.partial until the end)
   const std::unique_ptr<sepdyn::CsvStream> csv = sepdyn::open_csv_stream(scenario, out_dir);

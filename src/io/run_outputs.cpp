@@ -19,6 +19,39 @@ void ensure_output_folder(const std::string& directory) {
   }
 }
 
+const std::vector<std::string>& own_output_files() {
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> names;
+    for (const char* f : {"timeseries.csv", "summary.json", "report.html", "analysis.json",
+                          "designed.yaml", "compare.csv", "compare.json"}) {
+      names.emplace_back(f);
+      names.push_back(std::string(f) + ".partial");
+    }
+    return names;
+  }();
+  return files;
+}
+
+void prepare_output_folder(const std::string& directory, bool replace) {
+  ensure_output_folder(directory);
+  const std::filesystem::path dir(directory);
+  for (const std::string& name : own_output_files()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir / name, ec)) continue;
+    if (!replace) {
+      throw InputError("output folder '" + directory + "': holds the results of an earlier run (" +
+                       name +
+                       "); pass --force to replace them (only sepdyn's own files are removed), "
+                       "or choose another -o");
+    }
+    std::filesystem::remove(dir / name, ec);
+    if (ec) {
+      throw InputError("output folder '" + directory + "': cannot remove the earlier " + name +
+                       " (" + ec.message() + ")");
+    }
+  }
+}
+
 void mark_run_started(const ScenarioFile& file, const std::string& directory) {
   ensure_output_folder(directory);
   const std::filesystem::path dir(directory);

@@ -44,6 +44,20 @@ for bad in 'simulation.output_interval=1e-9' 'simulation.max_steps=1e19' \
 done
 "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set simulation.output_interval=1e-9 2> "$work/err5.txt"
 grep -q -- '--allow-large' "$work/err5.txt" || fail "the sample limit must name --allow-large: $(cat "$work/err5.txt")"
+[ -z "$(ls -A "$work/bad3" 2> /dev/null)" ] || fail "a refused run must leave its folder as it was: $(ls "$work/bad3")"
+
+# results are never mixed: a folder with an earlier run's is refused (exit 2, naming --force);
+# --force removes sepdyn's own files only, and the default folder is out/<scenario name>
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/again" > /dev/null || fail "first run"
+touch "$work/again/notes.txt"
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/again" > /dev/null 2> "$work/again.txt"
+[ $? -eq 2 ] && grep -q -- '--force' "$work/again.txt" || fail "a reused folder must be refused: $(cat "$work/again.txt")"
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/again" --force \
+  --set outputs.csv=false > /dev/null || fail "--force must replace the earlier results"
+[ -e "$work/again/timeseries.csv" ] && fail "--force must remove the stale timeseries.csv"
+[ -e "$work/again/notes.txt" ] || fail "--force must leave other files alone"
+(cd "$work" && "$sepdyn" run "$src/examples/bodies/wheel.yaml" -q > /dev/null) || fail "default folder"
+[ -e "$work/out/wheel/summary.json" ] || fail "the default folder must be out/<scenario name>"
 touch "$work/a_file"
 "$sepdyn" analyze "$src/examples/paper/case1.yaml" -q --no-basin -o "$work/a_file" 2> "$work/err6.txt"
 [ $? -eq 2 ] || fail "analyze -o EXISTING_FILE must exit 2: $(cat "$work/err6.txt")"
@@ -85,13 +99,13 @@ code=$?
 [ "$code" = 3 ] || fail "a moving dynamic base must exit 3, got $code"
 grep -q "dynamic base coordinate 'beta' moves" "$work/turning.txt" ||
   fail "the error must name the moving coordinate: $(cat "$work/turning.txt")"
-"$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an" --basin-x q.th7=0:1:3 > "$work/bad.txt" 2>&1
+"$sepdyn" analyze "$src/examples/paper/case1.yaml" -o "$work/an-bad" --basin-x q.th7=0:1:3 > "$work/bad.txt" 2>&1
 code=$?
 [ "$code" = 2 ] || fail "a bad --basin-x must exit 2, got $code"
 grep -q -- "--basin-x" "$work/bad.txt" || fail "the error must name --basin-x: $(cat "$work/bad.txt")"
 "$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" > "$work/lqr.txt" 2>&1 || fail "analyze case 3"
 grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be unstable"
-"$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --set "controller[1].kp=0" --set "controller[1].kd=0" \
+"$sepdyn" analyze "$src/examples/paper/case3.yaml" -o "$work/lqr" --force --set "controller[1].kp=0" --set "controller[1].kd=0" \
   --design lqr --actuators u12,u13,u23 > "$work/lqr.txt" 2>&1 || fail "design lqr: $(cat "$work/lqr.txt")"
 grep -q 'closed loop stable' "$work/lqr.txt" || fail "LQR closed loop: $(cat "$work/lqr.txt")"
 "$sepdyn" run "$work/lqr/designed.yaml" -q -o "$work/lqr/run" > /dev/null || fail "running the designed scenario"

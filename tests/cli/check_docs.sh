@@ -4,8 +4,9 @@
 #   check_docs.sh SEPDYN SOURCE_DIR WORKDIR
 set -uo pipefail
 sepdyn=$1 src=$2 work=$3
-rm -rf "$work" && mkdir -p "$work"
+rm -rf "$work" && mkdir -p "$work/root"
 cd "$src" || exit 1
+for entry in examples docs fuzz web; do ln -s "$src/$entry" "$work/root/$entry"; done
 count=0 failed=0
 # the commands: lines of sh blocks that start with the binary, continuation lines joined
 commands=$(awk '
@@ -25,7 +26,8 @@ while IFS= read -r line; do
   cmd=$(sed -E "s# out/# $work/out/#g; s# -o out\b# -o $work/out#g" <<< "$cmd")
   case "$cmd" in *" run "* | *" compare "* | *" analyze "*) cmd="$cmd -q" ;; esac
   count=$((count + 1))
-  eval "$cmd" > "$work/last.txt" 2>&1 < /dev/null
+  # run where the default folders (out/<name>/) are fresh: a root of links to the sources
+  (cd "$work/root" && eval "$cmd") > "$work/last.txt" 2>&1 < /dev/null
   code=$?
   if [ "$code" -ne "$expected" ]; then
     echo "FAIL (exit $code, expected $expected): $line"

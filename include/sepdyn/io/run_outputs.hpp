@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,15 @@ namespace sepdyn {
 /// be made or is not a folder. The commands call it before they simulate, so that an unusable
 /// -o costs no run.
 void ensure_output_folder(const std::string& directory);
+
+/// The files any sepdyn command writes into a results folder: timeseries.csv, summary.json,
+/// report.html, analysis.json, designed.yaml, compare.csv, compare.json (each also as .partial).
+const std::vector<std::string>& own_output_files();
+
+/// Makes `directory` ready for one command's results, so that no folder mixes two runs: creates
+/// it; if it already holds results (any of own_output_files), throws InputError naming the file
+/// and `--force`, unless `replace`, which removes those files and nothing else.
+void prepare_output_folder(const std::string& directory, bool replace);
 
 /// Marks `directory` as holding a run in progress: summary.json says `completed: false,
 /// running: true` until write_outputs replaces it, so a run killed outright leaves a folder that
