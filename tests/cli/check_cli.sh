@@ -134,6 +134,18 @@ grep -q '"completed": false' "$work/int/summary.json" || fail "an interrupted ru
 [ "$(wc -l < "$work/int/timeseries.csv")" -gt 10 ] || fail "the recorded samples must be written"
 ls "$work/int" | grep -q partial && fail "no .partial file may stay behind"
 
+# SIGTERM is handled as SIGINT is: exit 128 + 15, the recorded samples written
+"$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/term" --set simulation.end_time=1e5 \
+  --set simulation.output_interval=1 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do grep -q '"running": true' "$work/term/summary.json" 2>/dev/null && break; sleep 0.1; done
+sleep 0.5
+kill -TERM $pid
+{ wait $pid; } 2> /dev/null
+code=$?
+[ "$code" = 143 ] || fail "a run ended by SIGTERM must exit 143, got $code"
+grep -q '"interrupted": true' "$work/term/summary.json" || fail "SIGTERM: summary.json must say interrupted"
+
 # a run killed outright (SIGKILL) leaves its rows up to the last block on disk, whole rows only,
 # beside a summary that says the run did not finish
 "$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/kill" --set simulation.end_time=1e5 \
