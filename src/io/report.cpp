@@ -1,5 +1,6 @@
 #include "sepdyn/io/report.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 
@@ -14,8 +15,10 @@ namespace {
 
 constexpr std::size_t kMaxFrames = 400;
 
-nlohmann::json point(const Vector2& p) {
-  return {p.x(), p.y()};
+// a drawing's coordinates to 1 / `scale` (0.1 mm for positions, 0.01 N for forces): the page
+// draws a few hundred pixels, and rounded numbers print short (+ 0.0: no "-0")
+nlohmann::json point(const Vector2& p, double scale = 1e4) {
+  return {std::round(p.x() * scale) / scale + 0.0, std::round(p.y() * scale) / scale + 0.0};
 }
 
 void replace(std::string& text, const std::string& marker, const std::string& with) {
@@ -31,7 +34,41 @@ std::string format(double v) {
   return buffer;
 }
 
+// every k-th row and the last, at most kMaxPlottedRows
+std::vector<std::size_t> plotted_rows(std::size_t rows) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (rows + kMaxPlottedRows - 1) / kMaxPlottedRows);
+  std::vector<std::size_t> out;
+  for (std::size_t r = 0; r < rows; r += stride) out.push_back(r);
+  if (rows > 0 && out.back() != rows - 1) out.push_back(rows - 1);
+  return out;
+}
+
 }  // namespace
+
+std::string columns_text(const Trajectory& trajectory) {
+  const std::vector<std::size_t> rows = plotted_rows(trajectory.num_rows());
+  std::string out = "{";
+  char number[32];
+  for (std::size_t c = 0; c < trajectory.num_columns(); ++c) {
+    if (c) out += ',';
+    out += nlohmann::json(trajectory.names()[c]).dump() + ":[";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (i) out += ',';
+      const double v = trajectory.at(rows[i], c);
+      if (!std::isfinite(v)) {
+        out += "null";
+        continue;
+      }
+      // beyond float's range: its largest value, signed (a plot cannot show more)
+      const float f = std::abs(v) < 3.4e38 ? static_cast<float>(v) : (v > 0 ? 3.4e38f : -3.4e38f);
+      const auto r = std::to_chars(number, number + sizeof number, f);
+      out.append(number, r.ptr);
+    }
+    out += ']';
+  }
+  return out + "}";
+}
 
 nlohmann::json make_report_data(const ScenarioFile& file,
                                 const SimulationResult& result,
@@ -50,14 +87,7 @@ nlohmann::json make_report_data(const ScenarioFile& file,
     events.push_back({{"time", e.time}, {"label", e.contact + " " + to_string(e.kind)}});
   }
   d["events"] = events;
-  nlohmann::json columns;
-  for (const auto& name : tr.names()) {
-    nlohmann::json values = nlohmann::json::array();
-    for (double v : tr.series(name))
-      values.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
-    columns[name] = values;
-  }
-  d["columns"] = columns;
+  d["plotted_samples"] = plotted_rows(tr.num_rows()).size();
   nlohmann::json angles = nlohmann::json::array(), forces = nlohmann::json::array(),
                  torques = nlohmann::json::array();
   for (int k = 0; k < model.num_body_coordinates(); ++k) {
@@ -135,7 +165,7 @@ nlohmann::json make_report_data(const ScenarioFile& file,
           contact.spec.base_point + ck.gap[0] * contact.tangent + ck.gap[1] * contact.normal;
       const Vector2 f = shear * contact.tangent + normal * contact.normal;
       fmax = std::max(fmax, f.norm());
-      frame_forces.push_back({point(at), point(f)});
+      frame_forces.push_back({point(at), point(f, 1e2)});
     }
     times.push_back(tr.at(r, 0));
     segments.push_back(frame);
@@ -190,16 +220,21 @@ std::string escape_html(const std::string& text) {
 
 }  // namespace
 
-std::string render_report(const nlohmann::json& data, const std::string& title) {
+std::string render_report(const nlohmann::json& data,
+                          const std::string& title,
+                          const std::string& columns) {
   std::string page = report_assets::kTemplate;
   replace(page, "/*UPLOT_CSS*/", report_assets::kUplotCss);
   replace(page, "/*UPLOT_JS*/", report_assets::kUplotJs);
   replace(page, "@TITLE@", escape_html(title));
   // keep "</script>" inside strings from closing the script element
-  std::string json = data.dump();
-  for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
-    json.replace(at, 2, "<\\/");
-  replace(page, "/*SEPDYN_DATA*/", json);
+  const auto script_safe = [](std::string json) {
+    for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
+      json.replace(at, 2, "<\\/");
+    return json;
+  };
+  replace(page, "/*SEPDYN_DATA*/", script_safe(data.dump()));
+  replace(page, "/*SEPDYN_COLUMNS*/", script_safe(columns));
   return page;
 }
 
@@ -212,7 +247,7 @@ void write_report(const ScenarioFile& file,
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
   nlohmann::json data = make_report_data(file, result, summary);
   data.update(extra);
-  out << render_report(data, file.scenario.name);
+  out << render_report(data, file.scenario.name, columns_text(result.trajectory));
 }
 
 }  // namespace sepdyn

@@ -12,6 +12,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sepdyn/io/report.hpp"
 
 namespace sepdyn {
 namespace {
@@ -99,6 +102,30 @@ TEST(Csv, AnUnwritableFileIsAnInputErrorNamingIt) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/x.csv"), std::string::npos);
   }
+}
+
+// the report's columns: every value to float precision (what the plot can show), non-finite
+// ones as null, and a long run cut to kMaxPlottedRows rows at a stride, its last row kept
+TEST(ReportColumns, FloatPrecisionNullsAndABoundedRowCount) {
+  Trajectory tr = two_columns();
+  const double values[] = {0.1, 1.0 / 3.0, -2.5e-13, 1e300, NAN, INFINITY};
+  for (std::size_t i = 0; i < std::size(values); ++i)
+    tr.add_row({0.01 * static_cast<double>(i), values[i]});
+  const nlohmann::json columns = nlohmann::json::parse(columns_text(tr));
+  ASSERT_EQ(columns["value"].size(), std::size(values));
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(columns["value"][i].get<float>(), static_cast<float>(values[i])) << i;
+  EXPECT_EQ(columns["value"][3].get<float>(), 3.4e38f) << "beyond float: its largest, not inf";
+  EXPECT_TRUE(columns["value"][4].is_null());
+  EXPECT_TRUE(columns["value"][5].is_null());
+
+  Trajectory big = two_columns();
+  const std::size_t rows = 3 * kMaxPlottedRows + 7;
+  for (std::size_t i = 0; i < rows; ++i) big.add_row({static_cast<double>(i), 0.0});
+  const nlohmann::json cut = nlohmann::json::parse(columns_text(big));
+  EXPECT_LE(cut["time"].size(), kMaxPlottedRows + 1);
+  EXPECT_GE(cut["time"].size(), kMaxPlottedRows / 2);
+  EXPECT_EQ(cut["time"].back().get<double>(), static_cast<double>(rows - 1)) << "the last row";
 }
 
 }  // namespace

@@ -13,13 +13,25 @@
 
 namespace sepdyn {
 
-/// The page's data: the run's columns, the animation frames and the summary table.
+/// The page's data but its columns: the animation frames, the summary table, the plot groups,
+/// and `plotted_samples` (see columns_text).
 nlohmann::json make_report_data(const ScenarioFile& file,
                                 const SimulationResult& result,
                                 const nlohmann::json& summary);
 
-/// The whole page as text.
-std::string render_report(const nlohmann::json& data, const std::string& title);
+/// Rows the page plots at most; a longer run is plotted at every k-th sample (and its last),
+/// and timeseries.csv keeps them all.
+constexpr std::size_t kMaxPlottedRows = 20000;
+
+/// The run's columns as the text of a JSON object, {"time": [...], ...}, written directly (no
+/// JSON values built): each number in float precision, the shortest text that reads back to the
+/// same float (a plot needs no more); a non-finite one as null; at most kMaxPlottedRows rows.
+std::string columns_text(const Trajectory& trajectory);
+
+/// The whole page as text; `columns` is columns_text's (or "{}").
+std::string render_report(const nlohmann::json& data,
+                          const std::string& title,
+                          const std::string& columns = "{}");
 
 /// Writes report.html; throws InputError if it cannot be written.
 /// `extra` is merged into the page's data (e.g. "compare": a reduction study, drawn on log axes).
