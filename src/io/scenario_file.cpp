@@ -718,14 +718,15 @@ ScenarioFile parse_scenario(const std::string& text,
   YAML::Node root_node = io::load_one_document(text, source);
   if (!root_node.IsMap())
     throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
-  for (const auto& o : overrides) io::apply_override(root_node, o);
+  auto origins = std::make_shared<io::OverrideOrigins>();
+  for (const auto& o : overrides) io::apply_override(root_node, o, origins.get());
   io::check_structure(root_node, source);
 
   ScenarioFile out;
   out.source = source;
   Context ctx;
   ctx.directory = std::filesystem::path(source).parent_path().string();
-  const Reader root(root_node, "", source, &out.resolved);
+  const Reader root(root_node, "", source, &out.resolved, origins);
   root.expect_keys({"name", "description", "model", "subsystems", "world", "base", "contacts",
                     "controller", "initial", "simulation", "outputs"});
   Scenario& s = out.scenario;

@@ -47,8 +47,16 @@ double evaluate_expression(const std::string& text, const std::string& field) {
   }
 }
 
-Reader::Reader(YAML::Node node, std::string path, std::string file, nlohmann::json* resolved)
-    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), resolved_(resolved) {}
+Reader::Reader(YAML::Node node,
+               std::string path,
+               std::string file,
+               nlohmann::json* resolved,
+               std::shared_ptr<const OverrideOrigins> overrides)
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      file_(std::move(file)),
+      resolved_(resolved),
+      overrides_(std::move(overrides)) {}
 
 std::string Reader::field(const std::string& key) const {
   if (key.empty()) return path_;
@@ -58,6 +66,11 @@ std::string Reader::field(const std::string& key) const {
 std::string Reader::where(const std::string& key) const {
   YAML::Node n = key.empty() ? node_ : at(key);
   if (!n.IsDefined()) n = node_;
+  if (overrides_) {
+    for (const auto& [node, text] : *overrides_) {
+      if (node.is(n)) return "--set '" + cut(text) + "'";
+    }
+  }
   const YAML::Mark m = n.Mark();
   std::ostringstream out;
   out << file_;
@@ -108,7 +121,7 @@ Reader Reader::child(const std::string& key) const {
   const YAML::Node n = at(key);
   if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a map is required here");
   if (!n.IsMap()) fail(key, scalar_text(n), "expected a map");
-  return Reader(n, field(key), file_, resolved_);
+  return Reader(n, field(key), file_, resolved_, overrides_);
 }
 
 std::optional<Reader> Reader::optional_child(const std::string& key) const {
@@ -135,7 +148,7 @@ std::vector<std::pair<std::string, Reader>> Reader::entries() const {
   if (!node_.IsMap()) return out;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.as<std::string>();
-    out.emplace_back(key, Reader(it->second, field(key), file_, resolved_));
+    out.emplace_back(key, Reader(it->second, field(key), file_, resolved_, overrides_));
   }
   return out;
 }
@@ -158,7 +171,7 @@ double Reader::number(const std::string& key, std::optional<double> fallback) co
     if (!fallback) fail(key, "missing", "a number is required here");
     v = *fallback;
   } else {
-    v = Reader(n, field(key), file_, resolved_).as_number();
+    v = Reader(n, field(key), file_, resolved_, overrides_).as_number();
     if (!std::isfinite(v)) fail(key, scalar_text(n), "must be finite");
   }
   record(key) = v;
@@ -229,7 +242,8 @@ Vector2 Reader::vector2(const std::string& key, std::optional<Vector2> fallback)
   } else {
     if (!n.IsSequence() || n.size() != 2) fail(key, scalar_text(n), "expected a pair [x, y]");
     for (int i = 0; i < 2; ++i) {
-      v[i] = Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_).as_number();
+      v[i] = Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_, overrides_)
+                 .as_number();
     }
   }
   record(key) = {v.x(), v.y()};
@@ -243,7 +257,8 @@ std::vector<double> Reader::numbers(const std::string& key) const {
   std::vector<double> v;
   for (std::size_t i = 0; i < n.size(); ++i) {
     v.push_back(
-        Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_).as_number());
+        Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_, overrides_)
+            .as_number());
   }
   record(key) = v;
   return v;
@@ -377,7 +392,19 @@ void check_structure(const YAML::Node& node, const std::string& file) {
   }
 }
 
-void apply_override(YAML::Node& root, const std::string& assignment) {
+namespace {
+// the node and every node below it
+void add_origins(const YAML::Node& node, const std::string& text, OverrideOrigins& origins) {
+  origins.emplace_back(node, text);
+  if (node.IsSequence()) {
+    for (const YAML::Node& element : node) add_origins(element, text, origins);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) add_origins(entry.second, text, origins);
+  }
+}
+}  // namespace
+
+void apply_override(YAML::Node& root, const std::string& assignment, OverrideOrigins* origins) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set '" + assignment + "': expected key=value, e.g. controller.kp=600");
@@ -430,6 +457,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     if (last) {
       try {
         next = YAML::Load(value);
+        if (origins) add_origins(next, assignment, *origins);
       } catch (const YAML::Exception& e) {
         throw InputError("--set '" + cut(assignment) + "': the value '" + cut(value) +
                          "' is not valid YAML (" + e.msg + ")");

@@ -4,6 +4,7 @@
 // field's full path, the value and what was expected.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,9 +16,17 @@
 
 namespace sepdyn::io {
 
+/// The nodes a `--set` put into the tree (each with every node below it), and its text: an error
+/// in one is reported at the command-line argument, not at a line of the file.
+using OverrideOrigins = std::vector<std::pair<YAML::Node, std::string>>;
+
 class Reader {
  public:
-  Reader(YAML::Node node, std::string path, std::string file, nlohmann::json* resolved);
+  Reader(YAML::Node node,
+         std::string path,
+         std::string file,
+         nlohmann::json* resolved,
+         std::shared_ptr<const OverrideOrigins> overrides = nullptr);
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }
@@ -65,6 +74,7 @@ class Reader {
   YAML::Node node_;
   std::string path_, file_;
   nlohmann::json* resolved_;
+  std::shared_ptr<const OverrideOrigins> overrides_;
 };
 
 /// Evaluates a numeric expression (muparser: + - * / ^, pi, e, sin, cos, tan, asin, acos, atan,
@@ -80,7 +90,10 @@ YAML::Node load_one_document(const std::string& text, const std::string& file);
 /// Throws InputError "file:line: ...".
 void check_structure(const YAML::Node& node, const std::string& file);
 
-/// Applies "a.b[2].c=value" overrides to a YAML tree (creating map keys that do not exist).
-void apply_override(YAML::Node& root, const std::string& assignment);
+/// Applies "a.b[2].c=value" overrides to a YAML tree (creating map keys that do not exist); the
+/// nodes it puts in are added to `origins` if given.
+void apply_override(YAML::Node& root,
+                    const std::string& assignment,
+                    OverrideOrigins* origins = nullptr);
 
 }  // namespace sepdyn::io

@@ -16,6 +16,7 @@ namespace sepdyn {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 using ::testing::ThrowsMessage;
 
 constexpr char kCase1[] = R"(name: t
@@ -92,6 +93,14 @@ TEST(ScenarioFile, OverridesChangeFields) {
   expect_error(kCase1,
                "controller.kpp = '600': unknown key (expected one of: type, kp, kd, subsystem)",
                {"controller.kpp=600"});
+  // an error in a value a --set gave is located at the argument, not at a line of the file
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"simulation.end_time=-1"}); },
+              ThrowsMessage<InputError>(
+                  StartsWith("--set 'simulation.end_time=-1': simulation.end_time = -1")));
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"simulation={end_time: -1}"}); },
+              ThrowsMessage<InputError>(StartsWith("--set 'simulation={end_time: -1}'")));
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"controller.kp=abc"}); },
+              ThrowsMessage<InputError>(StartsWith("--set 'controller.kp=abc': controller.kp")));
 }
 
 TEST(ScenarioFileErrors, UnknownKey) {
