@@ -16,7 +16,7 @@ head -1 "$work/kp/timeseries.csv" | grep -q 'foot2.shear,foot2.normal,foot3.shea
 
 "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad" --set simulation.end_time=-1 2> "$work/err.txt"
 [ $? -eq 2 ] || fail "invalid input must exit 2"
-grep -q 'case1.yaml:[0-9]*: simulation.end_time = -1: must be > start_time' "$work/err.txt" || fail "message: $(cat "$work/err.txt")"
+grep -q -- "--set 'simulation.end_time=-1': simulation.end_time = -1: must be > start_time" "$work/err.txt" || fail "message: $(cat "$work/err.txt")"
 
 "$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/erk" --set simulation.end_time=1 \
   --set simulation.integrator=arkode-erk --set simulation.erk_method=dormand-prince-5-4 > /dev/null || fail "run with erk_method"
