@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,15 +20,18 @@ namespace {
 void print_equilibrium(const sepdyn::ScenarioFile& s, const sepdyn::Equilibrium& eq) {
   const auto& model = s.scenario.system->model();
   std::printf("%s: equilibrium (residual %.1e)\n ", s.source.c_str(), eq.residual);
-  for (int k = 0; k < model.num_coordinates(); ++k)
-    std::printf(" %s = %.6f", model.coordinates()[k].name.c_str(), eq.q[k]);
+  for (int k = 0; k < model.num_coordinates(); ++k) {
+    const sepdyn::Coordinate& c = model.coordinates()[k];
+    std::printf(" %s = %.6f %s", c.name.c_str(), eq.q[k], c.is_angle ? "rad" : "m");
+  }
   std::printf("\n");
   const auto& contacts = s.scenario.system->contacts();
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     std::printf("  %s: shear = %.3f N  normal = %.3f N\n", contacts[c].spec.name.c_str(),
                 eq.contact_force[c][0], eq.contact_force[c][1]);
   }
-  if (!contacts.empty()) std::printf("  centre of pressure: %.4f m\n", eq.centre_of_pressure);
+  if (!contacts.empty() && std::isfinite(eq.centre_of_pressure))
+    std::printf("  centre of pressure: %.4f m\n", eq.centre_of_pressure);
 }
 
 void print_stability(const sepdyn::Linearization& lin, const sepdyn::Stability& st) {
@@ -36,9 +40,16 @@ void print_stability(const sepdyn::Linearization& lin, const sepdyn::Stability& 
       "frequency (rad/s):\n",
       static_cast<long>(lin.tangent.cols()));
   for (Eigen::Index i = 0; i < lin.eigenvalues.size(); ++i) {
-    std::printf("  %12.5f %+12.5fi   zeta = %7.4f   wn = %9.4f\n", lin.eigenvalues[i].real(),
-                lin.eigenvalues[i].imag(), st.damping_ratios[static_cast<std::size_t>(i)],
-                st.natural_frequencies[static_cast<std::size_t>(i)]);
+    const double wn = st.natural_frequencies[static_cast<std::size_t>(i)];
+    std::printf("  lambda = %12.5f %+12.5fi 1/s", lin.eigenvalues[i].real(),
+                lin.eigenvalues[i].imag());
+    // a zero eigenvalue (a free coordinate) has no damping ratio: -zeta = re / |lambda| is 0/0
+    if (wn > 1e-9) {
+      std::printf("   zeta = %7.4f   wn = %9.4f rad/s\n",
+                  st.damping_ratios[static_cast<std::size_t>(i)], wn);
+    } else {
+      std::printf("   zeta =       -   wn =    0      (a zero eigenvalue)\n");
+    }
   }
   if (st.stable) {
     std::printf(
