@@ -34,6 +34,10 @@ int run(const std::string& file,
   // a run refused (the sample limit, say) leaves the folder as it was
   sepdyn::check_simulation_options(*scenario.scenario.system, scenario.scenario.simulation);
   const std::string out_dir = results_folder(output, scenario, "");
+  // the handlers before the folder says "running", so that a signal from then on is handled
+  scenario.scenario.simulation.interrupt = &interrupted;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   sepdyn::mark_run_started(scenario, out_dir);  // before the run, not after it
   // the rows go to disk as the run records them (timeseries.csv.partial until the end)
   const std::unique_ptr<sepdyn::CsvStream> csv = sepdyn::open_csv_stream(scenario, out_dir);
@@ -42,9 +46,6 @@ int run(const std::string& file,
       csv->append_new_rows(tr);
     };
   }
-  scenario.scenario.simulation.interrupt = &interrupted;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
   if (!quiet)
     std::cerr << "sepdyn: running " << scenario.source << ": " << scenario.scenario.description
               << "\n";

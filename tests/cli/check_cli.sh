@@ -151,7 +151,7 @@ grep -q '"interrupted": true' "$work/term/summary.json" || fail "SIGTERM: summar
 "$sepdyn" run "$src/examples/paper/case2.yaml" -q -o "$work/kill" --set simulation.end_time=1e5 \
   --set simulation.output_interval=0.1 --allow-large > /dev/null 2>&1 &
 pid=$!
-for _ in $(seq 100); do
+for _ in $(seq 300); do
   [ "$(wc -l 2> /dev/null < "$work/kill/timeseries.csv.partial" || echo 0)" -gt 200 ] && break
   sleep 0.1
 done
