@@ -67,6 +67,7 @@ add_library(sepdyn
   analysis/lyapunov.cpp
   analysis/basin.cpp
   analysis/analysis_json.cpp
+  analysis/stability_along.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)

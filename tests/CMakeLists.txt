@@ -40,6 +40,7 @@ set(SEPDYN_TESTS
   analysis/linearization_test.cpp
   analysis/minimal_chart_test.cpp
   analysis/domain_of_attraction_test.cpp
+  analysis/stability_along_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

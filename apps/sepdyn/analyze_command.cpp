@@ -11,6 +11,7 @@
 
 #include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/lqr.hpp"
+#include "sepdyn/analysis/stability_along.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/run_outputs.hpp"
 
@@ -148,6 +149,43 @@ void design(const std::string& file,
               designed.c_str());
 }
 
+// --along: the equilibrium's eigenvalues at each value of one field, and the crossings
+int analyze_along(const std::string& file,
+                  const std::vector<std::string>& sets,
+                  const sepdyn::ScenarioFile& s,
+                  const std::string& out_dir,
+                  const AnalyzeOptions& options) {
+  const sepdyn::ParameterAxis axis = sepdyn::parse_parameter_axis("--along", options.along);
+  const auto scenario_at = [&](double value) {
+    std::vector<std::string> with = sets;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    with.push_back(axis.path + "=" + text);
+    return load(file, with).scenario;
+  };
+  scenario_at(axis.from);  // a path that does not exist is an input error before the work
+  const sepdyn::StabilityAlong along =
+      sepdyn::stability_along(scenario_at, axis, s.scenario.simulation.start_time);
+  std::printf("stability along %s (%d values):\n  %14s %16s  %s\n", axis.path.c_str(), axis.count,
+              "value", "leading Re 1/s", "verdict");
+  for (std::size_t i = 0; i < along.values.size(); ++i) {
+    const double re = along.leading_real_part[i];
+    std::printf("  %14.6g %16.6g  %s\n", along.values[i], re,
+                std::isnan(re) ? ("no equilibrium: " + along.failures[i].substr(0, 60)).c_str()
+                : re < 0.0     ? "stable"
+                               : "not stable");
+  }
+  if (along.crossings.empty()) std::printf("no crossing of the imaginary axis in the range\n");
+  for (const sepdyn::StabilityCrossing& c : along.crossings) {
+    std::printf("crossing: %s = %.9g  %s (%s)", axis.path.c_str(), c.value, c.kind.c_str(),
+                c.stabilising ? "stabilising as it grows" : "destabilising as it grows");
+    if (c.kind == "flutter") std::printf("  frequency %.6g rad/s", c.frequency);
+    std::printf("\n");
+  }
+  return write_analysis(s, out_dir, {{"along", sepdyn::stability_along_json(along)}},
+                        options.quiet);
+}
+
 }  // namespace
 
 int analyze(const std::string& file,
@@ -156,6 +194,7 @@ int analyze(const std::string& file,
             const AnalyzeOptions& options) {
   const sepdyn::ScenarioFile s = load(file, sets);
   const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
+  if (!options.along.empty()) return analyze_along(file, sets, s, out_dir, options);
   if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
   const double t = s.scenario.simulation.start_time;
   const sepdyn::System& system = *s.scenario.system;

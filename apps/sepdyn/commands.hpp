@@ -33,6 +33,7 @@ struct AnalyzeOptions {
   std::string basin_x, basin_y;  // "q.NAME=MIN:MAX:COUNT" (empty: defaults)
   double basin_horizon = 0.0;    // s (0: from the predicted settling time)
   int threads = 0;               // basin map workers (0: every hardware thread)
+  std::string along;             // "PATH=a:b:n": stability along a parameter instead
   bool quiet = false;
 };
 

@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
                    "simulated time per basin start, s (default: twice the predicted settling time)")
       ->check(CLI::NonNegativeNumber);
   analyze_cmd->add_flag("!--no-basin", an.basin, "skip the simulated basin map");
+  analyze_cmd->add_option("--along", an.along,
+                          "stability along a parameter, PATH=FROM:TO:COUNT (any --set path): "
+                          "the eigenvalues at each value and every crossing of the imaginary "
+                          "axis, located to 1e-7 relative");
   analyze_cmd->add_option("--threads", an.threads, "basin map workers (default: every core)")
       ->check(CLI::NonNegativeNumber);
   analyze_cmd->add_flag("-q,--quiet", an.quiet, "no progress");

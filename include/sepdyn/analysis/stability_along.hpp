@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// Stability along a parameter: the equilibrium, its linearisation and eigenvalues at each value
+/// of one scenario field (any `--set` path), and every crossing of the imaginary axis located
+/// by bisection on the leading real part: a divergence (a real eigenvalue through zero) or a
+/// flutter (a complex pair, with its frequency).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "sepdyn/sim/scenario.hpp"
+
+namespace sepdyn {
+
+/// `PATH=a:b:n` of `sepdyn analyze --along`: n >= 2 values from a to b (a < b).
+struct ParameterAxis {
+  std::string path;
+  double from = 0.0, to = 0.0;
+  int count = 0;
+  std::vector<double> values() const;
+};
+
+/// Parses `PATH=a:b:n`; throws InputError naming `field` (the option) otherwise.
+ParameterAxis parse_parameter_axis(const std::string& field, const std::string& text);
+
+/// Where the leading real part changes sign between two values.
+struct StabilityCrossing {
+  double value = 0.0;        ///< the parameter, to `relative_tolerance`
+  std::string kind;          ///< "divergence" (a real eigenvalue) or "flutter" (a complex pair)
+  double frequency = 0.0;    ///< rad/s: the pair's imaginary part at the crossing (0: divergence)
+  bool stabilising = false;  ///< the leading real part goes from > 0 to < 0 as the value grows
+};
+
+struct StabilityAlong {
+  ParameterAxis axis;
+  std::vector<double> values;
+  std::vector<Eigen::VectorXcd> eigenvalues;  ///< per value (empty: no equilibrium there)
+  std::vector<double> leading_real_part;      ///< per value, 1/s (NaN: no equilibrium)
+  std::vector<std::string> failures;          ///< per value: why there is none ("" if there is)
+  std::vector<StabilityCrossing> crossings;
+};
+
+/// The scenario at one value of the axis' field (the command reloads its file with one more
+/// `--set`).
+using ScenarioAt = std::function<Scenario(double value)>;
+
+/// The equilibrium at `time` at each value of `axis`, each searched from the scenario's initial
+/// state (so a branch that bifurcates is followed from that start, not by continuation). A
+/// value without an equilibrium is recorded, not fatal. Crossings are refined until the bracket is
+/// below `relative_tolerance` of the value (absolute near zero).
+StabilityAlong stability_along(const ScenarioAt& scenario_at,
+                               const ParameterAxis& axis,
+                               double time,
+                               double relative_tolerance = 1e-7);
+
+nlohmann::json stability_along_json(const StabilityAlong& along);
+
+}  // namespace sepdyn

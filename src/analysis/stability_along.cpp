@@ -1,0 +1,163 @@
+#include "sepdyn/analysis/stability_along.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <limits>
+
+#include "sepdyn/analysis/equilibrium.hpp"
+#include "sepdyn/analysis/linearization.hpp"
+#include "sepdyn/common/error.hpp"
+
+namespace sepdyn {
+
+std::vector<double> ParameterAxis::values() const {
+  std::vector<double> out;
+  for (int i = 0; i < count; ++i)
+    out.push_back(from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1));
+  return out;
+}
+
+ParameterAxis parse_parameter_axis(const std::string& field, const std::string& text) {
+  const std::string rule = "expected PATH=FROM:TO:COUNT, e.g. controller.kp=0:400:41";
+  const auto eq = text.rfind('=');
+  if (eq == std::string::npos || eq == 0) throw InputError(field + " = " + text + ": " + rule);
+  ParameterAxis a;
+  a.path = text.substr(0, eq);
+  const std::string range = text.substr(eq + 1);
+  char* end = nullptr;
+  const char* p = range.c_str();
+  a.from = std::strtod(p, &end);
+  if (end == p || *end != ':') throw InputError(field + " = " + text + ": " + rule);
+  p = end + 1;
+  a.to = std::strtod(p, &end);
+  if (end == p || *end != ':') throw InputError(field + " = " + text + ": " + rule);
+  p = end + 1;
+  const long n = std::strtol(p, &end, 10);
+  if (end == p || *end != '\0') throw InputError(field + " = " + text + ": " + rule);
+  check_input(std::isfinite(a.from) && std::isfinite(a.to) && a.from < a.to, field, text,
+              "the range must be finite, not empty and not reversed (FROM < TO)");
+  check_input(n >= 2 && n <= 100000, field, text, "COUNT must be in [2, 100000]");
+  a.count = static_cast<int>(n);
+  return a;
+}
+
+namespace {
+
+struct Sample {
+  bool ok = false;
+  Eigen::VectorXcd eigenvalues;
+  std::string failure;
+  // the eigenvalue of largest real part
+  std::complex<double> leading() const {
+    Eigen::Index k = 0;
+    eigenvalues.real().maxCoeff(&k);
+    return eigenvalues[k];
+  }
+};
+
+Sample sample_at(const ScenarioAt& scenario_at, double value, double time) {
+  Sample s;
+  try {
+    const Scenario scenario = scenario_at(value);
+    const Equilibrium eq = find_equilibrium(scenario, time);
+    s.eigenvalues = linearize(scenario, eq, time, {}).eigenvalues;
+    s.ok = s.eigenvalues.size() > 0;
+    if (!s.ok) s.failure = "no coordinate to linearise";
+  } catch (const SimulationError& e) {
+    s.failure = e.what();
+  }
+  return s;
+}
+
+}  // namespace
+
+StabilityAlong stability_along(const ScenarioAt& scenario_at,
+                               const ParameterAxis& axis,
+                               double time,
+                               double relative_tolerance) {
+  StabilityAlong out;
+  out.axis = axis;
+  out.values = axis.values();
+  std::vector<Sample> samples;
+  for (const double v : out.values) {
+    samples.push_back(sample_at(scenario_at, v, time));
+    const Sample& s = samples.back();
+    out.eigenvalues.push_back(s.ok ? s.eigenvalues : Eigen::VectorXcd());
+    out.leading_real_part.push_back(s.ok ? s.leading().real()
+                                         : std::numeric_limits<double>::quiet_NaN());
+    out.failures.push_back(s.failure);
+  }
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    if (!samples[i].ok || !samples[i + 1].ok) continue;
+    double a = out.values[i], b = out.values[i + 1];
+    double ra = out.leading_real_part[i], rb = out.leading_real_part[i + 1];
+    if ((ra < 0.0) == (rb < 0.0)) continue;
+    const bool stabilising = (rb < 0.0) == (a < b);  // stable at the larger value
+    Sample at_b = samples[i + 1];
+    // bisection keeps the bracket [a, b] with the sign change inside it
+    for (int k = 0; k < 200; ++k) {
+      const double scale = std::max({std::abs(a), std::abs(b), 1e-12});
+      if (std::abs(b - a) <= relative_tolerance * scale) break;
+      const double m = 0.5 * (a + b);
+      const Sample s = sample_at(scenario_at, m, time);
+      if (!s.ok) break;  // the equilibrium ends inside the bracket: keep what is known
+      const double rm = s.leading().real();
+      if ((rm < 0.0) == (ra < 0.0)) {
+        a = m;
+        ra = rm;
+      } else {
+        b = m;
+        rb = rm;
+        at_b = s;
+      }
+    }
+    StabilityCrossing c;
+    c.value = 0.5 * (a + b);
+    const std::complex<double> lead = at_b.leading();
+    // a pair crosses with a non-zero imaginary part; a real eigenvalue through zero has none
+    const bool pair = std::abs(lead.imag()) > 1e-6 * std::max(1.0, std::abs(lead));
+    c.kind = pair ? "flutter" : "divergence";
+    c.frequency = pair ? std::abs(lead.imag()) : 0.0;
+    c.stabilising = stabilising;
+    out.crossings.push_back(c);
+  }
+  return out;
+}
+
+nlohmann::json stability_along_json(const StabilityAlong& along) {
+  nlohmann::json j;
+  j["path"] = along.axis.path;
+  j["values"] = along.values;
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array(),
+                 lead = nlohmann::json::array(), failures = nlohmann::json::array();
+  for (std::size_t i = 0; i < along.values.size(); ++i) {
+    nlohmann::json r = nlohmann::json::array(), m = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < along.eigenvalues[i].size(); ++k) {
+      r.push_back(along.eigenvalues[i][k].real());
+      m.push_back(along.eigenvalues[i][k].imag());
+    }
+    re.push_back(r);
+    im.push_back(m);
+    lead.push_back(std::isfinite(along.leading_real_part[i])
+                       ? nlohmann::json(along.leading_real_part[i])
+                       : nlohmann::json());
+    failures.push_back(along.failures[i]);
+  }
+  j["eigenvalues_real"] = re;
+  j["eigenvalues_imag"] = im;
+  j["leading_real_part"] = lead;
+  j["no_equilibrium"] = failures;
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const StabilityCrossing& c : along.crossings) {
+    crossings.push_back({{"value", c.value},
+                         {"kind", c.kind},
+                         {"frequency_rad_s", c.frequency},
+                         {"direction", c.stabilising ? "stabilising" : "destabilising"}});
+  }
+  j["crossings"] = crossings;
+  return j;
+}
+
+}  // namespace sepdyn
