@@ -94,43 +94,48 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
 
 // ---- model and base ----------------------------------------------------------------------------
 
-// a dynamic drive's damping, stiffness and servo
-void parse_dynamic_drive(const Reader& r, BaseCoordinateSpec& c) {
-  c.damping = r.number("damping", 0.0, non_negative, "must be >= 0");
-  c.stiffness = r.number("stiffness", 0.0, non_negative, "must be >= 0");
-  if (auto s = r.optional_child("servo")) {
-    s->expect_keys({"gain", "kp", "ki", "kd"});
-    c.servo.gain = s->number("gain", std::nullopt, non_negative, "must be >= 0");
-    c.servo.kp = s->number("kp", 1.0, non_negative, "must be >= 0");
-    c.servo.ki = s->number("ki", 0.0, non_negative, "must be >= 0");
-    c.servo.kd = s->number("kd", 0.0, non_negative, "must be >= 0");
-  }
-}
-
-BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context& ctx) {
-  r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
+// A drive's fields after its mode: the profile and, if dynamic, its inertia, damping, stiffness
+// and servo (a prescribed one refuses those). A base coordinate's inertia is required (> 0: the
+// base frame has no mass of its own); a joint coordinate's adds to its bodies' (>= 0).
+BaseCoordinateSpec parse_drive(const Reader& r, Context& ctx, BaseMode mode, bool of_base) {
   BaseCoordinateSpec c;
-  c.axis = axis;
-  const std::string mode = r.choice("mode", {"prescribed", "dynamic"}, "prescribed");
-  c.mode = mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed;
+  c.mode = mode;
   c.profile =
       r.has("profile") ? parse_profile(r.child("profile"), ctx) : MotionProfile::constant(0.0);
   if (c.mode == BaseMode::Dynamic) {
-    c.inertia = r.number("inertia", std::nullopt, positive,
-                         "a dynamic base coordinate needs an inertia > 0");
-    parse_dynamic_drive(r, c);
+    c.inertia = of_base
+                    ? r.number("inertia", std::nullopt, positive,
+                               "a dynamic base coordinate needs an inertia > 0")
+                    : r.number("inertia", 0.0, non_negative, "must be >= 0 (added to its bodies')");
+    c.damping = r.number("damping", 0.0, non_negative, "must be >= 0");
+    c.stiffness = r.number("stiffness", 0.0, non_negative, "must be >= 0");
+    if (auto s = r.optional_child("servo")) {
+      s->expect_keys({"gain", "kp", "ki", "kd"});
+      c.servo.gain = s->number("gain", std::nullopt, non_negative, "must be >= 0");
+      c.servo.kp = s->number("kp", 1.0, non_negative, "must be >= 0");
+      c.servo.ki = s->number("ki", 0.0, non_negative, "must be >= 0");
+      c.servo.kd = s->number("kd", 0.0, non_negative, "must be >= 0");
+    }
   } else {
     for (const char* key : {"inertia", "damping", "stiffness", "servo"}) {
       if (r.has(key))
-        r.fail(key, "given", "only a dynamic base coordinate takes this (set mode: dynamic)");
+        r.fail(key, "given", "only a dynamic coordinate takes this (set mode: dynamic)");
     }
   }
   return c;
 }
 
+BaseCoordinateSpec parse_base_coordinate(const Reader& r, BaseAxis axis, Context& ctx) {
+  r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
+  const std::string mode = r.choice("mode", {"prescribed", "dynamic"}, "prescribed");
+  BaseCoordinateSpec c = parse_drive(
+      r, ctx, mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed, /*of_base=*/true);
+  c.axis = axis;
+  return c;
+}
+
 // A joint coordinate's drive, `drive: {xc: {mode, ...}}`: `prescribed` and `dynamic` as a base
-// coordinate's (a dynamic one's inertia, >= 0, adds to its bodies'); `free` (integrated from
-// the initial state, as with no drive) takes nothing else.
+// coordinate's; `free` (integrated from the initial state, as with no drive) takes nothing else.
 std::optional<BaseCoordinateSpec> parse_coordinate_drive(const Reader& r, Context& ctx) {
   r.expect_keys({"mode", "profile", "inertia", "damping", "stiffness", "servo"});
   const std::string mode = r.choice("mode", {"free", "prescribed", "dynamic"});
@@ -143,20 +148,8 @@ std::optional<BaseCoordinateSpec> parse_coordinate_drive(const Reader& r, Contex
     }
     return std::nullopt;
   }
-  BaseCoordinateSpec c;
-  c.mode = mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed;
-  c.profile =
-      r.has("profile") ? parse_profile(r.child("profile"), ctx) : MotionProfile::constant(0.0);
-  if (c.mode == BaseMode::Dynamic) {
-    c.inertia = r.number("inertia", 0.0, non_negative, "must be >= 0 (added to its bodies')");
-    parse_dynamic_drive(r, c);
-  } else {
-    for (const char* key : {"inertia", "damping", "stiffness", "servo"}) {
-      if (r.has(key))
-        r.fail(key, "given", "only a dynamic coordinate takes this (set mode: dynamic)");
-    }
-  }
-  return c;
+  return parse_drive(r, ctx, mode == "dynamic" ? BaseMode::Dynamic : BaseMode::Prescribed,
+                     /*of_base=*/false);
 }
 
 void add_base(ModelBuilder& b, const std::optional<Reader>& base, Context& ctx) {
