@@ -1,8 +1,11 @@
 #include "sepdyn/io/report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <string_view>
+#include <vector>
 
 #include "report_assets.hpp"
 
@@ -19,12 +22,6 @@ constexpr std::size_t kMaxFrames = 400;
 // draws a few hundred pixels, and rounded numbers print short (+ 0.0: no "-0")
 nlohmann::json point(const Vector2& p, double scale = 1e4) {
   return {std::round(p.x() * scale) / scale + 0.0, std::round(p.y() * scale) / scale + 0.0};
-}
-
-void replace(std::string& text, const std::string& marker, const std::string& with) {
-  const auto at = text.find(marker);
-  SEPDYN_DEMAND(at != std::string::npos);
-  text.replace(at, marker.size(), with);
 }
 
 std::string format(double v) {
@@ -223,18 +220,42 @@ std::string escape_html(const std::string& text) {
 std::string render_report(const nlohmann::json& data,
                           const std::string& title,
                           const std::string& columns) {
-  std::string page = report_assets::kTemplate;
-  replace(page, "/*UPLOT_CSS*/", report_assets::kUplotCss);
-  replace(page, "/*UPLOT_JS*/", report_assets::kUplotJs);
-  replace(page, "@TITLE@", escape_html(title));
   // keep "</script>" inside strings from closing the script element
   const auto script_safe = [](std::string json) {
     for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
       json.replace(at, 2, "<\\/");
     return json;
   };
-  replace(page, "/*SEPDYN_DATA*/", script_safe(data.dump()));
-  replace(page, "/*SEPDYN_COLUMNS*/", script_safe(columns));
+  const std::string css = report_assets::kUplotCss, js = report_assets::kUplotJs;
+  const std::string heading = escape_html(title), json = script_safe(data.dump()),
+                    table = script_safe(columns);
+  // the template's markers in the order they appear, each replaced once: the page is appended
+  // piece by piece (replacing in place would move the rest of it once per marker)
+  std::vector<std::pair<std::string_view, const std::string*>> markers = {
+      {"@TITLE@", &heading},
+      {"/*UPLOT_CSS*/", &css},
+      {"/*UPLOT_JS*/", &js},
+      {"/*SEPDYN_DATA*/", &json},
+      {"/*SEPDYN_COLUMNS*/", &table}};
+  const std::string_view page_template = report_assets::kTemplate;
+  std::vector<std::pair<std::size_t, std::size_t>> at;  // (position in the template, marker)
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    const std::size_t position = page_template.find(markers[m].first);
+    SEPDYN_DEMAND(position != std::string_view::npos);
+    at.emplace_back(position, m);
+  }
+  std::sort(at.begin(), at.end());
+  std::string page;
+  std::size_t size = page_template.size();
+  for (const auto& [marker, text] : markers) size += text->size();
+  page.reserve(size);
+  std::size_t from = 0;
+  for (const auto& [position, m] : at) {
+    page.append(page_template.substr(from, position - from));
+    page.append(*markers[m].second);
+    from = position + markers[m].first.size();
+  }
+  page.append(page_template.substr(from));
   return page;
 }
 
