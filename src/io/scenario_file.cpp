@@ -615,8 +615,11 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
                   "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting",
-                  "friction_check", "stop_when"});
+                  "friction_check", "stop_when", "max_samples"});
   o.start_time = s->number("start_time", 0.0);
+  o.max_samples = s->number(
+      "max_samples", 1e6, [](double v) { return v >= 1.0 && v <= 1e12; },
+      "must be in [1, 1e12] (samples a run may record; --allow-large lifts the limit)");
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
   o.output_interval = s->number("output_interval", 0.01, positive, "must be > 0 (s)");

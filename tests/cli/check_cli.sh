@@ -45,6 +45,9 @@ done
 "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set simulation.output_interval=1e-9 2> "$work/err5.txt"
 grep -q -- '--allow-large' "$work/err5.txt" || fail "the sample limit must name --allow-large: $(cat "$work/err5.txt")"
 [ -z "$(ls -A "$work/bad3" 2> /dev/null)" ] || fail "a refused run must leave its folder as it was: $(ls "$work/bad3")"
+# the limit is the scenario's own (simulation.max_samples)
+"$sepdyn" check "$src/examples/paper/case1.yaml" --set simulation.max_samples=500 > /dev/null 2> "$work/err7.txt"
+grep -q 'more than the limit of 500' "$work/err7.txt" || fail "simulation.max_samples sets the limit: $(cat "$work/err7.txt")"
 
 # results are never mixed: a folder with an earlier run's is refused (exit 2, naming --force);
 # --force removes sepdyn's own files only, and the default folder is out/<scenario name>
