@@ -376,6 +376,27 @@ TEST(DrivenCoordinates, ADynamicDriveAddsInertiaDampingAndStiffness) {
   }
 }
 
+// a loop of joints (each body's parent joined after it) and a wheel without a radius
+TEST(SubsystemErrors, ALoopOfJointsAndAWheelWithoutRadius) {
+  expect_error(
+      "subsystems:\n"
+      "  - name: pair\n"
+      "    bodies: [{name: a, mass: 1, inertia: 1}, {name: b, mass: 1, inertia: 1}]\n"
+      "    joints: [{type: revolute, parent: b, child: a, coordinate: qa},\n"
+      "             {type: revolute, parent: a, child: b, coordinate: qb}]\n",
+      "parent = 'b': must be the base or a body joined earlier");
+  for (const char* radius : {"0", "-0.1"}) {
+    expect_error(std::string("subsystems:\n"
+                             "  - name: disc\n"
+                             "    bodies: [{name: disc, mass: 1, inertia: 1}]\n"
+                             "    joints: [{type: floating, child: disc, coordinates: [x, y, a]}]\n"
+                             "    points: [{name: hub, body: disc, at: [0, 0]}]\n"
+                             "contacts: [{name: hub, point: hub, at: [0, 0], wheel: {radius: ") +
+                     radius + "}}]\n",
+                 "wheel.radius = " + std::string(radius) + ": a wheel's radius must be > 0");
+  }
+}
+
 TEST(DrivenCoordinates, BadDrivesNameTheFieldAndTheRule) {
   expect_error(driven_cart("{xc: {mode: free, profile: {type: constant, value: 1}}}"),
                "profile = given: a free coordinate has no drive");
