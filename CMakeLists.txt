@@ -18,6 +18,7 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)  # oneTBB: the sweep's worker pool
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # SLICOT (Fortran) solves the Riccati and Lyapunov equations; its shared library brings LAPACK

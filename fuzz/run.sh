@@ -7,6 +7,7 @@ set -euo pipefail
 fuzzer=$(realpath "$1") seconds=$2 work=$3
 root=$(cd "$(dirname "$0")/.." && pwd)
 rm -rf "$work" && mkdir -p "$work/corpus" "$work/seeds"
+work=$(cd "$work" && pwd)  # absolute: the fuzzer runs inside it
 cp "$root"/fuzz/corpus/* "$work/seeds/"
 for f in $(cd "$root/examples" && find . -name '*.yaml'); do cp "$root/examples/$f" "$work/seeds/${f//\//_}"; done
 cd "$work"

@@ -67,7 +67,9 @@ add_library(sepdyn
   analysis/lyapunov.cpp
   analysis/basin.cpp
   analysis/analysis_json.cpp
+  analysis/parameter_axis.cpp
   analysis/stability_along.cpp
+  analysis/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
@@ -75,4 +77,4 @@ target_link_libraries(sepdyn
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE sepdyn_options SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER ${SLICOT_LIBRARY})
+          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER ${SLICOT_LIBRARY} TBB::tbb)

@@ -41,6 +41,7 @@ set(SEPDYN_TESTS
   analysis/minimal_chart_test.cpp
   analysis/domain_of_attraction_test.cpp
   analysis/stability_along_test.cpp
+  analysis/sweep_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

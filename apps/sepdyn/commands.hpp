@@ -42,4 +42,16 @@ int analyze(const std::string& file,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options);
 
+struct SweepOptions {
+  std::vector<std::string> grid;     // PATH=FROM:TO:COUNT, one per axis
+  std::vector<std::string> metrics;  // COLUMN:min|max|final
+  int threads = 0;                   // 0: every core
+  bool resume = false, quiet = false;
+};
+
+int sweep(const std::string& file,
+          const OutputFolder& output,
+          const std::vector<std::string>& sets,
+          const SweepOptions& options);
+
 }  // namespace cli

@@ -107,6 +107,25 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--threads", an.threads, "basin map workers (default: every core)")
       ->check(CLI::NonNegativeNumber);
   analyze_cmd->add_flag("-q,--quiet", an.quiet, "no progress");
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "run a scenario over a grid of field values; one row of sweep.csv per run");
+  cli::SweepOptions sw;
+  sweep_cmd->add_option("file", file, "scenario file")->required();
+  sweep_cmd->add_option("-o,--output", output.path,
+                        "output folder (default: out/<scenario name>-sweep)");
+  sweep_cmd->add_flag("--force", output.force, "replace an earlier sweep's results in the folder");
+  sweep_cmd->add_option("--set", sets, "override a field for every run: key.path=value");
+  sweep_cmd
+      ->add_option("--grid", sw.grid,
+                   "an axis of the grid, PATH=FROM:TO:COUNT (any --set path; repeatable: the full "
+                   "grid of all axes is run)")
+      ->required();
+  sweep_cmd->add_option("--metrics", sw.metrics, "extra columns: COLUMN:min|max|final")
+      ->delimiter(',');
+  sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--resume", sw.resume, "skip the runs the folder's sweep.csv already has");
+  sweep_cmd->add_flag("-q,--quiet", sw.quiet, "no progress");
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
   try {
     app.parse(argc, argv);
@@ -129,6 +148,7 @@ int main(int argc, char** argv) {
     if (*check_cmd) return cli::check(file, sets, allow_large);
     if (*compare_cmd) return cli::compare(file, output, sets, grid, quiet);
     if (*analyze_cmd) return cli::analyze(file, output, sets, an);
+    if (*sweep_cmd) return cli::sweep(file, output, sets, sw);
     return cli::run(file, output, sets, quiet, allow_large);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";

@@ -14,20 +14,11 @@ namespace {
 
 constexpr std::size_t kBlockBytes = 1 << 16;
 
-// A header field as RFC 4180 has it: quoted (with its quotes doubled) when it holds a comma, a
-// quote or a line break, as it may in a name from a scenario file.
-std::string csv_field(const std::string& name) {
-  if (name.find_first_of(",\"\r\n") == std::string::npos) return name;
-  std::string out = "\"";
-  for (const char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 void append_header(const Trajectory& trajectory, std::string& out) {
   const auto& names = trajectory.names();
   for (std::size_t c = 0; c < names.size(); ++c) {
     if (c) out += ',';
-    out += csv_field(names[c]);
+    out += csv_quoted(names[c]);
   }
   out += '\n';
 }
@@ -45,6 +36,13 @@ void append_row(const Trajectory& trajectory, std::size_t row, std::string& out)
 }
 
 }  // namespace
+
+std::string csv_quoted(const std::string& field) {
+  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
+  std::string out = "\"";
+  for (const char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
 
 CsvStream::CsvStream(std::string path, const Trajectory& trajectory)
     : path_(std::move(path)), out_(path_, std::ios::binary) {

@@ -165,6 +165,26 @@ kill -KILL $pid 2> /dev/null && {
   [ "$(tail -c 1 "$partial" | od -An -c | tr -d ' ')" = '\n' ] || fail "the streamed CSV ends mid-row"
   grep -q '"running": true' "$work/kill/summary.json" || fail "a killed run's summary must say running"
 }
+# a sweep: Ctrl-C writes the runs finished (exit 130), --resume runs the rest, a folder that
+# holds a sweep is refused without --resume or --force
+"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 1 \
+  --set simulation.end_time=40 --grid controller.kp=300:500:400 > /dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -INT $pid
+{ wait $pid; } 2> /dev/null
+code=$?
+[ "$code" = 130 ] || fail "an interrupted sweep must exit 130, got $code"
+rows=$(($(wc -l < "$work/sweep/sweep.csv") - 1))
+[ "$rows" -gt 0 ] && [ "$rows" -lt 400 ] || fail "the interrupted sweep must keep its finished runs ($rows)"
+"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
+  --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1 || fail "resume"
+[ "$(($(wc -l < "$work/sweep/sweep.csv") - 1))" = 400 ] || fail "a resumed sweep must end with every run"
+[ "$(cut -d, -f1 "$work/sweep/sweep.csv" | tail -n +2 | sort -n | uniq | wc -l)" = 400 ] || fail "each run once"
+"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
+  > /dev/null 2>&1
+[ $? = 2 ] || fail "a folder with a sweep must be refused without --resume or --force"
+
 # every usage error is exit 2 (not CLI11's own codes); --help is exit 0
 for args in "run --bogus" "frob" "" "analyze --design nope" "check" "run -o"; do
   "$sepdyn" $args > /dev/null 2>&1

@@ -12,20 +12,10 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "sepdyn/analysis/parameter_axis.hpp"
 #include "sepdyn/sim/scenario.hpp"
 
 namespace sepdyn {
-
-/// `PATH=a:b:n` of `sepdyn analyze --along`: n >= 2 values from a to b (a < b).
-struct ParameterAxis {
-  std::string path;
-  double from = 0.0, to = 0.0;
-  int count = 0;
-  std::vector<double> values() const;
-};
-
-/// Parses `PATH=a:b:n`; throws InputError naming `field` (the option) otherwise.
-ParameterAxis parse_parameter_axis(const std::string& field, const std::string& text);
 
 /// Where the leading real part changes sign between two values.
 struct StabilityCrossing {

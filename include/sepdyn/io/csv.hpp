@@ -35,6 +35,10 @@ class CsvStream {
   std::size_t rows_written_ = 0;
 };
 
+/// A field as RFC 4180 has it: quoted (its quotes doubled) when it holds a comma, a quote or a
+/// line break.
+std::string csv_quoted(const std::string& field);
+
 /// Writes the trajectory as CSV to a stream.
 void write_csv(const Trajectory& trajectory, std::ostream& out);
 /// Writes the trajectory as CSV to a file; throws InputError if it cannot be written.

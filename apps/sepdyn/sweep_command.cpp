@@ -1,0 +1,108 @@
+// sepdyn sweep: one scenario over a grid of field values, the runs on a worker pool, one row of
+// sweep.csv each.
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+
+#include "command_support.hpp"
+#include "commands.hpp"
+
+#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/common/error.hpp"
+
+namespace cli {
+namespace {
+
+std::atomic<bool> sweep_interrupted{false};
+volatile std::sig_atomic_t sweep_signal = 0;
+extern "C" void on_sweep_interrupt(int signal) {
+  sweep_signal = signal;
+  sweep_interrupted.store(true);
+}
+
+}  // namespace
+
+int sweep(const std::string& file,
+          const OutputFolder& output,
+          const std::vector<std::string>& sets,
+          const SweepOptions& options) {
+  if (file.empty()) throw sepdyn::InputError("sweep: a scenario file is required");
+  sepdyn::SweepSpec spec;
+  spec.file = file;
+  spec.sets = sets;
+  spec.threads = options.threads;
+  for (const std::string& g : options.grid)
+    spec.grid.push_back(sepdyn::parse_parameter_axis("--grid", g));
+  for (const std::string& m : options.metrics)
+    spec.metrics.push_back(sepdyn::parse_sweep_metric("--metrics", m));
+  const sepdyn::ScenarioFile scenario = load(file, sets);
+  // --resume continues the folder's sweep.csv; otherwise the folder must be free (or --force)
+  OutputFolder folder = output;
+  std::string out_dir =
+      folder.path.empty() ? "out/" + scenario.scenario.name + "-sweep" : folder.path;
+  const std::string csv = out_dir + "/sweep.csv";
+  std::set<std::size_t> done;
+  if (options.resume) {
+    std::filesystem::create_directories(out_dir);
+    done = sepdyn::runs_in_sweep_csv(csv);
+  } else {
+    folder.path = out_dir;
+    out_dir = results_folder(folder, scenario, "-sweep");
+    std::error_code ignored;
+    if (folder.force) std::filesystem::remove(csv, ignored);
+    if (std::filesystem::exists(csv)) {
+      throw sepdyn::InputError("output folder '" + out_dir +
+                               "': holds an earlier sweep (sweep.csv); pass --resume to continue "
+                               "it or --force to replace it");
+    }
+  }
+  spec.interrupt = &sweep_interrupted;
+  std::signal(SIGINT, on_sweep_interrupt);
+  std::signal(SIGTERM, on_sweep_interrupt);
+  const std::size_t total = sepdyn::sweep_size(spec);
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex print;
+  std::size_t first_done = done.size();
+  const bool terminal = isatty(2);
+  const auto progress = [&](std::size_t n, std::size_t all) {
+    if (options.quiet) return;
+    std::lock_guard<std::mutex> lock(print);
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = s > 0 ? static_cast<double>(n - first_done) / s : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(all - n) / rate : 0.0;
+    if (terminal) {
+      std::fprintf(stderr, "\rsepdyn: sweep %zu / %zu runs, %.1f runs/s, %.0f s left   ", n, all,
+                   rate, eta);
+      if (n == all) std::fprintf(stderr, "\n");
+    } else if (n == all || (n * 10) / all != ((n - 1) * 10) / all) {
+      std::fprintf(stderr, "sepdyn: sweep %zu / %zu runs, %.1f runs/s, %.0f s left\n", n, all, rate,
+                   eta);
+    }
+  };
+  const std::vector<sepdyn::SweepRow> rows = sepdyn::run_sweep(spec, done, progress);
+  if (terminal && !options.quiet && done.size() + rows.size() < total) std::fprintf(stderr, "\n");
+  const bool append = options.resume && !done.empty();
+  sepdyn::write_sweep_csv(spec, rows, csv, append);
+  std::size_t failed = 0;
+  for (const auto& r : rows) failed += r.status == "failed" || r.status == "invalid";
+  std::printf("sweep: %zu runs of %zu written to %s (%zu failed or invalid%s)\n", rows.size(),
+              total, csv.c_str(), failed,
+              done.empty() ? "" : (", " + std::to_string(done.size()) + " done before").c_str());
+  if (sweep_interrupted.load()) {
+    std::cerr << "sepdyn: sweep interrupted by signal " << sweep_signal << "; the " << rows.size()
+              << " runs finished are in " << csv << " (continue with --resume)\n";
+    return 128 + static_cast<int>(sweep_signal);
+  }
+  return kOk;
+}
+
+}  // namespace cli

@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// Many runs of one scenario over a grid of field values (`sepdyn sweep`): each run's status and
+/// metrics as one row of sweep.csv, the runs spread over a oneTBB worker pool. A failing run is
+/// a row, not the end of the sweep.
+
+#include <atomic>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sepdyn/analysis/parameter_axis.hpp"
+
+namespace sepdyn {
+
+/// A column of a run's time series to report: its `min`, `max` or `final` value
+/// (`--metrics th1:max,foot2.normal:min`).
+struct SweepMetric {
+  std::string column, statistic;
+  std::string name() const { return column + ":" + statistic; }
+};
+
+/// Parses `COLUMN:min|max|final`; throws InputError naming `field`.
+SweepMetric parse_sweep_metric(const std::string& field, const std::string& text);
+
+struct SweepSpec {
+  std::string file;                  ///< the scenario file
+  std::vector<std::string> sets;     ///< --set overrides applied to every run
+  std::vector<ParameterAxis> grid;   ///< the full grid of their values, first axis slowest
+  std::vector<SweepMetric> metrics;  ///< extra columns
+  int threads = 0;                   ///< workers (0: every core)
+  const std::atomic<bool>* interrupt = nullptr;  ///< stops the sweep: runs not done are left out
+};
+
+/// One run of the sweep.
+struct SweepRow {
+  std::size_t run = 0;            ///< its index in the grid (row-major, first axis slowest)
+  std::vector<double> values;     ///< the grid's values for it
+  std::string set;                ///< the exact `--set` arguments that reproduce it alone
+  std::string status;             ///< completed, stopped (a stop_when), failed, invalid
+  std::string message;            ///< why it failed or was invalid
+  double end_time = 0.0;          ///< s, the last sample's time
+  double first_event_time = 0.0;  ///< s (NaN: none)
+  std::string first_event;        ///< "<contact> <kind>"
+  double min_normal = 0.0;        ///< N, over every contact (NaN: none)
+  double friction_needed = 0.0;   ///< the largest over every contact (NaN: none)
+  double energy_residual = 0.0;   ///< J, the largest |residual| of the work-energy balance
+  double wall_time = 0.0;         ///< s
+  std::vector<double> metrics;    ///< SweepSpec::metrics, in order (NaN: not recorded)
+};
+
+/// Rows in grid order; runs in `done` (indices) are skipped, and runs an interrupt stopped are
+/// left out. `progress(done, total)` is called after each run, from the worker that finished it.
+/// Throws InputError when every run is invalid (a grid path that does not exist, an unknown
+/// metric column), with the first run's message.
+std::vector<SweepRow> run_sweep(const SweepSpec& spec,
+                                const std::set<std::size_t>& done = {},
+                                const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Number of runs in the grid.
+std::size_t sweep_size(const SweepSpec& spec);
+
+/// Writes sweep.csv: run, the grid's paths, status and the metrics, the message and the set.
+/// `append` adds the rows after an existing file's (its header kept).
+void write_sweep_csv(const SweepSpec& spec,
+                     const std::vector<SweepRow>& rows,
+                     const std::string& path,
+                     bool append);
+
+/// The run indices an earlier sweep.csv holds (for --resume); empty if it does not exist.
+std::set<std::size_t> runs_in_sweep_csv(const std::string& path);
+
+}  // namespace sepdyn

@@ -1,0 +1,203 @@
+#include "sepdyn/analysis/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/io/csv.hpp"
+#include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/summary.hpp"
+
+namespace sepdyn {
+
+SweepMetric parse_sweep_metric(const std::string& field, const std::string& text) {
+  const auto colon = text.rfind(':');
+  const std::string statistic = colon == std::string::npos ? "" : text.substr(colon + 1);
+  if (colon == std::string::npos || colon == 0 ||
+      (statistic != "min" && statistic != "max" && statistic != "final")) {
+    throw InputError(field + " = " + text + ": expected COLUMN:min, COLUMN:max or COLUMN:final");
+  }
+  return {text.substr(0, colon), statistic};
+}
+
+std::size_t sweep_size(const SweepSpec& spec) {
+  std::size_t n = 1;
+  for (const ParameterAxis& a : spec.grid) n *= static_cast<std::size_t>(a.count);
+  return n;
+}
+
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
+std::string number_text(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// the grid's values of run `index` (row-major: the last axis fastest)
+std::vector<double> grid_values(const SweepSpec& spec, std::size_t index) {
+  std::vector<double> values(spec.grid.size());
+  for (std::size_t a = spec.grid.size(); a-- > 0;) {
+    const auto n = static_cast<std::size_t>(spec.grid[a].count);
+    values[a] = spec.grid[a].values()[index % n];
+    index /= n;
+  }
+  return values;
+}
+
+SweepRow sweep_run(const SweepSpec& spec, std::size_t index) {
+  SweepRow row;
+  row.run = index;
+  row.values = grid_values(spec, index);
+  std::vector<std::string> sets = spec.sets;
+  for (std::size_t a = 0; a < spec.grid.size(); ++a) {
+    sets.push_back(spec.grid[a].path + "=" + number_text(row.values[a]));
+    if (a) row.set += ' ';
+    row.set.append("--set ").append(sets.back());
+  }
+  row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
+  row.metrics.assign(spec.metrics.size(), kNone);
+  try {
+    ScenarioFile file = load_scenario(spec.file, sets);
+    file.scenario.simulation.interrupt = spec.interrupt;
+    const SimulationResult r = run(file.scenario);
+    row.wall_time = r.wall_time;
+    row.status = r.completed ? (r.stopped_by.empty() ? "completed" : "stopped") : "failed";
+    if (r.interrupted) row.status = "interrupted";
+    row.message = r.completed ? r.stopped_by : r.error;
+    const Trajectory& tr = r.trajectory;
+    if (tr.num_rows() > 0) row.end_time = tr.at(tr.num_rows() - 1, 0);
+    if (!r.events.empty()) {
+      row.first_event_time = r.events.front().time;
+      row.first_event = r.events.front().contact + " " + to_string(r.events.front().kind);
+    }
+    const nlohmann::json summary = make_summary(file, r);
+    if (summary.contains("contacts")) {
+      for (const auto& [name, c] : summary["contacts"].items()) {
+        if (c.contains("min_normal_N") && c["min_normal_N"].is_number()) {
+          const double v = c["min_normal_N"].get<double>();
+          row.min_normal = std::isnan(row.min_normal) ? v : std::min(row.min_normal, v);
+        }
+        if (c.contains("friction_needed") && c["friction_needed"].is_number()) {
+          const double v = c["friction_needed"].get<double>();
+          row.friction_needed =
+              std::isnan(row.friction_needed) ? v : std::max(row.friction_needed, v);
+        }
+      }
+    }
+    if (summary.contains("energy") && summary["energy"].contains("max_abs_residual_J"))
+      row.energy_residual = summary["energy"]["max_abs_residual_J"].get<double>();
+    for (std::size_t m = 0; m < spec.metrics.size() && tr.num_rows() > 0; ++m) {
+      const std::vector<double> series = tr.series(spec.metrics[m].column);
+      const std::string& stat = spec.metrics[m].statistic;
+      double v = stat == "final" ? series.back() : series.front();
+      for (const double x : series)
+        v = stat == "min" ? std::min(v, x) : stat == "max" ? std::max(v, x) : v;
+      row.metrics[m] = v;
+    }
+  } catch (const InputError& e) {
+    row.status = "invalid";
+    row.message = e.what();
+  }
+  return row;
+}
+
+std::string field_text(double v) {
+  return std::isnan(v) ? "" : number_text(v);
+}
+
+}  // namespace
+
+std::vector<SweepRow> run_sweep(const SweepSpec& spec,
+                                const std::set<std::size_t>& done,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  check_input(!spec.grid.empty(), "--grid", "none", "give at least one PATH=FROM:TO:COUNT");
+  const std::size_t total = sweep_size(spec);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < total; ++i)
+    if (!done.count(i)) todo.push_back(i);
+  std::vector<SweepRow> rows(todo.size());
+  std::vector<char> finished(todo.size(), 0);
+  std::atomic<std::size_t> count{0};
+  const int threads = spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency();
+  oneapi::tbb::task_arena arena(threads);
+  arena.execute([&] {
+    // one run per task: runs differ in length, so the pool balances them as they finish
+    oneapi::tbb::parallel_for(
+        oneapi::tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+        [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t k = range.begin(); k != range.end(); ++k) {
+            if (spec.interrupt && spec.interrupt->load()) return;
+            rows[k] = sweep_run(spec, todo[k]);
+            if (rows[k].status == "interrupted") return;
+            finished[k] = 1;
+            const std::size_t n = ++count;
+            if (progress) progress(n + done.size(), total);
+          }
+        },
+        oneapi::tbb::simple_partitioner());
+  });
+  std::vector<SweepRow> out;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (finished[k]) out.push_back(std::move(rows[k]));
+  // a grid path or a metric column that does not exist makes every run invalid: that is the
+  // sweep's input error, not a table of failures
+  const bool all_invalid =
+      std::all_of(out.begin(), out.end(), [](const SweepRow& r) { return r.status == "invalid"; });
+  if (!out.empty() && all_invalid && out.size() == todo.size())
+    throw InputError("every run of the sweep is invalid; the first: " + out.front().message);
+  return out;
+}
+
+void write_sweep_csv(const SweepSpec& spec,
+                     const std::vector<SweepRow>& rows,
+                     const std::string& path,
+                     bool append) {
+  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
+  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
+  if (!append) {
+    out << "run";
+    for (const ParameterAxis& a : spec.grid) out << ',' << csv_quoted(a.path);
+    out << ",status,end_time_s,first_event_time_s,first_event,min_normal_N,friction_needed,"
+           "energy_residual_J,wall_time_s";
+    for (const SweepMetric& m : spec.metrics) out << ',' << csv_quoted(m.name());
+    out << ",message,set\n";
+  }
+  for (const SweepRow& r : rows) {
+    out << r.run;
+    for (const double v : r.values) out << ',' << number_text(v);
+    out << ',' << r.status << ',' << field_text(r.end_time) << ',' << field_text(r.first_event_time)
+        << ',' << csv_quoted(r.first_event) << ',' << field_text(r.min_normal) << ','
+        << field_text(r.friction_needed) << ',' << field_text(r.energy_residual) << ','
+        << field_text(r.wall_time);
+    for (const double v : r.metrics) out << ',' << field_text(v);
+    out << ',' << csv_quoted(r.message.substr(0, 200)) << ',' << csv_quoted(r.set) << '\n';
+  }
+  if (!out) throw InputError("output file '" + path + "': write failed");
+}
+
+std::set<std::size_t> runs_in_sweep_csv(const std::string& path) {
+  std::set<std::size_t> runs;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return runs;  // no file, or only a header
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma == 0 || comma == std::string::npos) continue;
+    const std::string index = line.substr(0, comma);
+    if (index.find_first_not_of("0123456789") != std::string::npos) continue;
+    runs.insert(static_cast<std::size_t>(std::stoull(index)));
+  }
+  return runs;
+}
+
+}  // namespace sepdyn

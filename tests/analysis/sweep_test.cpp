@@ -1,0 +1,144 @@
+// Sweeps: each row is the run it names (run alone with its `set`, it gives the same numbers), the
+// rows do not depend on the number of workers, a failing or invalid run is a row, and a resumed
+// sweep ends with the table a whole one gives.
+
+#include "sepdyn/analysis/sweep.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/io/scenario_file.hpp"
+
+namespace sepdyn {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+const std::string kCase1 = std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case1.yaml";
+
+SweepSpec case1_grid(int threads) {
+  SweepSpec spec;
+  spec.file = kCase1;
+  spec.sets = {"simulation.end_time=2"};
+  spec.grid = {parse_parameter_axis("--grid", "controller.kp=100:700:3"),
+               parse_parameter_axis("--grid", "controller.kd=20:40:2")};
+  spec.metrics = {parse_sweep_metric("--metrics", "th1:max"),
+                  parse_sweep_metric("--metrics", "foot2.normal:min")};
+  spec.threads = threads;
+  return spec;
+}
+
+std::vector<std::string> split_set(const std::string& set) {
+  std::vector<std::string> out;
+  std::istringstream in(set);
+  for (std::string word; in >> word;)
+    if (word != "--set") out.push_back(word);
+  return out;
+}
+
+TEST(Sweep, EachRowIsTheRunItsSetReproduces) {
+  const SweepSpec spec = case1_grid(2);
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const SweepRow& r = rows[i];
+    EXPECT_EQ(r.run, i) << "grid order";
+    // the first axis slowest: kp = 100, 100, 400, 400, 700, 700; kd = 20, 40, ...
+    EXPECT_EQ(r.values[0], 100.0 + 300.0 * static_cast<double>(i / 2));
+    EXPECT_EQ(r.values[1], i % 2 ? 40.0 : 20.0);
+    std::vector<std::string> sets = spec.sets;
+    for (const std::string& s : split_set(r.set)) sets.push_back(s);
+    const ScenarioFile alone = load_scenario(kCase1, sets);
+    const SimulationResult direct = run(alone.scenario);
+    ASSERT_EQ(r.status, direct.completed ? "completed" : "failed") << r.message;
+    const Trajectory& tr = direct.trajectory;
+    EXPECT_EQ(r.end_time, tr.at(tr.num_rows() - 1, 0));
+    double th1_max = -INFINITY, n2_min = INFINITY;
+    for (std::size_t k = 0; k < tr.num_rows(); ++k) {
+      th1_max = std::max(th1_max, tr.at(k, "th1"));
+      n2_min = std::min(n2_min, tr.at(k, "foot2.normal"));
+    }
+    EXPECT_EQ(r.metrics[0], th1_max) << r.set;
+    EXPECT_EQ(r.metrics[1], n2_min) << r.set;
+    if (!direct.events.empty()) {
+      EXPECT_EQ(r.first_event_time, direct.events.front().time);
+    }
+  }
+}
+
+TEST(Sweep, TheRowsDoNotDependOnTheNumberOfWorkers) {
+  const std::vector<SweepRow> one = run_sweep(case1_grid(1)), two = run_sweep(case1_grid(2));
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].set, two[i].set);
+    EXPECT_EQ(one[i].metrics, two[i].metrics);
+    EXPECT_EQ(one[i].energy_residual, two[i].energy_residual);
+  }
+}
+
+TEST(Sweep, AFailingOrInvalidRunIsARowAndTheSweepGoesOn) {
+  SweepSpec spec = case1_grid(2);
+  spec.grid = {parse_parameter_axis("--grid", "simulation.rtol=-1:1:3")};
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].status, "invalid");
+  EXPECT_THAT(rows[0].message, HasSubstr("simulation.rtol = -1: must be > 0"));
+  EXPECT_EQ(rows[2].status, "completed");
+  spec.grid = {parse_parameter_axis("--grid", "simulation.max_steps=1:2:2")};
+  for (const SweepRow& r : run_sweep(spec)) {
+    EXPECT_EQ(r.status, "failed");
+    EXPECT_THAT(r.message, HasSubstr("steps"));
+  }
+  // a path that does not exist makes every run invalid: the sweep's own input error
+  spec.grid = {parse_parameter_axis("--grid", "controller.kpp=1:2:2")};
+  EXPECT_THAT([&] { run_sweep(spec); },
+              ThrowsMessage<InputError>(HasSubstr("every run of the sweep is invalid")));
+  EXPECT_THAT([] { parse_sweep_metric("--metrics", "th1:median"); },
+              ThrowsMessage<InputError>(HasSubstr("expected COLUMN:min, COLUMN:max")));
+}
+
+TEST(Sweep, AResumedSweepEndsWithTheWholeSweepsTable) {
+  const SweepSpec spec = case1_grid(2);
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_sweep_test";
+  std::filesystem::create_directories(dir);
+  const std::string whole = (dir / "whole.csv").string(), part = (dir / "part.csv").string();
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  write_sweep_csv(spec, rows, whole, false);
+  // an interrupted sweep: its first four rows
+  write_sweep_csv(spec, {rows.begin(), rows.begin() + 4}, part, false);
+  const std::set<std::size_t> done = runs_in_sweep_csv(part);
+  EXPECT_EQ(done, (std::set<std::size_t>{0, 1, 2, 3}));
+  const std::vector<SweepRow> rest = run_sweep(spec, done);
+  ASSERT_EQ(rest.size(), 2u);
+  write_sweep_csv(spec, rest, part, true);
+  const auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    std::string t = s.str();
+    // the wall times differ between runs: compare every other column
+    std::string out;
+    std::istringstream lines(t);
+    for (std::string line; std::getline(lines, line);) {
+      std::vector<std::string> f;
+      std::istringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      if (f.size() > 10) f[10] = "";
+      for (const auto& c : f) out += c + ",";
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(text(part), text(whole));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sepdyn
