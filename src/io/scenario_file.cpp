@@ -34,9 +34,10 @@ struct Context {
 // ---- motion profiles -------------------------------------------------------------------------
 
 MotionProfile parse_profile(const Reader& r, Context& ctx) {
-  r.expect_keys({"type", "of", "initial", "value", "rate", "amplitude", "angular_frequency",
-                 "frequency", "phase", "offset", "from", "to", "start", "duration", "file", "time",
-                 "values", "terms", "coefficients"});
+  r.expect_keys(
+      {"type",      "of",    "initial", "value", "rate",         "amplitude",  "angular_frequency",
+       "frequency", "phase", "offset",  "from",  "to",           "start",      "duration",
+       "file",      "time",  "values",  "terms", "coefficients", "max_file_mb"});
   const std::string type = r.choice(
       "type", {"constant", "constant_rate", "polynomial", "sine", "smooth_ramp", "table", "sum"});
   const std::string of = r.choice("of", {"value", "rate"}, "value");
@@ -68,7 +69,12 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
       if (r.has("file")) {
         std::filesystem::path file = r.text("file");
         if (file.is_relative()) file = std::filesystem::path(ctx.directory) / file;
-        p = MotionProfile::table_from_csv(file.string());
+        // the size limit guards against a wrong path (a device, a huge log); a real table may
+        // lift it
+        const double mb = r.number(
+            "max_file_mb", static_cast<double>(MotionProfile::kMaxTableBytes) / 1e6,
+            [](double v) { return v > 0.0 && v <= 1e6; }, "must be in (0, 1e6] (MB)");
+        p = MotionProfile::table_from_csv(file.string(), static_cast<std::uintmax_t>(mb * 1e6));
       } else {
         p = MotionProfile::table(r.numbers("time"), r.numbers("values"), r.path());
       }

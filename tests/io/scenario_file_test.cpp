@@ -4,6 +4,8 @@
 #include "sepdyn/io/scenario_file.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "support/test_models.hpp"
@@ -272,6 +274,34 @@ simulation: {end_time: 0.1}
   const std::string page = render_report(nlohmann::json::object(), "</title><script>x</script>");
   EXPECT_NE(page.find("&lt;/title&gt;&lt;script&gt;x&lt;/script&gt;"), std::string::npos);
   EXPECT_EQ(page.find("<script>x</script>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// a table file's size limit (64 MB) guards against a wrong path; `max_file_mb` lifts or lowers it
+TEST(ScenarioFileErrors, ATableFilesSizeLimitIsTheScenarios) {
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_table_limit_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "spin.csv") << "0,0\n1,1\n2,4\n";
+  const std::string base = std::string(kCase1);
+  const auto with_table = [&](const std::string& extra) {
+    std::string text = base;
+    const std::string from = "profile: {type: constant_rate, rate: 1.0}";
+    text.replace(text.find(from), from.size(),
+                 "profile: {type: table, file: spin.csv" + extra + "}");
+    return text;
+  };
+  const std::string source = (dir / "case.yaml").string();
+  EXPECT_NO_THROW(parse_scenario(with_table(""), source));
+  EXPECT_THAT([&] { parse_scenario(with_table(", max_file_mb: 0.000005"), source); },
+              ThrowsMessage<InputError>(HasSubstr("more than the limit of 5")));
+  EXPECT_THAT([&] { parse_scenario(with_table(", max_file_mb: 0"), source); },
+              ThrowsMessage<InputError>(HasSubstr("max_file_mb = 0: must be in (0, 1e6] (MB)")));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
