@@ -1,6 +1,7 @@
 #include "command_support.hpp"
 
 #include <cctype>
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,25 @@
 #include "sepdyn/io/run_outputs.hpp"
 
 namespace cli {
+namespace {
+std::atomic<bool> interrupted{false};
+volatile std::sig_atomic_t signal_received = 0;
+extern "C" void on_interrupt(int signal) {
+  signal_received = signal;
+  interrupted.store(true);
+}
+static_assert(std::atomic<bool>::is_always_lock_free);
+}  // namespace
+
+const std::atomic<bool>& handle_interrupts() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  return interrupted;
+}
+
+int interrupting_signal() {
+  return static_cast<int>(signal_received);
+}
 
 sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides) {
   if (file.empty()) {

@@ -1,6 +1,7 @@
 #pragma once
 // What every sepdyn command shares: exit codes, loading a scenario, progress on stderr.
 
+#include <atomic>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -33,6 +34,12 @@ struct OutputFolder {
 std::string results_folder(const OutputFolder& folder,
                            const sepdyn::ScenarioFile& scenario,
                            const char* suffix);
+
+// SIGINT and SIGTERM from now on set the returned flag (a lock-free atomic, safe to set in a
+// handler) instead of ending the process: the command stops its work and writes what it has
+const std::atomic<bool>& handle_interrupts();
+// the signal that set it (0: none)
+int interrupting_signal();
 
 // prints progress on stderr once a run has taken more than a second
 class Progress {

@@ -1,5 +1,3 @@
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -10,19 +8,6 @@
 #include "sepdyn/sim/simulate.hpp"
 
 namespace cli {
-namespace {
-
-// SIGINT and SIGTERM end the run within its next step; the outputs are then written as usual,
-// marked interrupted (a lock-free atomic is safe to set in a handler)
-std::atomic<bool> interrupted{false};
-volatile std::sig_atomic_t interrupting_signal = 0;
-extern "C" void on_interrupt(int signal) {
-  interrupting_signal = signal;
-  interrupted.store(true);
-}
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-}  // namespace
 
 int run(const std::string& file,
         const OutputFolder& output,
@@ -35,9 +20,9 @@ int run(const std::string& file,
   sepdyn::check_simulation_options(*scenario.scenario.system, scenario.scenario.simulation);
   const std::string out_dir = results_folder(output, scenario, "");
   // the handlers before the folder says "running", so that a signal from then on is handled
-  scenario.scenario.simulation.interrupt = &interrupted;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  // SIGINT and SIGTERM end the run within its next step; the outputs are then written as usual,
+  // marked interrupted
+  scenario.scenario.simulation.interrupt = &handle_interrupts();
   sepdyn::mark_run_started(scenario, out_dir);  // before the run, not after it
   // the rows go to disk as the run records them (timeseries.csv.partial until the end)
   const std::unique_ptr<sepdyn::CsvStream> csv = sepdyn::open_csv_stream(scenario, out_dir);
@@ -91,9 +76,9 @@ int run(const std::string& file,
                 result.stopped_by.c_str());
   }
   if (result.interrupted) {
-    std::cerr << "sepdyn: " << result.error << " by signal " << interrupting_signal
+    std::cerr << "sepdyn: " << result.error << " by signal " << interrupting_signal()
               << "; what was recorded is in " << out_dir << " (summary.json: interrupted)\n";
-    return 128 + static_cast<int>(interrupting_signal);
+    return 128 + interrupting_signal();
   }
   if (!result.completed) {
     std::cerr << "sepdyn: simulation failed " << result.error

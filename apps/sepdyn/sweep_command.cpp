@@ -3,9 +3,7 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,17 +17,6 @@
 #include "sepdyn/common/error.hpp"
 
 namespace cli {
-namespace {
-
-std::atomic<bool> sweep_interrupted{false};
-volatile std::sig_atomic_t sweep_signal = 0;
-extern "C" void on_sweep_interrupt(int signal) {
-  sweep_signal = signal;
-  sweep_interrupted.store(true);
-}
-
-}  // namespace
-
 int sweep(const std::string& file,
           const OutputFolder& output,
           const std::vector<std::string>& sets,
@@ -64,9 +51,7 @@ int sweep(const std::string& file,
                                "it or --force to replace it");
     }
   }
-  spec.interrupt = &sweep_interrupted;
-  std::signal(SIGINT, on_sweep_interrupt);
-  std::signal(SIGTERM, on_sweep_interrupt);
+  spec.interrupt = &handle_interrupts();
   const std::size_t total = sepdyn::sweep_size(spec);
   const auto start = std::chrono::steady_clock::now();
   std::mutex print;
@@ -97,10 +82,10 @@ int sweep(const std::string& file,
   std::printf("sweep: %zu runs of %zu written to %s (%zu failed or invalid%s)\n", rows.size(),
               total, csv.c_str(), failed,
               done.empty() ? "" : (", " + std::to_string(done.size()) + " done before").c_str());
-  if (sweep_interrupted.load()) {
-    std::cerr << "sepdyn: sweep interrupted by signal " << sweep_signal << "; the " << rows.size()
-              << " runs finished are in " << csv << " (continue with --resume)\n";
-    return 128 + static_cast<int>(sweep_signal);
+  if (spec.interrupt->load()) {
+    std::cerr << "sepdyn: sweep interrupted by signal " << interrupting_signal() << "; the "
+              << rows.size() << " runs finished are in " << csv << " (continue with --resume)\n";
+    return 128 + interrupting_signal();
   }
   return kOk;
 }
