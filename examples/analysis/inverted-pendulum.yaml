@@ -15,7 +15,7 @@ controller:
   gains: [{actuator: ankle, coordinate: th, kp: 943.9, kd: 313.5}]
   reference: {th: 0}
 initial:
-  q: {th: 0}   # the upright stance: each equilibrium search starts here
+  q: {th: 0}   # the upright stance: the first equilibrium search starts here
 simulation:
   end_time: 5
   output_interval: 0.01

@@ -16,6 +16,7 @@ namespace {
 
 struct Sample {
   bool ok = false;
+  Eigen::VectorXd q;  // the equilibrium
   Eigen::VectorXcd eigenvalues;
   std::string failure;
   // the eigenvalue of largest real part
@@ -26,11 +27,18 @@ struct Sample {
   }
 };
 
-Sample sample_at(const ScenarioAt& scenario_at, double value, double time) {
+// the equilibrium at `value`, searched from `start` (a neighbouring value's; empty: the
+// scenario's initial state), so that the branch the first value found is followed
+Sample sample_at(const ScenarioAt& scenario_at,
+                 double value,
+                 double time,
+                 const Eigen::VectorXd& start) {
   Sample s;
   try {
-    const Scenario scenario = scenario_at(value);
+    Scenario scenario = scenario_at(value);
+    if (start.size() == scenario.q0.size()) scenario.q0 = start;
     const Equilibrium eq = find_equilibrium(scenario, time);
+    s.q = eq.q;
     s.eigenvalues = linearize(scenario, eq, time, {}).eigenvalues;
     s.ok = s.eigenvalues.size() > 0;
     if (!s.ok) s.failure = "no coordinate to linearise";
@@ -50,8 +58,10 @@ StabilityAlong stability_along(const ScenarioAt& scenario_at,
   out.axis = axis;
   out.values = axis.values();
   std::vector<Sample> samples;
+  Eigen::VectorXd start;
   for (const double v : out.values) {
-    samples.push_back(sample_at(scenario_at, v, time));
+    samples.push_back(sample_at(scenario_at, v, time, start));
+    if (samples.back().ok) start = samples.back().q;
     const Sample& s = samples.back();
     out.eigenvalues.push_back(s.ok ? s.eigenvalues : Eigen::VectorXcd());
     out.leading_real_part.push_back(s.ok ? s.leading().real()
@@ -70,7 +80,7 @@ StabilityAlong stability_along(const ScenarioAt& scenario_at,
       const double scale = std::max({std::abs(a), std::abs(b), 1e-12});
       if (std::abs(b - a) <= relative_tolerance * scale) break;
       const double m = 0.5 * (a + b);
-      const Sample s = sample_at(scenario_at, m, time);
+      const Sample s = sample_at(scenario_at, m, time, at_b.q);
       if (!s.ok) break;  // the equilibrium ends inside the bracket: keep what is known
       const double rm = s.leading().real();
       if ((rm < 0.0) == (ra < 0.0)) {

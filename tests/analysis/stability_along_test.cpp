@@ -48,6 +48,16 @@ TEST(StabilityAlong, TheProportionalGainDivergesBelowMgh) {
   }
 }
 
+// continuation: started off the upright stance at kp = 0 (where the upright is the only
+// equilibrium near it), the search follows the upright branch, not the tilted equilibria
+// kp th = m g h sin(th) that appear just below m g h
+TEST(StabilityAlong, ContinuationFollowsTheUprightBranchFromATiltedStart) {
+  const ParameterAxis axis = parse_parameter_axis("--along", "controller.gains[0].kp=0:1000:11");
+  const StabilityAlong a = stability_along(along(axis.path, {"initial.q.th=0.05"}), axis, 0.0);
+  ASSERT_EQ(a.crossings.size(), 1u);
+  EXPECT_NEAR(a.crossings[0].value, kMass * kG * kHeight, 1e-6 * kMass * kG * kHeight);
+}
+
 TEST(StabilityAlong, TheDerivativeGainFluttersAtZeroWithTheUndampedFrequency) {
   const ParameterAxis axis = parse_parameter_axis("--along", "controller.gains[0].kd=-50:50:10");
   const StabilityAlong a = stability_along(along(axis.path), axis, 0.0);

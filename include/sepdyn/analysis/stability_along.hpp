@@ -38,10 +38,10 @@ struct StabilityAlong {
 /// `--set`).
 using ScenarioAt = std::function<Scenario(double value)>;
 
-/// The equilibrium at `time` at each value of `axis`, each searched from the scenario's initial
-/// state (so a branch that bifurcates is followed from that start, not by continuation). A
-/// value without an equilibrium is recorded, not fatal. Crossings are refined until the bracket is
-/// below `relative_tolerance` of the value (absolute near zero).
+/// The equilibrium at `time` at each value of `axis`: the first searched from the scenario's
+/// initial state, each next one from the previous value's (continuation, so the branch the
+/// first value found is followed). A value without an equilibrium is recorded, not fatal. Crossings
+/// are refined until the bracket is below `relative_tolerance` of the value (absolute near zero).
 StabilityAlong stability_along(const ScenarioAt& scenario_at,
                                const ParameterAxis& axis,
                                double time,
