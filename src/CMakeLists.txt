@@ -47,6 +47,7 @@ add_library(sepdyn
   sim/rk4_integrator.cpp
   sim/trajectory.cpp
   sim/simulate.cpp
+  sim/state_history.cpp
   sim/paper_cases.cpp
   sim/initial_state.cpp
   sim/mode_switching.cpp
@@ -69,6 +70,7 @@ add_library(sepdyn
   analysis/analysis_json.cpp
   analysis/parameter_axis.cpp
   analysis/stability_along.cpp
+  analysis/delay_stability.cpp
   analysis/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )

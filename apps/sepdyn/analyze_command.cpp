@@ -10,6 +10,7 @@
 #include "commands.hpp"
 
 #include "sepdyn/analysis/analysis_json.hpp"
+#include "sepdyn/analysis/delay_stability.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/stability_along.hpp"
 #include "sepdyn/common/error.hpp"
@@ -186,6 +187,40 @@ int analyze_along(const std::string& file,
                         options.quiet);
 }
 
+// delayed feedback: the delay margin, printed and as analysis.json's `delay`
+nlohmann::json analyze_delays(const sepdyn::Linearization& lin, const AnalyzeOptions& options) {
+  const sepdyn::DelayedSystem d = lin.delayed();
+  const double longest = d.longest_delay();
+  const double reach = options.delay_max > 0.0 ? options.delay_max : 5.0 * longest;
+  const sepdyn::DelayMargin m = sepdyn::delay_margin(d, reach / longest);
+  nlohmann::json j;
+  j["delays_s"] = lin.delays;
+  j["A_present"] = sepdyn::matrix_json(lin.A_present);
+  j["A_delayed"] = nlohmann::json::array();
+  for (const auto& a : lin.A_delayed) j["A_delayed"].push_back(sepdyn::matrix_json(a));
+  j["stable_without_delay"] = m.stable_without_delay;
+  j["scanned_to_s"] = m.max_scanned_delay;
+  if (m.found) {
+    j["delay_margin_s"] = m.delay;
+    j["delay_margin_scale"] = m.scale;
+    j["crossing_frequency_rad_s"] = m.frequency;
+    std::printf(
+        "delayed feedback (delays %s s): delay margin %.6g s (the delays x %.6g), crossing at "
+        "%.6g rad/s\n",
+        nlohmann::json(lin.delays).dump().c_str(), m.delay, m.scale, m.frequency);
+  } else {
+    j["delay_margin_s"] = nullptr;
+    j["crossing_frequency_rad_s"] = nullptr;
+    if (!m.stable_without_delay) {
+      std::printf("delayed feedback: unstable even without the delays: no delay margin\n");
+    } else {
+      std::printf("delayed feedback: stable for every delay up to %.6g s (--delay-max)\n",
+                  m.max_scanned_delay);
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 int analyze(const std::string& file,
@@ -212,9 +247,10 @@ int analyze(const std::string& file,
   print_equilibrium(s, eq);
   print_stability(lin, st);
   nlohmann::json json = sepdyn::analysis_json(s.scenario, eq, lin, st);
+  if (!lin.delays.empty()) json["delay"] = analyze_delays(lin, options);
   const sepdyn::MinimalChart chart(s.scenario, eq.q, t);
   std::optional<sepdyn::LyapunovEstimate> lyapunov;
-  if (st.stable) {
+  if (st.stable && lin.delays.empty()) {  // a quadratic form of z(t) alone proves nothing delayed
     lyapunov = sepdyn::estimate_domain_of_attraction(chart, lin.A);
     std::printf(
         "Lyapunov estimate of the domain of attraction: z'Pz <= %.4g (A'P + PA = -I), bounded "

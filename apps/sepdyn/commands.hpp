@@ -34,6 +34,7 @@ struct AnalyzeOptions {
   double basin_horizon = 0.0;    // s (0: from the predicted settling time)
   int threads = 0;               // basin map workers (0: every hardware thread)
   std::string along;             // "PATH=a:b:n": stability along a parameter instead
+  double delay_max = 0.0;        // s: the delay margin's scan (0: 5x the longest delay)
   bool quiet = false;
 };
 

@@ -104,6 +104,11 @@ int main(int argc, char** argv) {
                           "stability along a parameter, PATH=FROM:TO:COUNT (any --set path): "
                           "the eigenvalues at each value and every crossing of the imaginary "
                           "axis, located to 1e-7 relative");
+  analyze_cmd
+      ->add_option("--delay-max", an.delay_max,
+                   "delayed feedback: the longest delay the delay margin's scan reaches, s "
+                   "(default: 5 times the scenario's)")
+      ->check(CLI::PositiveNumber);
   analyze_cmd->add_option("--threads", an.threads, "basin map workers (default: every core)")
       ->check(CLI::NonNegativeNumber);
   analyze_cmd->add_flag("-q,--quiet", an.quiet, "no progress");

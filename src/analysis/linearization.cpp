@@ -1,5 +1,7 @@
 #include "sepdyn/analysis/linearization.hpp"
 
+#include <cmath>
+
 #include <Eigen/Dense>
 
 #include "sepdyn/analysis/minimal_chart.hpp"
@@ -49,7 +51,41 @@ class Signals {
   std::vector<std::size_t> columns_;
 };
 
+// The past a delayed controller reads during the linearisation: the equilibrium, except the
+// coordinates read `probe_delay` ago, which are the probe's.
+class ProbedPast final : public DelayedCoordinates {
+ public:
+  explicit ProbedPast(const MinimalChart& chart) {
+    Eigen::VectorXd q, qd;
+    SEPDYN_DEMAND(chart.state(Eigen::VectorXd::Zero(2 * chart.size()), q, qd));
+    q_eq_ = q;
+    qd_eq_ = qd;
+  }
+  void probe(double delay, const VectorN& q, const VectorN& qd) {
+    delay_ = delay;
+    q_ = q;
+    qd_ = qd;
+  }
+  void at(double now, double s, VectorN& q, VectorN& qd) const override {
+    const bool probed = std::abs((now - s) - delay_) <= 1e-12 * std::max(1.0, std::abs(now));
+    q = probed ? q_ : q_eq_;
+    qd = probed ? qd_ : qd_eq_;
+  }
+
+ private:
+  VectorN q_eq_, qd_eq_, q_, qd_;
+  double delay_ = -1.0;
+};
+
 }  // namespace
+
+DelayedSystem Linearization::delayed() const {
+  DelayedSystem d;
+  d.A0 = delays.empty() ? A : A_present;
+  d.delays = delays;
+  d.A = A_delayed;
+  return d;
+}
 
 Linearization linearize(const Scenario& scenario,
                         const Equilibrium& eq,
@@ -101,6 +137,39 @@ Linearization linearize(const Scenario& scenario,
     lin.D.col(a) = (y(z0, e) - y(z0, -e)) / (2 * kStep);
   }
   lin.eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(lin.A).eigenvalues();
+  lin.delays = system.controller().delays();
+  if (!lin.delays.empty()) {
+    // each part by central differences of the state read that long ago, the rest held at the
+    // equilibrium
+    ProbedPast past(chart);
+    ws.past = &past;
+    const auto probe_at = [&](double delay, const Eigen::VectorXd& dz) {
+      Eigen::VectorXd q, qd;
+      if (!chart.state(dz, q, qd)) {
+        throw SimulationError("linearisation: the contacts cannot hold near the equilibrium", time);
+      }
+      past.probe(delay, q, qd);
+      return f(z0, u0);
+    };
+    for (double delay : lin.delays) {
+      Eigen::MatrixXd Aj(n, n);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(n, j);
+        Aj.col(j) = (probe_at(delay, e) - probe_at(delay, -e)) / (2 * kStep);
+      }
+      Aj.topRows(k).setZero();
+      lin.A_delayed.push_back(Aj);
+    }
+    past.probe(-1.0, VectorN::Zero(0), VectorN::Zero(0));
+    lin.A_present.resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(n, j);
+      lin.A_present.col(j) = (f(e, u0) - f(-e, u0)) / (2 * kStep);
+    }
+    lin.A_present.topRows(k).setZero();
+    lin.A_present.topRightCorner(k, k).setIdentity();
+    lin.eigenvalues = characteristic_roots(lin.delayed(), static_cast<int>(n));
+  }
   return lin;
 }
 

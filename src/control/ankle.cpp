@@ -1,5 +1,6 @@
 #include "sepdyn/control/ankle.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sepdyn/common/error.hpp"
@@ -55,6 +56,21 @@ std::string SumController::describe() const {
   std::string d;
   for (const auto& c : parts_) d += (d.empty() ? "" : " + ") + c->describe();
   return d.empty() ? "none" : d;
+}
+
+}  // namespace sepdyn
+
+namespace sepdyn {
+
+std::vector<double> SumController::delays() const {
+  std::vector<double> all;
+  for (const auto& c : parts_) {
+    for (double d : c->delays()) {
+      if (std::find(all.begin(), all.end(), d) == all.end()) all.push_back(d);
+    }
+  }
+  std::sort(all.begin(), all.end());
+  return all;
 }
 
 }  // namespace sepdyn

@@ -1,5 +1,7 @@
 #include "sepdyn/control/controller.hpp"
 
+#include <cmath>
+
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
@@ -12,11 +14,15 @@ LinearFeedback::LinearFeedback(const Model& model,
                                Eigen::MatrixXd kp,
                                Eigen::MatrixXd kd,
                                Eigen::VectorXd reference,
-                               Eigen::VectorXd offset)
+                               Eigen::VectorXd offset,
+                               double delay)
     : kp_(std::move(kp)),
       kd_(std::move(kd)),
       reference_(std::move(reference)),
-      offset_(std::move(offset)) {
+      offset_(std::move(offset)),
+      delay_(delay) {
+  check_input(std::isfinite(delay) && delay >= 0.0, "controller.delay", delay,
+              "must be finite and >= 0 (s)");
   const auto nu = model.num_actuators(), n = model.num_coordinates();
   const std::string size = std::to_string(nu) + " x " + std::to_string(n);
   check_input(kp_.rows() == nu && kp_.cols() == n, "controller.kp",
@@ -41,12 +47,30 @@ LinearFeedback::LinearFeedback(const Model& model,
 }
 
 void LinearFeedback::compute(const ControlInput& in, VectorU& u) const {
+  const VectorN* q = &in.data.q;
+  const VectorN* qd = &in.data.qd;
+  VectorN q_past, qd_past;  // fixed capacity: no allocation
+  if (delay_ > 0.0 && in.past != nullptr) {
+    in.past->at(in.time, in.time - delay_, q_past, qd_past);
+    q = &q_past;
+    qd = &qd_past;
+  }
   // the non-zero gains only: a hip controller leaves the root and base columns empty
   u = offset_;
   for (const Gain& g : gains_) {
-    u[g.actuator] -= g.kp * (in.data.q[g.coordinate] - reference_[g.coordinate]) +
-                     g.kd * in.data.qd[g.coordinate];
+    u[g.actuator] -=
+        g.kp * ((*q)[g.coordinate] - reference_[g.coordinate]) + g.kd * (*qd)[g.coordinate];
   }
+}
+
+std::string LinearFeedback::describe() const {
+  if (delay_ == 0.0) return "linear state feedback";
+  return "linear state feedback delayed by " + std::to_string(delay_) + " s";
+}
+
+std::vector<double> LinearFeedback::delays() const {
+  if (delay_ > 0.0) return {delay_};
+  return {};
 }
 
 }  // namespace sepdyn

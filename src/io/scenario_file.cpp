@@ -553,7 +553,7 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
   }
   if (type == "coactivation") {
     // U = -K E'(Theta - Theta*) - L E' Thetad, E the actuator map on the listed coordinates
-    r.expect_keys({"type", "actuators", "coordinates", "K", "L", "reference"});
+    r.expect_keys({"type", "actuators", "coordinates", "K", "L", "reference", "delay"});
     const auto actuators =
         r.has("actuators") ? r.texts("actuators") : std::vector<std::string>{"u12", "u13", "u23"};
     const auto coordinates = r.has("coordinates") ? r.texts("coordinates")
@@ -578,7 +578,7 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
       }
     }
   } else {  // linear
-    r.expect_keys({"type", "gains", "reference", "offset"});
+    r.expect_keys({"type", "gains", "reference", "offset", "delay"});
     for (const Reader& g : r.list("gains", true)) {
       g.expect_keys({"actuator", "coordinate", "kp", "kd"});
       const std::string an = g.text("actuator"), cn = g.text("coordinate");
@@ -598,7 +598,10 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
       }
     }
   }
-  return std::make_unique<LinearFeedback>(model, Kp, Kd, reference, offset);
+  const double delay = r.number("delay", 0.0, non_negative, "must be >= 0 (s)");
+  return located(r, r.has("delay") ? "delay" : "type", [&] {
+    return std::make_unique<LinearFeedback>(model, Kp, Kd, reference, offset, delay);
+  });
 }
 
 std::unique_ptr<Controller> parse_controller(const Reader& root, const Model& model) {

@@ -207,9 +207,11 @@ SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOpt
   N_VEnableFusedOps_Serial(y_, SUNTRUE);
   use_compiled_vector_ops(y_);
   N_VConst(0.0, y_);
+  dky_ = N_VClone(y_);
 }
 
 SundialsIntegrator::~SundialsIntegrator() {
+  N_VDestroy(dky_);
   N_VDestroy(y_);
   SUNContext_Free(&sun_);
 }
@@ -217,7 +219,7 @@ SundialsIntegrator::~SundialsIntegrator() {
 void SundialsIntegrator::load(double t0, const Eigen::VectorXd& x0) {
   SEPDYN_DEMAND(x0.size() == n_);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y_), n_) = x0;
-  t_ = t0;
+  t_ = stepped_to_ = t0;
   context_.holds_evaluation = false;  // the modes may have changed
   context_.recent.clear();
   context_.message.clear();

@@ -8,6 +8,7 @@
 #include <sundials/sundials_context.h>
 
 #include "sepdyn/sim/integrator.hpp"
+#include "sepdyn/sim/state_history.hpp"
 
 namespace sepdyn::detail {
 
@@ -109,14 +110,43 @@ class SundialsIntegrator : public Integrator {
   }
   static void error_handler(
       int code, const char* module, const char* function, char* msg, void* user);
+  /// With a history (Integrator::record_steps): steps towards `t` one step at a time, recording
+  /// each step's end, and interpolates to t. `step(t)` takes one step (setting t_ and y_) and
+  /// returns the solver's flag; `dky(t, k, v)` writes the k-th derivative of the solver's
+  /// interpolant at t into v. Returns the last flag (-1 after max_steps steps: too much work).
+  template <typename Step, typename Dky>
+  int step_and_record(double t, Step&& step, Dky&& dky);
 
   RhsContext context_;
   IntegratorOptions options_;
   sunindextype n_;
   SUNContext sun_ = nullptr;
   N_Vector y_ = nullptr;
+  N_Vector dky_ = nullptr;  // the interpolant's derivative at a step's end
   double t_ = 0.0;
+  double stepped_to_ = 0.0;  // step_and_record: the last step's end
 };
+
+template <typename Step, typename Dky>
+int SundialsIntegrator::step_and_record(double t, Step&& step, Dky&& dky) {
+  constexpr int kIllegalInput = -22;  // CV_ILL_INPUT, ARK_ILL_INPUT
+  for (long k = 0; k <= options_.max_steps; ++k) {
+    if (stepped_to_ >= t) {  // the last step reached past t: interpolate back
+      if (dky(t, 0, y_) < 0) return kIllegalInput;
+      t_ = t;
+      return 0;
+    }
+    if (k == options_.max_steps) break;
+    const int flag = step(t);
+    if (flag < 0) return flag;
+    // x' at the step's end from the solver's own interpolant: no evaluation
+    if (dky(t_, 1, dky_) < 0) return kIllegalInput;
+    history_->record(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(dky_));
+    stepped_to_ = t_;
+    if (flag > 0) return flag;  // a root or the stop time: y_ is there
+  }
+  return -1;  // both solvers' "too much work"
+}
 
 /// The table as ERKStep runs it correctly. SUNDIALS 6.4's ERKStep takes the last stage's
 /// right-hand side as the next step's first whenever the last node c_s is 1, which is right only

@@ -40,6 +40,10 @@ class Rk4Integrator final : public Integrator {
     for (long i = 0; i < steps; ++i) {
       const double t0 = t_;
       const double t1 = (i + 1 == steps) ? t : t0 + h;
+      if (history_ != nullptr) {  // the step's start, before its stages read the past
+        eval(t0, x_, k1_);
+        history_->record(t0, x_.data(), k1_.data());
+      }
       step(t0, x_, t1 - t0, trial_);
       ++stats_.steps;
       if (g0_.size() > 0) {

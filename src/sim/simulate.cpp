@@ -9,6 +9,7 @@
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/contact/out_of_plane.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/sim/state_history.hpp"
 
 namespace sepdyn {
 namespace {
@@ -37,6 +38,39 @@ void append_events(std::vector<ContactEvent>& events, const std::vector<ContactE
     if (happened == EventKind::None && !impacted) events.erase(std::next(same).base());
   }
 }
+
+// The times where a delay carries a discontinuity forward: a restart (the start, an event) at t0
+// leaves a jump in x' there, which the delayed feedback repeats, one derivative smoother, at
+// t0 + tau, t0 + 2 tau, ... (and at sums of different delays). The run lands on each of the
+// first kOrders and restarts its solver there, so that no step, and no multistep history,
+// straddles one.
+class DelayBreakpoints {
+ public:
+  explicit DelayBreakpoints(std::vector<double> delays) : delays_(std::move(delays)) {}
+  void add_restart(double t0) {
+    add_sums(t0, 0);
+    std::sort(pending_.begin(), pending_.end());
+  }
+  // the next breakpoint after t (the ones up to t are dropped), or infinity
+  double next_after(double t) {
+    const double eps = 1e-12 * std::max(1.0, std::abs(t));
+    auto done = std::upper_bound(pending_.begin(), pending_.end(), t + eps);
+    pending_.erase(pending_.begin(), done);
+    return pending_.empty() ? INFINITY : pending_.front();
+  }
+
+ private:
+  static constexpr int kOrders = 3;
+  void add_sums(double t, int depth) {
+    if (depth == kOrders) return;
+    for (double d : delays_) {
+      pending_.push_back(t + d);
+      add_sums(t + d, depth + 1);
+    }
+  }
+  std::vector<double> delays_;
+  std::vector<double> pending_;
+};
 
 }  // namespace
 
@@ -287,6 +321,10 @@ void check_simulation_options(const System& system, const SimulationOptions& opt
   check_input(t0 + dt > t0 && t1 - dt < t1, "simulation.output_interval", dt,
               "is below the resolution of the run's times (start_time " + std::to_string(t0) +
                   " s): time could not advance");
+  for (double d : system.controller().delays()) {
+    check_input(d < t1 - t0, "controller.delay", d,
+                "must be shorter than the run (" + std::to_string(t1 - t0) + " s)");
+  }
   check_input(options.integrator.kind != IntegratorKind::Rk4 ||
                   (t1 - t0) / options.integrator.fixed_step < 1e12,
               "simulation.step", options.integrator.fixed_step,
@@ -313,9 +351,40 @@ SimulationResult simulate(const System& system,
   Workspace ws = system.make_workspace();
   IntegratorOptions integrator_options = options.integrator;
   integrator_options.interrupt = options.interrupt;  // stops within a step, not at a sample
+  // delayed feedback: steps shorter than the shortest delay, so that a delayed time falls among
+  // the steps already taken (docs/senses.md)
+  const std::vector<double> delays = system.controller().delays();
+  if (!delays.empty()) {
+    const double shortest = *std::min_element(delays.begin(), delays.end());
+    auto& o = integrator_options;
+    o.max_step = o.max_step > 0.0 ? std::min(o.max_step, shortest) : shortest;
+    o.fixed_step = std::min(o.fixed_step, shortest);
+  }
   auto integrator = make_integrator(system, integrator_options);
-  Eigen::VectorXd x = x0;
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
+  std::unique_ptr<StateHistory> history;
+  DelayBreakpoints breakpoints(delays);
+  if (!delays.empty()) {
+    const double longest = *std::max_element(delays.begin(), delays.end());
+    history = std::make_unique<StateHistory>(system, 2.0 * longest);
+    integrator->record_steps(history.get());
+    integrator->workspace().past = ws.past = history.get();
+  }
+  Eigen::VectorXd x = x0;
+  Eigen::VectorXd xdot(x0.size());
+  // after a (re)start at t: the history's point there (the right limit at an impact), the
+  // discontinuities it carries forward, and the next one as the solver's stop time
+  auto restart_history = [&](double t_restart) {
+    if (!history) return;
+    if (!system.derivative(t_restart, x.data(), xdot.data(), ws)) {
+      throw SimulationError("at t = " + std::to_string(t_restart) +
+                                " s: the dynamics could not be evaluated (singular or non-finite)",
+                            t_restart);
+    }
+    history->record(t_restart, x.data(), xdot.data());
+    breakpoints.add_restart(t_restart);
+    integrator->set_stop_time(std::min(breakpoints.next_after(t_restart), t1));
+  };
   const double count = std::floor((t1 - t0) / dt + 1e-9);
   const long samples = static_cast<long>(count);
   double t = t0;
@@ -328,6 +397,8 @@ SimulationResult simulate(const System& system,
     result.events = resolve_initial_modes(system, integrator->workspace(), t0, x);
     if (integrator->workspace().modes != given) integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
+    if (history) history->start(t0, x.data());
+    restart_history(t0);
     record_sample(system, t0, x, ws, result.trajectory);
     if (options.on_sample) options.on_sample(result.trajectory);
     result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
@@ -342,7 +413,16 @@ SimulationResult simulate(const System& system,
       const double eps = 1e-12 * std::max(1.0, std::abs(next));
       if (next <= t + eps) continue;
       while (true) {
-        const AdvanceResult a = integrator->advance(next, x);
+        const double breakpoint = history ? breakpoints.next_after(t) : INFINITY;
+        const bool to_breakpoint = breakpoint < next - eps;
+        const AdvanceResult a = integrator->advance(to_breakpoint ? breakpoint : next, x);
+        if (!a.event && to_breakpoint) {
+          // a discontinuity the delay carried forward: the solver starts afresh past it
+          t = breakpoint;
+          integrator->reset(t, x);
+          integrator->set_stop_time(std::min(breakpoints.next_after(t), t1));
+          continue;
+        }
         if (!a.event) break;
         Workspace& iws = integrator->workspace();
         if (options.stop_at_first_event) {
@@ -376,6 +456,9 @@ SimulationResult simulate(const System& system,
               a.time);
         }
         integrator->reset(a.time, x);
+        ws.modes = iws.modes;
+        restart_history(a.time);
+        t = a.time;
         if (next - a.time <= eps) break;  // the event fell on the output time itself
       }
       if (result.stopped_at_event) break;

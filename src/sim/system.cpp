@@ -197,7 +197,7 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
   ++ws.evaluations;
   expand(t, x, ws);
   forward_kinematics(model_, ws.data);
-  controller_->compute(ControlInput{t, model_, ws.data}, ws.u);
+  controller_->compute(ControlInput{t, model_, ws.data, ws.past}, ws.u);
   ws.u += ws.u_offset;
   // tau = actuator_map u over the map's non-zero entries (E of the hip torques has 6 of 18)
   ws.tau.setZero();

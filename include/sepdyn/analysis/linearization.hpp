@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sepdyn/analysis/delay_stability.hpp"
 #include "sepdyn/analysis/equilibrium.hpp"
 
 namespace sepdyn {
@@ -23,7 +24,17 @@ struct Linearization {
   Eigen::VectorXd output_values;     ///< the signals at the equilibrium
   Eigen::MatrixXd C;                 ///< outputs x 2k
   Eigen::MatrixXd D;                 ///< outputs x num_actuators
-  Eigen::VectorXcd eigenvalues;      ///< of A
+  /// Of A; with delayed feedback, the rightmost 2k characteristic roots of the delayed
+  /// equation (delay_stability.hpp).
+  Eigen::VectorXcd eigenvalues;
+  /// With delayed feedback (Controller::delays): A = A_present + sum_j A_delayed[j] is the
+  /// closed loop with every delay set to zero, and z' = A_present z(t) + sum_j A_delayed[j]
+  /// z(t - delays[j]) the delayed one. Empty without delays.
+  std::vector<double> delays;
+  Eigen::MatrixXd A_present;
+  std::vector<Eigen::MatrixXd> A_delayed;
+  /// The delayed equation (A alone without delays).
+  DelayedSystem delayed() const;
 };
 
 /// Linearises about `eq` at `time`, with output matrices for the named columns (InputError for

@@ -40,6 +40,7 @@ class SumController final : public Controller {
   explicit SumController(std::vector<std::unique_ptr<Controller>> parts);
   void compute(const ControlInput& in, VectorU& u) const override;
   std::string describe() const override;
+  std::vector<double> delays() const override;
 
  private:
   std::vector<std::unique_ptr<Controller>> parts_;

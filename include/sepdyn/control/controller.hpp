@@ -6,16 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "sepdyn/control/delayed_coordinates.hpp"
 #include "sepdyn/dynamics/data.hpp"
 
 namespace sepdyn {
 
 /// What a controller may sense: time and the system's kinematics (q, qd and every body's pose in
-/// data, after forward_kinematics).
+/// data, after forward_kinematics), and the coordinates' past for delayed feedback.
 struct ControlInput {
   double time = 0.0;
   const Model& model;
   const Data& data;
+  /// The coordinates at earlier times; null where past and present agree (an equilibrium
+  /// search): a delayed controller then reads the present.
+  const DelayedCoordinates* past = nullptr;
 };
 
 /// A controller of the model's actuators. Implementations must not allocate in compute().
@@ -26,6 +30,9 @@ class Controller {
   virtual void compute(const ControlInput& in, VectorU& u) const = 0;
   /// One-line description for logs and summaries.
   virtual std::string describe() const = 0;
+  /// The delays (s, > 0) of the signals it reads, each once: a run steps over the
+  /// discontinuities they carry forward and keeps its steps shorter than the shortest.
+  virtual std::vector<double> delays() const { return {}; }
 };
 
 /// No input: every actuator at zero.
@@ -35,8 +42,8 @@ class ZeroController final : public Controller {
   std::string describe() const override { return "none"; }
 };
 
-/// Linear state feedback on the coordinates:
-/// \f[ u = u_0 - K_p (q - q^*) - K_d \dot q \f]
+/// Linear state feedback on the coordinates, optionally delayed by tau (>= 0):
+/// \f[ u(t) = u_0 - K_p (q(t-\tau) - q^*) - K_d \dot q(t-\tau) \f]
 /// with K_p, K_d of size (num_actuators x num_coordinates). The paper's laws are of this form:
 /// the hip PD on absolute angles of case 1 (u12 = -(400 th1 + 40 th1d), u13 = +(...)) and the
 /// co-activation U = -K E'(Theta - Theta*) - L E' Thetadot, i.e. K_p = K E', K_d = L E'.
@@ -47,9 +54,12 @@ class LinearFeedback final : public Controller {
                  Eigen::MatrixXd kp,
                  Eigen::MatrixXd kd,
                  Eigen::VectorXd reference,
-                 Eigen::VectorXd offset);
+                 Eigen::VectorXd offset,
+                 double delay = 0.0);
   void compute(const ControlInput& in, VectorU& u) const override;
-  std::string describe() const override { return "linear state feedback"; }
+  std::string describe() const override;
+  std::vector<double> delays() const override;
+  double delay() const { return delay_; }
   const Eigen::MatrixXd& kp() const { return kp_; }
   const Eigen::MatrixXd& kd() const { return kd_; }
   const Eigen::VectorXd& reference() const { return reference_; }
@@ -57,6 +67,7 @@ class LinearFeedback final : public Controller {
  private:
   Eigen::MatrixXd kp_, kd_;
   Eigen::VectorXd reference_, offset_;
+  double delay_ = 0.0;
   struct Gain {
     int actuator, coordinate;
     double kp, kd;

@@ -80,9 +80,17 @@ struct AdvanceResult {
 /// With unilateral contacts the system's event functions are located by root finding (CVODE
 /// and ARKODE's own; RK4 by bisection on re-taken steps), so an event's time does not depend on
 /// the output interval or the step size.
+class StateHistory;
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
+  /// Records the end of every step into `history` (delayed feedback; null: none). The
+  /// adaptive methods then step one at a time, as a delay-differential equation needs.
+  void record_steps(StateHistory* history) { history_ = history; }
+  /// Never steps past `t` (a discontinuity a delay carries forward) until set again, to a later
+  /// time. RK4 lands on every target and needs none.
+  virtual void set_stop_time(double t) { (void)t; }
   /// Starts (again) at (t0, x0): at the start, and after every event.
   virtual void reset(double t0, const Eigen::VectorXd& x0) = 0;
   /// Advances to `t` (> current time) or to the first event before it, and writes x there;
@@ -97,6 +105,9 @@ class Integrator {
   /// null: a sample at a point the integrator has just evaluated need not evaluate it again.
   virtual const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const = 0;
   virtual IntegratorStats stats() const = 0;
+
+ protected:
+  StateHistory* history_ = nullptr;
 };
 
 /// Makes an integrator for `system`; validates the options (InputError naming the field).

@@ -62,6 +62,8 @@ struct Workspace {
   /// Added to the controller's inputs (zero unless set): for linearising with respect to them.
   VectorU u_offset;
   ModeSet modes;  ///< the contacts' current modes (set by the simulation at events)
+  /// The coordinates' past, for a delayed controller (ControlInput::past); null: the present.
+  const DelayedCoordinates* past = nullptr;
   SolveStatus status = SolveStatus::Ok;
   long evaluations = 0;  ///< System::derivative calls made on this workspace
 };

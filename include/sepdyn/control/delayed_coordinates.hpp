@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// The coordinates at an earlier time, for controllers that act on delayed signals (a nervous
+/// system's feedback: docs/senses.md). A run hands its controller the solution's own history
+/// (sim/state_history.hpp); a linearisation hands it the equilibrium, perturbed one delay at a
+/// time (analysis/delay_stability.hpp).
+
+#include "sepdyn/common/types.hpp"
+
+namespace sepdyn {
+
+class DelayedCoordinates {
+ public:
+  virtual ~DelayedCoordinates() = default;
+  /// Every coordinate and rate at time `s`, read by a controller evaluated at `now` with a
+  /// delay of now - s (s <= now). Before the run's start: its initial history. Allocation-free.
+  virtual void at(double now, double s, VectorN& q, VectorN& qd) const = 0;
+};
+
+}  // namespace sepdyn
