@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(sepdyn_bench rhs_benchmark.cpp simulation_benchmark.cpp reduction_benchmark.cpp
-  whole_run_benchmark.cpp)
+  whole_run_benchmark.cpp delay_benchmark.cpp)
 target_link_libraries(sepdyn_bench PRIVATE sepdyn sepdyn_options benchmark::benchmark_main)
 target_compile_definitions(sepdyn_bench PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

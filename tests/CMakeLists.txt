@@ -42,6 +42,8 @@ set(SEPDYN_TESTS
   analysis/domain_of_attraction_test.cpp
   analysis/stability_along_test.cpp
   analysis/sweep_test.cpp
+  standing/delay_margin_test.cpp
+  standing/delayed_simulation_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

@@ -208,9 +208,11 @@ SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOpt
   use_compiled_vector_ops(y_);
   N_VConst(0.0, y_);
   dky_ = N_VClone(y_);
+  within_ = N_VClone(y_);
 }
 
 SundialsIntegrator::~SundialsIntegrator() {
+  N_VDestroy(within_);
   N_VDestroy(dky_);
   N_VDestroy(y_);
   SUNContext_Free(&sun_);

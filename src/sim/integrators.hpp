@@ -122,7 +122,9 @@ class SundialsIntegrator : public Integrator {
   sunindextype n_;
   SUNContext sun_ = nullptr;
   N_Vector y_ = nullptr;
-  N_Vector dky_ = nullptr;  // the interpolant's derivative at a step's end
+  static constexpr int kHistoryPointsPerStep = 4;
+  N_Vector dky_ = nullptr;     // the interpolant's derivative, for the history
+  N_Vector within_ = nullptr;  // the interpolant within a step, for the history
   double t_ = 0.0;
   double stepped_to_ = 0.0;  // step_and_record: the last step's end
 };
@@ -139,9 +141,16 @@ int SundialsIntegrator::step_and_record(double t, Step&& step, Dky&& dky) {
     if (k == options_.max_steps) break;
     const int flag = step(t);
     if (flag < 0) return flag;
-    // x' at the step's end from the solver's own interpolant: no evaluation
-    if (dky(t_, 1, dky_) < 0) return kIllegalInput;
-    history_->record(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(dky_));
+    // x and x' within the step and at its end from the solver's own interpolant (no
+    // evaluation): the history's cubics then span a quarter step each, and their error is
+    // 256 times below one over the whole step
+    for (int p = 1; p <= kHistoryPointsPerStep; ++p) {
+      const double at = p == kHistoryPointsPerStep
+                            ? t_
+                            : stepped_to_ + (t_ - stepped_to_) * p / kHistoryPointsPerStep;
+      if (dky(at, 0, within_) < 0 || dky(at, 1, dky_) < 0) return kIllegalInput;
+      history_->record(at, N_VGetArrayPointer(within_), N_VGetArrayPointer(dky_));
+    }
     stepped_to_ = t_;
     if (flag > 0) return flag;  // a root or the stop time: y_ is there
   }
