@@ -44,6 +44,7 @@ set(SEPDYN_TESTS
   analysis/sweep_test.cpp
   standing/delay_margin_test.cpp
   standing/delayed_simulation_test.cpp
+  standing/finite_foot_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

@@ -74,6 +74,77 @@ class DelayBreakpoints {
 
 }  // namespace
 
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const Contact* first_base_contact(const System& system) {
+  for (const Contact& c : system.contacts()) {
+    if (c.surface == 0) return &c;
+  }
+  return nullptr;
+}
+
+// a base contact's point, along the base surface's tangent, m
+double along_surface(const Contact& c, const ContactKinematics& k) {
+  return c.tangent.dot(c.spec.base_point) + k.along;
+}
+
+// Each foot's centre of pressure and its margin to the foot's ends (its outermost contact
+// points; negative outside, NaN unloaded), then the extrapolated centre of mass and its margin
+// of stability to the base of support (the loaded base contacts) (docs/senses.md).
+template <typename Put>
+void put_balance(const System& system, const Workspace& ws, Put& put) {
+  const auto& cd = ws.constrained;
+  const auto& contacts = system.contacts();
+  for (const System::Foot& f : system.feet()) {
+    double n = 0.0, moment = 0.0;
+    for (int i : f.contacts) {
+      const auto c = static_cast<std::size_t>(i);
+      if (ws.modes.mode[c] == ContactMode::Separated) continue;
+      n += cd.contact_force[c][1];
+      moment += cd.contact_force[c][1] * along_surface(contacts[c], cd.contacts[c]);
+    }
+    const auto end = [&](int i) {
+      const auto c = static_cast<std::size_t>(i);
+      return along_surface(contacts[c], cd.contacts[c]);
+    };
+    const double cop = n > 0.0 ? moment / n : kNaN;
+    put(cop);
+    put(std::min(cop - end(f.contacts.front()), end(f.contacts.back()) - cop));
+  }
+  const Contact* surface = first_base_contact(system);
+  if (surface == nullptr) return;
+  // the centre of mass relative to the base's surface, and its velocity relative to the base
+  const Model& m = system.model();
+  const BodyKinematics& base = ws.data.bodies[0];
+  const Vector2 d = centre_of_mass(m, ws.data) - base.origin;
+  const Vector2 v = centre_of_mass_velocity(m, ws.data) - base.origin_velocity -
+                    base.omega * Vector2(-d.y(), d.x());
+  const Vector2 p(base.cos * d.x() + base.sin * d.y(), -base.sin * d.x() + base.cos * d.y());
+  const Vector2 w(base.cos * v.x() + base.sin * v.y(), -base.sin * v.x() + base.cos * v.y());
+  // down, in the base's frame (S's vertical is y), and the line of gravity through the centre
+  // of mass down to the surface: its foot, and its length l (the pendulum's, sqrt(g / l))
+  const Vector2 down(-base.sin, -base.cos);
+  const double height = surface->normal.dot(p - surface->spec.base_point);
+  const double length = height / -surface->normal.dot(down);
+  const double xcom = height > 0.0 && length > 0.0
+                          ? surface->tangent.dot(p + length * down) +
+                                surface->tangent.dot(w) / std::sqrt(m.gravity() / length)
+                          : kNaN;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    if (contacts[c].surface != 0 || ws.modes.mode[c] == ContactMode::Separated) continue;
+    const double s = along_surface(contacts[c], cd.contacts[c]);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  put(xcom);
+  put(lo <= hi ? std::min(xcom - lo, hi - xcom) : kNaN);
+}
+
+}  // namespace
+
 std::string drive_column_prefix(const Model& model, const BaseCoordinate& drive) {
   const Coordinate& c = model.coordinates()[static_cast<std::size_t>(drive.index)];
   return c.is_base ? "base." + c.name : c.name;
@@ -93,6 +164,14 @@ Trajectory make_trajectory(const System& system) {
   t.add_column("com_x", "m");
   t.add_column("com_y", "m");
   if (!system.contacts().empty()) t.add_column("cop_x", "m");
+  for (const System::Foot& f : system.feet()) {
+    t.add_column(m.bodies()[f.body].name + ".cop", "m");
+    t.add_column(m.bodies()[f.body].name + ".cop_margin", "m");
+  }
+  if (first_base_contact(system) != nullptr) {
+    t.add_column("xcom", "m");
+    t.add_column("margin_of_stability", "m");
+  }
   t.add_column("energy", "J");
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
   t.add_column("drift_position", "m");
@@ -213,6 +292,7 @@ void append_sample(
     }
     put(normal_sum != 0.0 ? normal_moment / normal_sum : std::numeric_limits<double>::quiet_NaN());
   }
+  put_balance(system, ws, put);
   const double energy =
       kinetic_energy(m, ws.data) + potential_energy(m, ws.data) + system.compliant_energy(ws);
   put(energy);

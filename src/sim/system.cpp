@@ -126,6 +126,23 @@ System::System(Model model,
   tolerances_ = ContactTolerances::for_body(model_.body_mass(), model_.gravity());
   for (const Contact& c : contacts_)
     has_compliant_ = has_compliant_ || c.spec.compliance.has_value();
+  for (int i = 0; i < static_cast<int>(contacts_.size()); ++i) {
+    const Contact& c = contacts_[static_cast<std::size_t>(i)];
+    if (c.surface != 0) continue;
+    auto foot =
+        std::find_if(feet_.begin(), feet_.end(), [&c](const Foot& f) { return f.body == c.body; });
+    if (foot == feet_.end()) foot = feet_.insert(feet_.end(), Foot{c.body, {}});
+    foot->contacts.push_back(i);
+  }
+  std::erase_if(feet_, [](const Foot& f) { return f.contacts.size() < 2; });
+  for (Foot& f : feet_) {
+    const auto along = [this](int i) {
+      const Contact& c = contacts_[static_cast<std::size_t>(i)];
+      return c.tangent.dot(c.spec.base_point);
+    };
+    std::sort(f.contacts.begin(), f.contacts.end(),
+              [&along](int a, int b) { return along(a) < along(b); });
+  }
   total_cone_ = options_.friction_check == SystemOptions::FrictionCheck::Total &&
                 model_.has_spin() && !contacts_.empty();
   check_input(std::isfinite(options_.baumgarte) && options_.baumgarte >= 0.0,

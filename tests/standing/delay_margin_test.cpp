@@ -4,12 +4,11 @@
 //   J^2 w^4 + (2 J m g h - KD^2) w^2 + (m g h)^2 - KP^2 = 0
 // and its phase w tau = atan2(KD w, KP); and no gains stabilise it beyond sqrt(2 J / (m g h)).
 
-#include "sepdyn/analysis/delay_stability.hpp"
-
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "sepdyn/analysis/delay_stability.hpp"
 #include "sepdyn/analysis/linearization.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 

@@ -107,9 +107,8 @@ TEST(DelayedSimulation, TheWorkEnergyAccountCloses) {
 TEST(DelayedSimulation, SettlesInsideTheMarginAndDivergesBeyond) {
   const double margin = 0.242206;  // tests/standing/delay_margin_test.cpp's closed form
   auto sway = [&](double tau, double from, double to) {
-    const ScenarioFile f =
-        load_scenario(kFile, {"controller.delay=" + number(tau), "simulation.end_time=60",
-                              "initial.q.th=0.002"});
+    const ScenarioFile f = load_scenario(
+        kFile, {"controller.delay=" + number(tau), "simulation.end_time=60", "initial.q.th=0.002"});
     const SimulationResult r = run(f.scenario);
     EXPECT_TRUE(r.completed) << r.error;
     double peak = 0.0;

@@ -122,6 +122,13 @@ class System {
   double compliant_energy(const Workspace& ws) const;
   /// The bounds of the contact-mode decisions, scaled to the model's weight.
   const ContactTolerances& tolerances() const { return tolerances_; }
+  /// A body that stands on the base with two or more contacts (a foot's heel and toe): its
+  /// contacts' indices, in order along the surface's tangent.
+  struct Foot {
+    int body = 0;
+    std::vector<int> contacts;
+  };
+  const std::vector<Foot>& feet() const { return feet_; }
   /// Indices in q of the integrated (dynamic) coordinates.
   const std::vector<int>& dynamic_coordinates() const { return dynamic_; }
   int num_servo_states() const { return static_cast<int>(servos_.size()); }
@@ -173,6 +180,7 @@ class System {
   ContactTolerances tolerances_;
   bool total_cone_ = false;  // friction_check Total on a spinning base
   bool has_compliant_ = false;
+  std::vector<Foot> feet_;
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
