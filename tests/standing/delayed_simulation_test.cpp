@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/alloc_counter.hpp"
+
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/state_history.hpp"
@@ -147,6 +149,27 @@ TEST(StateHistory, InterpolatesACubicExactly) {
   history.at(2.0, -0.5, a, b);  // before the start: the start held
   EXPECT_EQ(a[0], q(0));
   EXPECT_EQ(b[0], qd(0));
+}
+
+// the delayed right-hand side reads the history without allocating, and recording a step
+// reuses the ring once it has grown to the horizon's steps
+TEST(DelayedSimulation, TheDelayedRightHandSideAllocatesNothing) {
+  const ScenarioFile f = load_scenario(kFile, {});
+  const System& system = *f.scenario.system;
+  StateHistory history(system, 0.4);
+  Workspace ws = system.make_workspace();
+  ws.past = &history;
+  double x[2] = {0.02, 0.0}, xdot[2];
+  history.start(0.0, x);
+  ASSERT_TRUE(system.derivative(0.0, x, xdot, ws));
+  for (int i = 0; i <= 200; ++i) history.record(0.01 * i, x, xdot);  // 2 s: a full ring
+  test::AllocationCounter counter;
+  for (int i = 201; i < 400; ++i) {
+    ASSERT_TRUE(system.derivative(0.01 * i, x, xdot, ws));
+    history.record(0.01 * i, x, xdot);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_LE(history.size(), 42u);  // the 0.4 s horizon of 0.01 s steps, and one before
 }
 
 TEST(DelayedSimulation, RefusesBadDelays) {
