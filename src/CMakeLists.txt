@@ -38,6 +38,8 @@ add_library(sepdyn
   contact/out_of_plane.cpp
   control/controller.cpp
   control/ankle.cpp
+  control/sensor_noise.cpp
+  control/sensory.cpp
   sim/system.cpp
   sim/integrator.cpp
   sim/vector_ops.cpp

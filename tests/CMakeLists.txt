@@ -45,6 +45,7 @@ set(SEPDYN_TESTS
   standing/delay_margin_test.cpp
   standing/delayed_simulation_test.cpp
   standing/finite_foot_test.cpp
+  standing/sensory_feedback_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

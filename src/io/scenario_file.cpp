@@ -11,6 +11,7 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/control/ankle.hpp"
+#include "sepdyn/control/sensory.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/sim/initial_state.hpp"
@@ -512,9 +513,64 @@ auto located(const Reader& r, const std::string& key, F&& f) {
   }
 }
 
+// type: sensory (control/sensory.hpp)
+std::unique_ptr<Controller> parse_sensory(const Reader& r,
+                                          const Model& model,
+                                          Context& ctx,
+                                          const SimulationOptions& run) {
+  r.expect_keys(
+      {"type", "actuator", "body", "kp", "kd", "upright", "channels", "passive", "deficit"});
+  SensorySpec spec;
+  spec.actuator = r.text("actuator");
+  spec.body = r.text("body", "");
+  spec.kp = r.number("kp", std::nullopt, non_negative, "must be >= 0 (N m/rad)");
+  spec.kd = r.number("kd", 0.0, non_negative, "must be >= 0 (N m s/rad)");
+  spec.upright = r.number("upright", 0.0);
+  const Reader channels = r.child("channels");
+  channels.expect_keys({"vestibular", "proprioceptive", "visual"});
+  for (int c = 0; c < kChannels; ++c) {
+    const char* name = to_string(Channel(c));
+    const auto ch = channels.optional_child(name);
+    if (!ch) continue;
+    ch->expect_keys(c == static_cast<int>(Channel::Visual)
+                        ? std::vector<std::string>{"weight", "delay", "noise", "scene"}
+                        : std::vector<std::string>{"weight", "delay", "noise"});
+    ChannelSpec& spec_c = spec.channels[static_cast<std::size_t>(c)];
+    spec_c.weight = ch->number("weight", 1.0, non_negative, "must be >= 0");
+    spec_c.delay = ch->number("delay", 0.0, non_negative, "must be >= 0 (s)");
+    if (auto noise = ch->optional_child("noise")) {
+      noise->expect_keys({"psd", "corner", "step", "seed"});
+      spec_c.noise.psd = noise->number("psd", std::nullopt, positive, "must be > 0 (units^2/Hz)");
+      spec_c.noise.corner =
+          noise->number("corner", 0.0, non_negative, "must be >= 0 (Hz; 0: white)");
+      spec_c.noise.step = noise->number("step", 1e-3, positive, "must be > 0 (s)");
+      spec_c.noise.seed = static_cast<std::uint64_t>(noise->number(
+          "seed", 1.0, [](double v) { return v >= 0 && v < 9e15 && v == std::floor(v); },
+          "must be a whole number >= 0"));
+    }
+    if (auto scene = ch->optional_child("scene")) spec.scene = parse_profile(*scene, ctx);
+  }
+  if (auto passive = r.optional_child("passive")) {
+    passive->expect_keys({"coordinate", "stiffness", "damping"});
+    spec.passive_coordinate = passive->text("coordinate");
+    spec.stiffness = passive->number("stiffness", 0.0, non_negative, "must be >= 0 (N m/rad)");
+    spec.damping = passive->number("damping", 0.0, non_negative, "must be >= 0 (N m s/rad)");
+  }
+  if (r.has("deficit")) {
+    const std::vector<std::string> deficits = r.node()["deficit"].IsSequence()
+                                                  ? r.texts("deficit")
+                                                  : std::vector<std::string>{r.text("deficit")};
+    for (const std::string& d : deficits)
+      located(r, "deficit", [&] { apply_deficit(d, spec, r.path() + ".deficit"); });
+  }
+  return located(r, "type", [&] {
+    return std::make_unique<SensoryFeedback>(model, spec, run.start_time, run.end_time);
+  });
+}
+
 std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& model) {
   const std::string type =
-      r.choice("type", {"none", "hip-pd", "coactivation", "linear", "ankle-pd"});
+      r.choice("type", {"none", "hip-pd", "coactivation", "linear", "ankle-pd", "sensory"});
   const int n = model.num_coordinates(), nu = model.num_actuators();
   if (type == "none") {
     r.expect_keys({"type"});
@@ -604,14 +660,21 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
   });
 }
 
-std::unique_ptr<Controller> parse_controller(const Reader& root, const Model& model) {
+std::unique_ptr<Controller> parse_controller(const Reader& root,
+                                             const Model& model,
+                                             Context& ctx,
+                                             const SimulationOptions& run) {
+  auto one = [&](const Reader& c) {
+    if (c.has("type") && c.text("type") == "sensory") return parse_sensory(c, model, ctx, run);
+    return parse_one_controller(c, model);
+  };
   if (!root.has("controller")) return std::make_unique<ZeroController>();
   if (root.node()["controller"].IsSequence()) {
     std::vector<std::unique_ptr<Controller>> parts;
-    for (const Reader& c : root.list("controller")) parts.push_back(parse_one_controller(c, model));
+    for (const Reader& c : root.list("controller")) parts.push_back(one(c));
     return std::make_unique<SumController>(std::move(parts));
   }
-  return parse_one_controller(root.child("controller"), model);
+  return one(root.child("controller"));
 }
 
 // ---- simulation --------------------------------------------------------------------------------
@@ -741,9 +804,9 @@ ScenarioFile parse_scenario(const std::string& text,
   std::vector<std::string> subsystems;
   Model model = parse_model(root, ctx, subsystems);
   const auto contacts = parse_contacts(root, ctx);
-  auto controller = parse_controller(root, model);
   SystemOptions system_options;
   s.simulation = parse_simulation(root, system_options);
+  auto controller = parse_controller(root, model, ctx, s.simulation);
 
   // initial state: base coordinates from their profiles, body coordinates from the file
   const int n = model.num_coordinates();

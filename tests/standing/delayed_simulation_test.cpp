@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/alloc_counter.hpp"
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include "support/alloc_counter.hpp"
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/scenario_file.hpp"
