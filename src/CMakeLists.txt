@@ -27,6 +27,7 @@ add_library(sepdyn
   model/motion_profile.cpp
   model/model.cpp
   model/paper_biped.cpp
+  model/human.cpp
   dynamics/data.cpp
   dynamics/kinematics.cpp
   dynamics/dynamics.cpp

@@ -46,6 +46,7 @@ set(SEPDYN_TESTS
   standing/delayed_simulation_test.cpp
   standing/finite_foot_test.cpp
   standing/sensory_feedback_test.cpp
+  standing/human_model_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

@@ -130,6 +130,10 @@ std::vector<std::pair<ContactMode, int>> possible_modes(const Contact& contact,
   if (k.gap[1] > tol.gap || beyond_surface(contact, k, tol)) {
     return {{ContactMode::Separated, 0}};  // not touching: nothing else is possible
   }
+  if (contact.frictionless()) {  // cannot stick; which way it slides makes no difference
+    return {{ContactMode::Sliding, current_slip != 0 ? current_slip : 1},
+            {ContactMode::Separated, 0}};
+  }
   return {{ContactMode::Stuck, 0},
           {ContactMode::Sliding, 1},
           {ContactMode::Sliding, -1},

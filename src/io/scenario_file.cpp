@@ -13,6 +13,7 @@
 #include "sepdyn/control/ankle.hpp"
 #include "sepdyn/control/sensory.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/model/human.hpp"
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/sim/initial_state.hpp"
 #include "sepdyn/sim/mode_switching.hpp"
@@ -24,6 +25,16 @@ namespace {
 using io::Reader;
 
 auto positive = [](double v) { return v > 0.0; };
+
+// wraps a lookup so that its InputError carries the file and line
+template <typename F>
+auto located(const Reader& r, const std::string& key, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw InputError(r.where(key) + ": " + e.what());
+  }
+}
 auto non_negative = [](double v) { return v >= 0.0; };
 
 struct Context {
@@ -187,7 +198,7 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
                                        const std::optional<Reader>& base,
                                        Context& ctx,
                                        const std::string& prefix = "") {
-  m.choice("builtin", {"paper-biped"});
+  m.choice("builtin", {"paper-biped", "human-sagittal"});
   PaperBipedParameters p;
   if (auto q = m.optional_child("parameters")) {
     q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
@@ -337,6 +348,24 @@ void parse_tree(ModelBuilder& b, const Reader& m, Context& ctx) {
   }
 }
 
+// `builtin: human-sagittal`: the parameters, and its contacts (feet, knee stop) into ctx
+HumanParameters parse_human(const Reader& m, Context& ctx, const std::string& prefix = "") {
+  HumanParameters p;
+  if (auto q = m.optional_child("parameters")) {
+    q->expect_keys({"height", "mass", "g", "friction", "knee_limit", "joint_actuators"});
+    p.height = q->number("height", p.height);
+    p.mass = q->number("mass", p.mass);
+    p.gravity = q->number("g", p.gravity, non_negative, "must be >= 0 (m/s^2)");
+    p.friction = q->number("friction", p.friction, non_negative, "must be >= 0");
+    p.knee_limit = q->number("knee_limit", p.knee_limit);
+    p.joint_actuators = q->flag("joint_actuators", p.joint_actuators);
+    located(*q, q->has("height") ? "height" : (q->has("mass") ? "mass" : "g"),
+            [&] { human_sagittal_segments(p, q->path()); });
+  }
+  for (ContactSpec& c : human_sagittal_contacts(p, prefix)) ctx.model_contacts.push_back(c);
+  return p;
+}
+
 // `subsystems:`, a list of trees on the base, each a built-in model or described: one model,
 // coupled only by the contacts. A built-in model's names are prefixed by its subsystem's name
 // and a slash (rider2/th1), so that it can be listed twice; a described tree's are its own.
@@ -348,12 +377,21 @@ ModelBuilder parse_subsystems(const Reader& root,
   if (list.empty()) root.fail("subsystems", "[]", "list at least one subsystem");
   ModelBuilder b(root.text("name", "model"), "platform");
   std::optional<PaperBipedParameters> first;  // the built-ins share the axis and gravity
+  std::optional<HumanParameters> first_human;
   for (const Reader& sub : list) {
     const std::string name = sub.text("name");
     if (std::find(names.begin(), names.end(), name) != names.end())
       sub.fail("name", name, "is the name of another subsystem; names must be unique");
     names.push_back(name);
-    if (sub.has("builtin")) {
+    if (sub.has("builtin") && sub.text("builtin") == "human-sagittal") {
+      sub.expect_keys({"name", "builtin", "parameters"});
+      const HumanParameters p = parse_human(sub, ctx, name + "/");
+      if (!first_human) {
+        first_human = p;
+        if (!first) b.set_gravity(p.gravity);
+      }
+      add_human_sagittal(b, p, name + "/");
+    } else if (sub.has("builtin")) {
       sub.expect_keys({"name", "builtin", "parameters", "body_contacts"});
       const PaperBipedParameters p = parse_paper_biped(sub, base, ctx, name + "/");
       if (first && (p.r != first->r || p.g != first->g)) {
@@ -373,7 +411,8 @@ ModelBuilder parse_subsystems(const Reader& root,
   if (!first && base) b.set_spin_radius(base->number("spin_radius", 0.0));
   if (const auto g = root.optional_child("world")) {
     g->expect_keys({"gravity"});
-    if (first) g->fail("gravity", "given", "a built-in model sets gravity (its parameters.g)");
+    if (first || first_human)
+      g->fail("gravity", "given", "a built-in model sets gravity (its parameters.g)");
     b.set_gravity(g->number("gravity", 9.81, non_negative, "must be >= 0 (m/s^2)"));
   }
   return b;
@@ -392,6 +431,16 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
     }
   }
   const Reader m = root.child("model");
+  if (m.has("builtin") && m.text("builtin") == "human-sagittal") {
+    m.expect_keys({"builtin", "parameters"});
+    const HumanParameters p = parse_human(m, ctx);
+    ModelBuilder b("human-sagittal", "platform");
+    b.set_gravity(p.gravity);
+    if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
+    add_human_sagittal(b, p);
+    add_base(b, base, ctx);
+    return b.build();
+  }
   if (m.has("builtin")) {
     m.expect_keys({"builtin", "parameters", "body_contacts"});
     ModelBuilder b = paper_biped_builder(parse_paper_biped(m, base, ctx));
@@ -502,16 +551,6 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
 }
 
 // ---- controllers -------------------------------------------------------------------------------
-
-// wraps a lookup so that its InputError carries the file and line
-template <typename F>
-auto located(const Reader& r, const std::string& key, F&& f) {
-  try {
-    return f();
-  } catch (const InputError& e) {
-    throw InputError(r.where(key) + ": " + e.what());
-  }
-}
 
 // type: sensory (control/sensory.hpp)
 std::unique_ptr<Controller> parse_sensory(const Reader& r,

@@ -48,6 +48,16 @@ void set_mode(ModeSet& m, std::size_t c, ContactMode mode, int slip = 0) {
   m.slip[c] = slip;
 }
 
+// a contact that lands or stops slipping: stuck, but a frictionless one (a joint's stop) cannot
+// stick, whose tangential row would be redundant with its joint: it slides
+void set_held(const System& system, ModeSet& m, std::size_t c) {
+  if (system.contacts()[c].frictionless()) {
+    set_mode(m, c, ContactMode::Sliding, m.slip[c] != 0 ? m.slip[c] : 1);
+  } else {
+    set_mode(m, c, ContactMode::Stuck);
+  }
+}
+
 // Step 1: the mode each event proposes for its contact
 void propose_from_events(const System& system,
                          double t,
@@ -94,7 +104,7 @@ void propose_from_events(const System& system,
         break;
       case EventKind::Stick:
       case EventKind::Touchdown:
-        set_mode(proposed, c, ContactMode::Stuck);
+        set_held(system, proposed, c);
         break;
       case EventKind::None:
       case EventKind::SlipReversal:
@@ -129,7 +139,7 @@ void join_simultaneous(const System& system,
     if (touchdown && before.mode[c] == ContactMode::Separated && k.gap[1] < tol.simultaneous_gap &&
         k.gap_rate[1] < 0.0 && !beyond_surface(contacts[c], k, tol)) {
       trigger[c] = EventKind::Touchdown;
-      set_mode(proposed, c, ContactMode::Stuck);
+      set_held(system, proposed, c);
     } else if (lift_off && before.mode[c] != ContactMode::Separated &&
                force_before[c][1] < tol.simultaneous_force) {
       trigger[c] = EventKind::LiftOff;

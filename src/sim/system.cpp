@@ -97,7 +97,9 @@ void System::events(const Workspace& ws, double* g) const {
         gc[0] = f[1];
         // stick, or reversal: the slip velocity reaches a hair past 0 (so that a contact that
         // starts sliding at zero speed and turns back crosses it too)
-        gc[1] = ws.modes.slip[c] * k.gap_rate[0] + tolerances_.reversal_speed;
+        // (a frictionless contact slides either way alike: no stick or reversal to find)
+        if (!contacts_[c].frictionless())
+          gc[1] = ws.modes.slip[c] * k.gap_rate[0] + tolerances_.reversal_speed;
         // off the end: the distance to the nearer end of a finite surface reaches 0
         if (std::isfinite(contacts_[c].edge_distance(k.along)))
           gc[2] = contacts_[c].edge_distance(k.along);

@@ -107,6 +107,8 @@ struct Contact {
   Vector2 normal = Vector2::UnitY();
   /// Distance along the surface from P's foot to the nearer end (negative beyond an end; +inf
   /// on an infinite surface), from the tangential gap.
+  /// No friction at all (mu_s = mu_k = 0): it never sticks, and slides either way alike.
+  bool frictionless() const { return spec.friction_static == 0.0 && spec.friction_kinetic == 0.0; }
   double edge_distance(double tangential_gap) const {
     return std::min(tangential_gap - spec.extent[0], spec.extent[1] - tangential_gap);
   }
