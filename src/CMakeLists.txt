@@ -74,6 +74,7 @@ add_library(sepdyn
   analysis/parameter_axis.cpp
   analysis/stability_along.cpp
   analysis/delay_stability.cpp
+  analysis/stability_chart.cpp
   analysis/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )

@@ -47,6 +47,7 @@ set(SEPDYN_TESTS
   standing/finite_foot_test.cpp
   standing/sensory_feedback_test.cpp
   standing/human_model_test.cpp
+  standing/stability_chart_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

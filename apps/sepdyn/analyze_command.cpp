@@ -13,6 +13,7 @@
 #include "sepdyn/analysis/delay_stability.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/stability_along.hpp"
+#include "sepdyn/analysis/stability_chart.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/run_outputs.hpp"
 
@@ -187,6 +188,38 @@ int analyze_along(const std::string& file,
                         options.quiet);
 }
 
+// --chart: the rightmost root over a grid of two fields
+int analyze_chart(const std::string& file,
+                  const std::vector<std::string>& sets,
+                  const sepdyn::ScenarioFile& s,
+                  const std::string& out_dir,
+                  const AnalyzeOptions& options) {
+  if (options.chart.size() != 2) {
+    throw sepdyn::InputError("--chart: given " + std::to_string(options.chart.size()) +
+                             " times; give it twice, PATH=FROM:TO:COUNT for x and then for y");
+  }
+  const sepdyn::ParameterAxis x = sepdyn::parse_parameter_axis("--chart", options.chart[0]);
+  const sepdyn::ParameterAxis y = sepdyn::parse_parameter_axis("--chart", options.chart[1]);
+  const auto scenario_at = [&](double vx, double vy) {
+    std::vector<std::string> with = sets;
+    char text[96];
+    std::snprintf(text, sizeof text, "%s=%.17g", x.path.c_str(), vx);
+    with.emplace_back(text);
+    std::snprintf(text, sizeof text, "%s=%.17g", y.path.c_str(), vy);
+    with.emplace_back(text);
+    return load(file, with).scenario;
+  };
+  scenario_at(x.from, y.from);  // a path that does not exist is an input error before the work
+  const sepdyn::StabilityChart chart =
+      sepdyn::stability_chart(scenario_at, x, y, s.scenario.simulation.start_time, options.threads);
+  std::printf(
+      "stability chart over %s x %s (%d x %d): %d stable, %d unstable, %d without an "
+      "equilibrium\n",
+      x.path.c_str(), y.path.c_str(), x.count, y.count, chart.stable, chart.unstable, chart.failed);
+  return write_analysis(s, out_dir, {{"chart", sepdyn::stability_chart_json(chart)}},
+                        options.quiet);
+}
+
 // delayed feedback: the delay margin, printed and as analysis.json's `delay`
 nlohmann::json analyze_delays(const sepdyn::Linearization& lin, const AnalyzeOptions& options) {
   const sepdyn::DelayedSystem d = lin.delayed();
@@ -230,6 +263,7 @@ int analyze(const std::string& file,
   const sepdyn::ScenarioFile s = load(file, sets);
   const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
   if (!options.along.empty()) return analyze_along(file, sets, s, out_dir, options);
+  if (!options.chart.empty()) return analyze_chart(file, sets, s, out_dir, options);
   if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
   const double t = s.scenario.simulation.start_time;
   const sepdyn::System& system = *s.scenario.system;

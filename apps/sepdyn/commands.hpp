@@ -35,6 +35,7 @@ struct AnalyzeOptions {
   int threads = 0;               // basin map workers (0: every hardware thread)
   std::string along;             // "PATH=a:b:n": stability along a parameter instead
   double delay_max = 0.0;        // s: the delay margin's scan (0: 5x the longest delay)
+  std::vector<std::string> chart;  // two "PATH=a:b:n": a stability chart instead
   bool quiet = false;
 };
 

@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
                           "stability along a parameter, PATH=FROM:TO:COUNT (any --set path): "
                           "the eigenvalues at each value and every crossing of the imaginary "
                           "axis, located to 1e-7 relative");
+  analyze_cmd->add_option("--chart", an.chart,
+                          "a stability chart over two fields, PATH=FROM:TO:COUNT given twice (x, "
+                          "then y): the rightmost root at every grid point");
   analyze_cmd
       ->add_option("--delay-max", an.delay_max,
                    "delayed feedback: the longest delay the delay margin's scan reaches, s "
