@@ -951,11 +951,13 @@ std::string scenario_with_linear_feedback(const std::string& text,
     // the designed feedback is local: the run starts at the equilibrium it was designed about
     root["initial"]["q"][model.coordinates()[c].name] = reference[c];
   }
+  // copies, not references: yaml-cpp's nodes alias, and a controller pushed into the list that
+  // replaces it would contain itself (an anchor to its own list, which no reader can load)
   YAML::Node controllers(YAML::NodeType::Sequence);
   if (root["controller"] && root["controller"].IsSequence()) {
-    controllers = root["controller"];
+    controllers = YAML::Clone(root["controller"]);
   } else if (root["controller"]) {
-    controllers.push_back(root["controller"]);
+    controllers.push_back(YAML::Clone(root["controller"]));
   }
   controllers.push_back(feedback);
   root["controller"] = controllers;

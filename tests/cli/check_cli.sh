@@ -112,6 +112,11 @@ grep -q 'UNSTABLE' "$work/lqr.txt" || fail "case 3 without the ankle must be uns
   --design lqr --actuators u12,u13,u23 > "$work/lqr.txt" 2>&1 || fail "design lqr: $(cat "$work/lqr.txt")"
 grep -q 'closed loop stable' "$work/lqr.txt" || fail "LQR closed loop: $(cat "$work/lqr.txt")"
 "$sepdyn" run "$work/lqr/designed.yaml" -q -o "$work/lqr/run" > /dev/null || fail "running the designed scenario"
+# a scenario whose controller is one map (not a list): designed.yaml keeps it, once
+"$sepdyn" analyze "$src/examples/analysis/inverted-pendulum.yaml" -o "$work/lqr1" --no-basin \
+  --design lqr > "$work/lqr1.txt" 2>&1 || fail "design lqr on one controller: $(cat "$work/lqr1.txt")"
+grep -q '&' "$work/lqr1/designed.yaml" && fail "designed.yaml has an anchor: $(head -30 "$work/lqr1/designed.yaml")"
+"$sepdyn" run "$work/lqr1/designed.yaml" -q -o "$work/lqr1/run" > /dev/null || fail "running the designed one-controller scenario"
 
 # a 20 000-character expression is cut in the message, not echoed whole
 long=$(printf '1+%.0s' $(seq 10000))x
