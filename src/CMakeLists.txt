@@ -58,6 +58,7 @@ add_library(sepdyn
   io/yaml_reader.cpp
   io/scenario_file.cpp
   io/summary.cpp
+  io/strategy.cpp
   io/report.cpp
   io/run_outputs.cpp
   analysis/reduction.cpp

@@ -48,6 +48,7 @@ set(SEPDYN_TESTS
   standing/sensory_feedback_test.cpp
   standing/human_model_test.cpp
   standing/stability_chart_test.cpp
+  standing/strategies_test.cpp
 )
 foreach(source ${SEPDYN_TESTS})
   get_filename_component(name ${source} NAME_WE)

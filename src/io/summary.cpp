@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/strategy.hpp"
 
 namespace sepdyn {
 namespace {
@@ -71,6 +72,7 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     s["failed_at"] = result.failed_at;
   }
   s["samples"] = tr.num_rows();
+  if (nlohmann::json strategy = balance_strategy(tr); !strategy.is_null()) s["strategy"] = strategy;
   nlohmann::json columns = nlohmann::json::array();
   for (std::size_t c = 0; c < tr.num_columns(); ++c) {
     columns.push_back({{"name", tr.names()[c]}, {"unit", tr.units()[c]}});

@@ -139,6 +139,7 @@ void put_balance(const System& system, const Workspace& ws, Put& put) {
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
+  put(surface->tangent.dot(p));
   put(xcom);
   put(lo <= hi ? std::min(xcom - lo, hi - xcom) : kNaN);
 }
@@ -169,6 +170,7 @@ Trajectory make_trajectory(const System& system) {
     t.add_column(m.bodies()[f.body].name + ".cop_margin", "m");
   }
   if (first_base_contact(system) != nullptr) {
+    t.add_column("com_along", "m");
     t.add_column("xcom", "m");
     t.add_column("margin_of_stability", "m");
   }
