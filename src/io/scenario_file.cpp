@@ -198,7 +198,7 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
                                        const std::optional<Reader>& base,
                                        Context& ctx,
                                        const std::string& prefix = "") {
-  m.choice("builtin", {"paper-biped", "human-sagittal"});
+  m.choice("builtin", {"paper-biped", "human-sagittal", "human-frontal"});
   PaperBipedParameters p;
   if (auto q = m.optional_child("parameters")) {
     q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
@@ -348,7 +348,12 @@ void parse_tree(ModelBuilder& b, const Reader& m, Context& ctx) {
   }
 }
 
-// `builtin: human-sagittal`: the parameters, and its contacts (feet, knee stop) into ctx
+bool is_human(const std::string& builtin) {
+  return builtin == "human-sagittal" || builtin == "human-frontal";
+}
+
+// `builtin: human-sagittal` or `human-frontal`: the parameters, and its contacts (feet, the
+// sagittal model's knee stop) into ctx
 HumanParameters parse_human(const Reader& m, Context& ctx, const std::string& prefix = "") {
   HumanParameters p;
   if (auto q = m.optional_child("parameters")) {
@@ -362,7 +367,10 @@ HumanParameters parse_human(const Reader& m, Context& ctx, const std::string& pr
     located(*q, q->has("height") ? "height" : (q->has("mass") ? "mass" : "g"),
             [&] { human_sagittal_segments(p, q->path()); });
   }
-  for (ContactSpec& c : human_sagittal_contacts(p, prefix)) ctx.model_contacts.push_back(c);
+  const bool frontal = m.text("builtin") == "human-frontal";
+  for (ContactSpec& c :
+       frontal ? human_frontal_contacts(p, prefix) : human_sagittal_contacts(p, prefix))
+    ctx.model_contacts.push_back(c);
   return p;
 }
 
@@ -383,14 +391,18 @@ ModelBuilder parse_subsystems(const Reader& root,
     if (std::find(names.begin(), names.end(), name) != names.end())
       sub.fail("name", name, "is the name of another subsystem; names must be unique");
     names.push_back(name);
-    if (sub.has("builtin") && sub.text("builtin") == "human-sagittal") {
+    if (sub.has("builtin") && is_human(sub.text("builtin"))) {
       sub.expect_keys({"name", "builtin", "parameters"});
       const HumanParameters p = parse_human(sub, ctx, name + "/");
       if (!first_human) {
         first_human = p;
         if (!first) b.set_gravity(p.gravity);
       }
-      add_human_sagittal(b, p, name + "/");
+      if (sub.text("builtin") == "human-frontal") {
+        add_human_frontal(b, p, name + "/");
+      } else {
+        add_human_sagittal(b, p, name + "/");
+      }
     } else if (sub.has("builtin")) {
       sub.expect_keys({"name", "builtin", "parameters", "body_contacts"});
       const PaperBipedParameters p = parse_paper_biped(sub, base, ctx, name + "/");
@@ -431,13 +443,18 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
     }
   }
   const Reader m = root.child("model");
-  if (m.has("builtin") && m.text("builtin") == "human-sagittal") {
+  if (m.has("builtin") && is_human(m.text("builtin"))) {
     m.expect_keys({"builtin", "parameters"});
     const HumanParameters p = parse_human(m, ctx);
-    ModelBuilder b("human-sagittal", "platform");
+    const std::string which = m.text("builtin");
+    ModelBuilder b(which, "platform");
     b.set_gravity(p.gravity);
     if (base) b.set_spin_radius(base->number("spin_radius", 0.0));
-    add_human_sagittal(b, p);
+    if (which == "human-frontal") {
+      add_human_frontal(b, p);
+    } else {
+      add_human_sagittal(b, p);
+    }
     add_base(b, base, ctx);
     return b.build();
   }

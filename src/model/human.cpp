@@ -122,4 +122,89 @@ std::vector<ContactSpec> human_sagittal_contacts(const HumanParameters& p,
   return out;
 }
 
+namespace {
+
+constexpr double kHipHalfWidth = 0.05, kFootHalfWidth = 0.0275;  // of the height
+
+// thigh and shank as one straight leg: mass, centre of mass above the ankle, inertia about it
+Segment frontal_leg(const SagittalBody& s) {
+  const double ms = s.shank.mass / 2, mt = s.thigh.mass / 2;
+  const double cs = s.shank.com_from_distal, ct = s.shank.length + s.thigh.com_from_distal;
+  Segment leg;
+  leg.mass = ms + mt;
+  leg.length = s.shank.length + s.thigh.length;
+  leg.com_from_distal = (ms * cs + mt * ct) / leg.mass;
+  leg.inertia = s.shank.inertia / 2 + ms * std::pow(cs - leg.com_from_distal, 2) +
+                s.thigh.inertia / 2 + mt * std::pow(ct - leg.com_from_distal, 2);
+  return leg;
+}
+
+}  // namespace
+
+double human_frontal_standing_height(const HumanParameters& p) {
+  const SagittalBody s = human_sagittal_segments(p);
+  return s.ankle_height + s.shank.length + s.thigh.length;
+}
+
+void add_human_frontal(ModelBuilder& b, const HumanParameters& p, const std::string& prefix) {
+  const SagittalBody s = human_sagittal_segments(p);
+  const Segment leg = frontal_leg(s);
+  const double hip = kHipHalfWidth * p.height;
+  const auto n = [&](const std::string& name) { return prefix + name; };
+  const AngleOptions relative{AngleReference::Relative, AngleSense::CounterClockwise, 0.0};
+  // the trunk's frame at the midpoint of the hip joints; a leg's at its hip, pointing down; a
+  // foot's on its sole below the ankle
+  b.add_body({.name = n("trunk"),
+              .mass = s.hat.mass,
+              .inertia = s.hat.inertia,
+              .com = {0.0, s.hat.com_from_distal}});
+  // its coordinates place the trunk's point on the ground between the feet when standing, so
+  // that the standing pose is all zeros
+  b.add_floating(n("trunk"), n("trunk_x"), n("trunk_y"), n("trunk_angle"),
+                 {0.0, -human_frontal_standing_height(p)});
+  b.add_point(n("head"), n("trunk"), {0.0, s.head_above_hip});
+  for (const auto& [side, sign] :
+       {std::pair{std::string("left"), 1.0}, std::pair{std::string("right"), -1.0}}) {
+    const std::string legn = n(side + "_leg"), foot = n(side + "_foot");
+    b.add_body({.name = legn,
+                .mass = leg.mass,
+                .inertia = leg.inertia,
+                .com = {0.0, -(leg.length - leg.com_from_distal)}});
+    b.add_revolute(n("trunk"), legn, {sign * hip, 0.0}, Vector2::Zero(), n(side + "_hip"),
+                   relative);
+    b.add_body({.name = foot,
+                .mass = s.foot.mass / 2,
+                .inertia = s.foot.inertia / 2,
+                .com = {0.0, 0.5 * s.ankle_height}});
+    b.add_revolute(legn, foot, {0.0, -leg.length}, {0.0, s.ankle_height}, n(side + "_ankle"),
+                   relative);
+    const double w = kFootHalfWidth * p.height;
+    b.add_point(n(side + "_lateral"), foot, {sign * w, 0.0});
+    b.add_point(n(side + "_medial"), foot, {-sign * w, 0.0});
+    if (p.joint_actuators) {
+      b.add_actuator({n(side + "_hip_torque"), legn, n("trunk"), AngleSense::CounterClockwise});
+      b.add_actuator({n(side + "_ankle_torque"), foot, legn, AngleSense::CounterClockwise});
+    }
+  }
+}
+
+std::vector<ContactSpec> human_frontal_contacts(const HumanParameters& p,
+                                                const std::string& prefix) {
+  const double hip = kHipHalfWidth * p.height, w = kFootHalfWidth * p.height;
+  std::vector<ContactSpec> out;
+  for (const auto& [side, sign] :
+       {std::pair{std::string("left"), 1.0}, std::pair{std::string("right"), -1.0}}) {
+    for (const auto& [edge, at] : {std::pair{std::string("_lateral"), sign * (hip + w)},
+                                   std::pair{std::string("_medial"), sign * (hip - w)}}) {
+      ContactSpec c;
+      c.name = prefix + side + edge;
+      c.point = prefix + side + edge;
+      c.base_point = {at, 0.0};
+      c.friction_static = c.friction_kinetic = p.friction;
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
 }  // namespace sepdyn

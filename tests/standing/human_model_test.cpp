@@ -143,3 +143,52 @@ TEST(HumanModel, RefusesAnthropometryOutsideTheTable) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+const std::string kFrontal =
+    std::string(SEPDYN_SOURCE_DIR) + "/examples/standing/human-frontal.yaml";
+
+// the frontal model: Winter's masses, two legs of thigh and shank, and on a still platform each
+// foot carries half the weight at its centre
+TEST(HumanFrontal, StandsOnBothFeetWithHalfTheWeightEach) {
+  const ScenarioFile f =
+      load_scenario(kFrontal, {"base.tilt.profile.to=0", "simulation.end_time=1"});
+  const Model& m = f.scenario.system->model();
+  double total = 0.0;
+  for (std::size_t b = 1; b < m.bodies().size(); ++b) total += m.bodies()[b].mass;
+  EXPECT_NEAR(total, 75.0, 1e-9);
+  EXPECT_NEAR(m.bodies()[m.body_index("left_leg")].mass, (0.100 + 0.0465) * 75.0, 1e-12);
+  const SimulationResult r = run(f.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.events.empty());
+  const Trajectory& tr = r.trajectory;
+  const std::size_t last = tr.num_rows() - 1;
+  for (const char* side : {"left", "right"}) {
+    const std::string s = side;
+    EXPECT_NEAR(tr.at(last, s + "_lateral.normal") + tr.at(last, s + "_medial.normal"),
+                75.0 * 9.81 / 2, 1e-6)
+        << side;
+    EXPECT_NEAR(std::abs(tr.at(last, s + "_foot.cop")), 0.05 * 1.8, 1e-9) << side;  // the hip
+  }
+}
+
+// rolled 2 degrees: both feet stay flat, the weight shifts downhill, and at rest the centre of
+// pressure is the foot of the line of gravity through the centre of mass
+TEST(HumanFrontal, ARollShiftsTheWeightDownhill) {
+  const SimulationResult r = run(load_scenario(kFrontal, {}).scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.events.empty());
+  const Trajectory& tr = r.trajectory;
+  const std::size_t last = tr.num_rows() - 1;
+  const double left = tr.at(last, "left_lateral.normal") + tr.at(last, "left_medial.normal");
+  const double right = tr.at(last, "right_lateral.normal") + tr.at(last, "right_medial.normal");
+  // the base tilts, so the supports' normals carry the weight's normal component
+  EXPECT_NEAR(left + right, 75.0 * 9.81 * std::cos(0.035), 1e-3);
+  EXPECT_GT(left, 1.5 * right);
+  EXPECT_NEAR(tr.at(last, "cop_x"), tr.at(last, "xcom"), 1e-4);
+}
+
+}  // namespace
+}  // namespace sepdyn

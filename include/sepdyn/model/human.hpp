@@ -59,4 +59,19 @@ void add_human_sagittal(ModelBuilder& b, const HumanParameters& p, const std::st
 std::vector<ContactSpec> human_sagittal_contacts(const HumanParameters& p,
                                                  const std::string& prefix = "");
 
+/// `human-frontal`: the frontal plane, facing the viewer (+x is the person's left): the
+/// head-arms-trunk with the pelvis, two legs (thigh and shank as one segment: the knees are
+/// straight in this plane), two feet. The trunk floats (trunk_x, trunk_y, trunk_angle: the
+/// trunk's point on the ground between the feet when standing, so standing is all zeros); hips
+/// (left_hip, right_hip: ab- and adduction, each leg relative to the trunk) and ankles (left_ankle,
+/// right_ankle: inversion and eversion, each foot relative to its leg), counter-clockwise. Each
+/// foot stands on its lateral and medial edge. Hip joints 0.05 H either side of the midline, feet
+/// 0.055 H wide (docs/human.md).
+void add_human_frontal(ModelBuilder& b, const HumanParameters& p, const std::string& prefix = "");
+/// Its contacts: each foot's edges on the base, the legs vertical under the hips.
+std::vector<ContactSpec> human_frontal_contacts(const HumanParameters& p,
+                                                const std::string& prefix = "");
+/// The trunk's height above the base (trunk_y) when the legs are vertical and the feet flat.
+double human_frontal_standing_height(const HumanParameters& p);
+
 }  // namespace sepdyn
