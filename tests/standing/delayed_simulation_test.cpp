@@ -158,14 +158,17 @@ TEST(DelayedSimulation, TheDelayedRightHandSideAllocatesNothing) {
   StateHistory history(system, 0.4);
   Workspace ws = system.make_workspace();
   ws.past = &history;
-  double x[2] = {0.02, 0.0}, xdot[2];
-  history.start(0.0, x);
-  ASSERT_TRUE(system.derivative(0.0, x, xdot, ws));
-  for (int i = 0; i <= 200; ++i) history.record(0.01 * i, x, xdot);  // 2 s: a full ring
+  // the file's state: th, thd and the work-energy account
+  const Eigen::VectorXd x =
+      system.make_state(Eigen::VectorXd::Constant(1, 0.02), Eigen::VectorXd::Zero(1));
+  Eigen::VectorXd xdot(x.size());
+  history.start(0.0, x.data());
+  ASSERT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));
+  for (int i = 0; i <= 200; ++i) history.record(0.01 * i, x.data(), xdot.data());  // a full ring
   test::AllocationCounter counter;
   for (int i = 201; i < 400; ++i) {
-    ASSERT_TRUE(system.derivative(0.01 * i, x, xdot, ws));
-    history.record(0.01 * i, x, xdot);
+    ASSERT_TRUE(system.derivative(0.01 * i, x.data(), xdot.data(), ws));
+    history.record(0.01 * i, x.data(), xdot.data());
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_LE(history.size(), 42u);  // the 0.4 s horizon of 0.01 s steps, and one before
