@@ -30,11 +30,11 @@ struct AnalyzeOptions {
   double q = 1.0, r = 1e-4;            // LQR weights on [xi, xid] and on the inputs
   std::vector<std::string> actuators;  // LQR inputs (empty: all)
   bool basin = true;
-  std::string basin_x, basin_y;  // "q.NAME=MIN:MAX:COUNT" (empty: defaults)
-  double basin_horizon = 0.0;    // s (0: from the predicted settling time)
-  int threads = 0;               // basin map workers (0: every hardware thread)
-  std::string along;             // "PATH=a:b:n": stability along a parameter instead
-  double delay_max = 0.0;        // s: the delay margin's scan (0: 5x the longest delay)
+  std::string basin_x, basin_y;    // "q.NAME=MIN:MAX:COUNT" (empty: defaults)
+  double basin_horizon = 0.0;      // s (0: from the predicted settling time)
+  int threads = 0;                 // basin map workers (0: every hardware thread)
+  std::string along;               // "PATH=a:b:n": stability along a parameter instead
+  double delay_max = 0.0;          // s: the delay margin's scan (0: 5x the longest delay)
   std::vector<std::string> chart;  // two "PATH=a:b:n": a stability chart instead
   bool quiet = false;
 };
