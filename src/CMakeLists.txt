@@ -60,6 +60,7 @@ add_library(sepdyn
   io/summary.cpp
   io/strategy.cpp
   io/report.cpp
+  io/overlay_report.cpp
   io/run_outputs.cpp
   analysis/reduction.cpp
   analysis/minimal_chart.cpp

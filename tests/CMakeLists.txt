@@ -30,6 +30,7 @@ set(SEPDYN_TESTS
   reference/out_of_plane_test.cpp
   io/scenario_file_test.cpp
   io/csv_test.cpp
+  io/overlay_report_test.cpp
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp
   separation/contact_invariants_test.cpp
@@ -46,6 +47,7 @@ set(SEPDYN_TESTS
   standing/delayed_simulation_test.cpp
   standing/finite_foot_test.cpp
   standing/sensory_feedback_test.cpp
+  standing/deficits_test.cpp
   standing/human_model_test.cpp
   standing/stability_chart_test.cpp
   standing/strategies_test.cpp

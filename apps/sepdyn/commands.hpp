@@ -56,4 +56,10 @@ int sweep(const std::string& file,
           const std::vector<std::string>& sets,
           const SweepOptions& options);
 
+// one report over several runs' folders (their timeseries.csv and summary.json)
+int report(const std::vector<std::string>& folders,
+           const std::string& output,
+           bool force,
+           bool quiet);
+
 }  // namespace cli

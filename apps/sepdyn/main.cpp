@@ -13,25 +13,6 @@
 int main(int argc, char** argv) {
   CLI::App app{"sepdyn: dynamics of separable coupled rigid-body systems"};
   app.require_subcommand(1);
-  app.footer(
-      "Examples:\n"
-      "  sepdyn run                                   paper case 1 (built in) into "
-      "out/paper-case1/\n"
-      "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
-      "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
-      "  sepdyn check examples/paper/case2.yaml\n"
-      "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
-      "  sepdyn analyze examples/paper/case3.yaml\n"
-      "  sepdyn analyze examples/paper/case3.yaml --design lqr --actuators u12,u13,u23\n"
-      "  sepdyn analyze examples/paper/case1.yaml --basin-x q.th1=-0.6:0.6:31 --basin-y "
-      "qd.th1=-3:3:31\n"
-      "  sepdyn analyze examples/paper/case3.yaml --basin-x push.head.x=-100:100:21 --basin-y "
-      "push.hip.x=-100:100:21\n"
-      "  sepdyn list\n"
-      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept) or nothing "
-      "to "
-      "analyse (no equilibrium), 4 internal "
-      "error");
   std::string file;
   cli::OutputFolder output;
   std::vector<std::string> sets;
@@ -134,7 +115,69 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   sweep_cmd->add_flag("--resume", sw.resume, "skip the runs the folder's sweep.csv already has");
   sweep_cmd->add_flag("-q,--quiet", sw.quiet, "no progress");
+  auto* report_cmd = app.add_subcommand(
+      "report",
+      "one report over several runs' folders: their signals overlaid, their summaries compared");
+  std::vector<std::string> folders;
+  report_cmd
+      ->add_option("folders", folders, "run folders (each with timeseries.csv and summary.json)")
+      ->required();
+  std::string report_path;
+  report_cmd->add_option("-o,--output", report_path,
+                         "the page to write (default: overlay.html beside the first folder)");
+  report_cmd->add_flag("--force", output.force, "replace the page if it exists");
+  report_cmd->add_flag("-q,--quiet", quiet, "print only the comparison");
   auto* list_cmd = app.add_subcommand("list", "list the built-in models and example scenarios");
+  // after the subcommands, which would copy it: each has its own examples (CLI11 copies a
+  // parent's footer into the subcommands made after it is set)
+  app.footer(
+      "Examples:\n"
+      "  sepdyn run                                   paper case 1 (built in) into "
+      "out/paper-case1/\n"
+      "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
+      "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n"
+      "  sepdyn check examples/paper/case2.yaml\n"
+      "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n"
+      "  sepdyn analyze examples/paper/case3.yaml\n"
+      "  sepdyn analyze examples/paper/case3.yaml --design lqr --actuators u12,u13,u23\n"
+      "  sepdyn analyze examples/paper/case1.yaml --basin-x q.th1=-0.6:0.6:31 --basin-y "
+      "qd.th1=-3:3:31\n"
+      "  sepdyn analyze examples/paper/case3.yaml --basin-x push.head.x=-100:100:21 --basin-y "
+      "push.hip.x=-100:100:21\n"
+      "  sepdyn report out/case1 out/case1-kp600 -o out/overlay.html\n"
+      "  sepdyn list\n"
+      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept) or nothing "
+      "to "
+      "analyse (no equilibrium), 4 internal "
+      "error");
+  const char* exit_codes =
+      "Exit codes: 0 ok, 2 invalid input, 3 simulation failed (recorded samples kept) or nothing "
+      "to analyse (no equilibrium), 4 internal error\n";
+  const auto examples = [&](CLI::App* command, const std::string& lines) {
+    command->footer("Examples:\n" + lines + exit_codes);
+  };
+  examples(run_cmd,
+           "  sepdyn run                                   paper case 1 (built in) into "
+           "out/paper-case1/\n"
+           "  sepdyn run examples/paper/case3.yaml -o out/case3\n"
+           "  sepdyn run examples/paper/case1.yaml --set controller.kp=600\n");
+  examples(check_cmd, "  sepdyn check examples/paper/case2.yaml\n");
+  examples(compare_cmd, "  sepdyn compare examples/paper/case1.yaml -o out/reduction\n");
+  examples(analyze_cmd,
+           "  sepdyn analyze examples/paper/case3.yaml\n"
+           "  sepdyn analyze examples/paper/case3.yaml --design lqr --actuators u12,u13,u23\n"
+           "  sepdyn analyze examples/paper/case1.yaml --basin-x q.th1=-0.6:0.6:31 --basin-y "
+           "qd.th1=-3:3:31\n"
+           "  sepdyn analyze examples/standing/delayed-pendulum.yaml --chart "
+           "controller.gains[0].kp=500:2500:21 --chart controller.gains[0].kd=0:800:21\n");
+  examples(
+      sweep_cmd,
+      "  sepdyn sweep examples/paper/case1.yaml --grid controller.kp=200:800:7 -o out/kp-sweep\n");
+  examples(report_cmd,
+           "  sepdyn run examples/paper/case1.yaml -o out/case1\n"
+           "  sepdyn run examples/paper/case1.yaml --set controller.kp=600 -o out/case1-kp600\n"
+           "  sepdyn report out/case1 out/case1-kp600 -o out/overlay.html\n");
+  examples(list_cmd, "  sepdyn list\n");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -157,6 +200,7 @@ int main(int argc, char** argv) {
     if (*compare_cmd) return cli::compare(file, output, sets, grid, quiet);
     if (*analyze_cmd) return cli::analyze(file, output, sets, an);
     if (*sweep_cmd) return cli::sweep(file, output, sets, sw);
+    if (*report_cmd) return cli::report(folders, report_path, output.force, quiet);
     return cli::run(file, output, sets, quiet, allow_large);
   } catch (const sepdyn::InputError& e) {
     std::cerr << "sepdyn: error: " << e.what() << "\n";

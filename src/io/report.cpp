@@ -67,6 +67,21 @@ std::string columns_text(const Trajectory& trajectory) {
   return out + "}";
 }
 
+nlohmann::json plot_groups(const System& system) {
+  const Model& model = system.model();
+  nlohmann::json angles = nlohmann::json::array(), forces = nlohmann::json::array(),
+                 torques = nlohmann::json::array();
+  for (int k = 0; k < model.num_body_coordinates(); ++k) {
+    if (model.coordinates()[k].is_angle) angles.push_back(model.coordinates()[k].name);
+  }
+  for (const Contact& c : system.contacts()) {
+    forces.push_back(c.spec.name + ".shear");
+    forces.push_back(c.spec.name + ".normal");
+  }
+  for (const auto& a : model.actuators()) torques.push_back(a.name);
+  return {{"angles", angles}, {"forces", forces}, {"torques", torques}};
+}
+
 nlohmann::json make_report_data(const ScenarioFile& file,
                                 const SimulationResult& result,
                                 const nlohmann::json& summary) {
@@ -85,19 +100,10 @@ nlohmann::json make_report_data(const ScenarioFile& file,
   }
   d["events"] = events;
   d["plotted_samples"] = plotted_rows(tr.num_rows()).size();
-  nlohmann::json angles = nlohmann::json::array(), forces = nlohmann::json::array(),
-                 torques = nlohmann::json::array();
-  for (int k = 0; k < model.num_body_coordinates(); ++k) {
-    if (model.coordinates()[k].is_angle) angles.push_back(model.coordinates()[k].name);
-  }
-  for (const Contact& c : system.contacts()) {
-    forces.push_back(c.spec.name + ".shear");
-    forces.push_back(c.spec.name + ".normal");
-  }
-  for (const auto& a : model.actuators()) torques.push_back(a.name);
-  d["angles"] = angles;
-  d["forces"] = forces;
-  d["torques"] = torques;
+  d["units"] = nlohmann::json::object();
+  for (std::size_t c = 0; c < tr.num_columns(); ++c) d["units"][tr.names()[c]] = tr.units()[c];
+  d.update(plot_groups(system));
+  const nlohmann::json& angles = d["angles"];
 
   // summary table
   nlohmann::json table;

@@ -1,10 +1,12 @@
 #include "sepdyn/io/summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/report.hpp"
 #include "sepdyn/io/strategy.hpp"
 
 namespace sepdyn {
@@ -105,6 +107,18 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     events.push_back(std::move(row));
   }
   s["events"] = events;
+  // the first time the body loses a contact with the base (a foot lifting, tipping or leaving the
+  // surface's edge)
+  s["support_lost"] = nullptr;
+  for (const ContactEvent& e : result.events) {
+    if (e.kind != EventKind::LiftOff && e.kind != EventKind::OffEdge) continue;
+    const auto c = std::find_if(system.contacts().begin(), system.contacts().end(),
+                                [&](const Contact& x) { return x.spec.name == e.contact; });
+    if (c == system.contacts().end() || c->surface != 0) continue;
+    s["support_lost"] = {{"time_s", e.time}, {"contact", e.contact}};
+    break;
+  }
+  s["plots"] = plot_groups(system);
   if (tr.num_rows() == 0) return s;
   const std::size_t last = tr.num_rows() - 1;
   const std::vector<double> time = tr.series("time");
@@ -152,6 +166,7 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     contacts[c.spec.name] = {
         {"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
         {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
+        {"support", c.surface == 0},
         {"min_normal_N", number_or_null(min_normal)},
         {"friction_needed", min_normal > 0.0 ? nlohmann::json(mu) : nlohmann::json()},
         {"loses_contact", min_normal <= 0.0}};

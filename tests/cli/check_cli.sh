@@ -197,5 +197,14 @@ for args in "run --bogus" "frob" "" "analyze --design nope" "check" "run -o"; do
   [ "$code" = 2 ] || fail "usage error '$args' must exit 2, got $code"
 done
 "$sepdyn" run --help > /dev/null || fail "--help must exit 0"
+# a subcommand's help shows its own examples, not every command's
+for cmd in run check compare analyze sweep report list; do
+  help=$("$sepdyn" $cmd --help)
+  grep -q "  sepdyn $cmd" <<< "$help" || fail "$cmd --help must show an example of $cmd"
+  others=$(grep -E '^  sepdyn [a-z]+' <<< "$help" | grep -v -E "^  sepdyn ($cmd|run)( |$)" || true)
+  [ -z "$others" ] || fail "$cmd --help shows other commands' examples: $others"
+done
+"$sepdyn" report "$work/nowhere" > /dev/null 2>&1
+[ $? = 2 ] || fail "report on a folder that is not a run must exit 2"
 
 echo "cli OK"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Opens report.html pages in headless Chromium and checks their self-tests: three plots holding
-# every sample of the run, an animation that advances, no console errors; and for the report of
-# `sepdyn analyze`, the eigenvalue map and the basin map with the Lyapunov estimate drawn.
+# every sample of the run and a fourth of the signal picker's choice, which the picker switches;
+# an animation that advances; no console errors. For the report of `sepdyn analyze`, the
+# eigenvalue map and the basin map with the Lyapunov estimate drawn; for `sepdyn report` over
+# two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
 set -euo pipefail
 sepdyn=$1 chromium=$2 work=$3
@@ -19,8 +21,12 @@ selftest=$(selftest_of "$work/run/report.html")
 echo "self-test: $selftest"
 [ -n "$selftest" ] || { echo "FAIL: the page did not run its self-test"; exit 1; }
 expect() { printf '%s' "$selftest" | grep -q -- "$1" || { echo "FAIL: expected $1"; exit 1; }; }
-expect '"plots":3'
-expect "\"points\":\[$samples,$samples,$samples\]"
+expect '"plots":4'
+expect '"runs":1'
+expect "\"points\":\[$samples,$samples,$samples,$samples\]"
+expect '"series":\[3,4,3,1\]'
+expect '"switched":true'
+
 expect '"advanced":true'
 expect '"errors":\[\]'
 expect '"analysis":{"eigenvalues":0,"cells":0,"trace":0}'
@@ -30,4 +36,15 @@ selftest=$(selftest_of "$work/analyze/report.html")
 echo "analysis self-test: $selftest"
 expect '"errors":\[\]'
 expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*}'
+# the overlay of two runs: each figure has both runs' signals (case 1: 3 angles, 2 contacts'
+# shear and normal, 3 torques), the picker one per run
+"$sepdyn" run -q -o "$work/kp600" --set controller.kp=600 > /dev/null
+"$sepdyn" report -q "$work/run" "$work/kp600" -o "$work/overlay.html" > /dev/null
+selftest=$(selftest_of "$work/overlay.html")
+echo "overlay self-test: $selftest"
+expect '"errors":\[\]'
+expect '"runs":2'
+expect '"series":\[6,8,6,2\]'
+expect "\"points\":\[$samples,$samples,$samples,$samples\]"
+expect '"switched":true'
 echo "report OK ($samples samples)"

@@ -44,4 +44,11 @@ void write_csv(const Trajectory& trajectory, std::ostream& out);
 /// Writes the trajectory as CSV to a file; throws InputError if it cannot be written.
 void write_csv(const Trajectory& trajectory, const std::string& path);
 
+/// Reads a CSV as write_csv writes it (a header of names, quoted as csv_quoted quotes them, then
+/// rows of numbers; "nan" and "inf" allowed) into a trajectory with empty units. A last line
+/// without its line break that does not hold a whole row (a run killed while writing) is dropped.
+/// Throws InputError naming the file, the line and the field for a file that cannot be read or a
+/// field that is not a number.
+Trajectory read_csv(const std::string& path);
+
 }  // namespace sepdyn

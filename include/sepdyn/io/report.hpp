@@ -13,6 +13,11 @@
 
 namespace sepdyn {
 
+/// The signals of the page's three figures, by group: "angles" (the body's angle coordinates),
+/// "forces" (each contact's shear and normal force) and "torques" (the actuators). summary.json
+/// records them too, so that an overlay of runs (overlay_report.hpp) draws the same figures.
+nlohmann::json plot_groups(const System& system);
+
 /// The page's data but its columns: the animation frames, the summary table, the plot groups,
 /// and `plotted_samples` (see columns_text).
 nlohmann::json make_report_data(const ScenarioFile& file,

@@ -3,6 +3,7 @@
 /// A recorded time series: named columns with units, one row per output time.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sepdyn {
@@ -12,6 +13,8 @@ class Trajectory {
  public:
   /// Adds a column; all columns must be added before the first row.
   void add_column(std::string name, std::string unit);
+  /// Sets a column's unit (e.g. for a table read back from CSV, which holds none).
+  void set_unit(std::size_t column, std::string unit) { units_.at(column) = std::move(unit); }
   /// Appends a row (size must equal num_columns()).
   void add_row(const std::vector<double>& row);
   /// Appends a row of num_columns() zeros and returns it to be filled (valid until the next
