@@ -61,6 +61,7 @@ add_library(sepdyn
   io/strategy.cpp
   io/report.cpp
   io/overlay_report.cpp
+  io/study_file.cpp
   io/run_outputs.cpp
   analysis/reduction.cpp
   analysis/minimal_chart.cpp

@@ -31,6 +31,7 @@ set(SEPDYN_TESTS
   io/scenario_file_test.cpp
   io/csv_test.cpp
   io/overlay_report_test.cpp
+  io/study_file_test.cpp
   separation/separation_test.cpp
   separation/mode_consistency_test.cpp
   separation/contact_invariants_test.cpp

@@ -56,6 +56,18 @@ int sweep(const std::string& file,
           const std::vector<std::string>& sets,
           const SweepOptions& options);
 
+// a study file (sepdyn/io/study_file.hpp): every run into <folder>/<label>/, then their overlay
+int run_study(const std::string& file,
+              const std::string& text,
+              const OutputFolder& output,
+              const std::vector<std::string>& sets,
+              bool quiet,
+              bool allow_large);
+int check_study(const std::string& file,
+                const std::string& text,
+                const std::vector<std::string>& sets,
+                bool allow_large);
+
 // one report over several runs' folders (their timeseries.csv and summary.json)
 int report(const std::vector<std::string>& folders,
            const std::string& output,

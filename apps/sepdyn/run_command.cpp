@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "sepdyn/io/run_outputs.hpp"
+#include "sepdyn/io/study_file.hpp"
 #include "sepdyn/sim/simulate.hpp"
 
 namespace cli {
@@ -14,6 +15,10 @@ int run(const std::string& file,
         const std::vector<std::string>& sets,
         bool quiet,
         bool allow_large) {
+  if (!file.empty()) {
+    if (const std::string text = scenario_text(file); sepdyn::is_study_text(text))
+      return run_study(file, text, output, sets, quiet, allow_large);
+  }
   sepdyn::ScenarioFile scenario = load(file, sets);
   if (allow_large) scenario.scenario.simulation.max_samples = 0.0;
   // a run refused (the sample limit, say) leaves the folder as it was
@@ -89,6 +94,8 @@ int run(const std::string& file,
 }
 
 int check(const std::string& file, const std::vector<std::string>& sets, bool allow_large) {
+  if (const std::string text = scenario_text(file); sepdyn::is_study_text(text))
+    return check_study(file, text, sets, allow_large);
   sepdyn::ScenarioFile s = load(file, sets);
   if (allow_large) s.scenario.simulation.max_samples = 0.0;
   sepdyn::check_simulation_options(*s.scenario.system, s.scenario.simulation);

@@ -47,4 +47,4 @@ initial:
 simulation:
   end_time: 10
   output_interval: 0.01
-  stop_when: [{column: com_y, below: 0.85}]   # a fall
+  stop_when: [{column: thf, above: 0.2, below: -0.2}]   # the foot tips: a fall

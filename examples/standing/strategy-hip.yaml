@@ -45,3 +45,5 @@ initial:
 simulation:
   end_time: 5
   output_interval: 0.01
+  # a lost heel or toe ends the run: the controllers assume a flat foot
+  stop_when: [{column: heel.normal, below: 1}, {column: toe.normal, below: 1}]

@@ -204,6 +204,17 @@ for cmd in run check compare analyze sweep report list; do
   others=$(grep -E '^  sepdyn [a-z]+' <<< "$help" | grep -v -E "^  sepdyn ($cmd|run)( |$)" || true)
   [ -z "$others" ] || fail "$cmd --help shows other commands' examples: $others"
 done
+# a study: every variant into its folder, then the overlay; never silently mixed with an earlier one
+"$sepdyn" run "$src/examples/standing/deficits-compared.yaml" -q -o "$work/study" > /dev/null \
+  || fail "a study must run"
+for v in healthy vestibular-loss eyes-closed neuropathy slowed-reflexes; do
+  [ -f "$work/study/$v/summary.json" ] || fail "the study's run $v must have its folder"
+done
+[ -f "$work/study/overlay.html" ] || fail "a study must write overlay.html"
+"$sepdyn" run "$src/examples/standing/deficits-compared.yaml" -q -o "$work/study" > /dev/null 2>&1
+[ $? = 2 ] || fail "a study's folder must be refused without --force"
+"$sepdyn" check "$src/examples/standing/deficits-compared.yaml" | grep -q "5 runs" \
+  || fail "check must list a study's runs"
 "$sepdyn" report "$work/nowhere" > /dev/null 2>&1
 [ $? = 2 ] || fail "report on a folder that is not a run must exit 2"
 
