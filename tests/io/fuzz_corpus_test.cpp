@@ -10,6 +10,8 @@
 #include "scenario_input.hpp"
 #include <gtest/gtest.h>
 
+#include "sepdyn/io/study_file.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -80,9 +82,10 @@ TEST(FuzzCorpus, EveryExampleWithoutTablesIsValid) {
   for (const auto& entry :
        fs::recursive_directory_iterator(fs::path(SEPDYN_SOURCE_DIR) / "examples")) {
     if (entry.path().extension() != ".yaml") continue;
+    const std::string text = read(entry.path());
+    if (sepdyn::is_study_text(text)) continue;  // a list of scenario runs, not a scenario
     std::string message;
-    EXPECT_EQ(check(read(entry.path()), &message), Outcome::kValid)
-        << entry.path() << ": " << message;
+    EXPECT_EQ(check(text, &message), Outcome::kValid) << entry.path() << ": " << message;
     ++examples;
   }
   EXPECT_GE(examples, 10);
