@@ -471,6 +471,9 @@ SimulationResult simulate(const System& system,
   const long samples = static_cast<long>(count);
   double t = t0;
   try {
+    // the past before the start, before anything evaluates the dynamics: the mode search and
+    // the solver's reset read it too
+    if (history) history->start(t0, x.data());
     integrator->reset(t0, x);
     // modes that cannot hold at the start (a foot that would pull, a shear outside the cone)
     // become the consistent ones, as an event at the start
@@ -479,7 +482,6 @@ SimulationResult simulate(const System& system,
     result.events = resolve_initial_modes(system, integrator->workspace(), t0, x);
     if (integrator->workspace().modes != given) integrator->reset(t0, x);
     ws.modes = integrator->workspace().modes;
-    if (history) history->start(t0, x.data());
     restart_history(t0);
     record_sample(system, t0, x, ws, result.trajectory);
     if (options.on_sample) options.on_sample(result.trajectory);

@@ -58,7 +58,8 @@ void StateHistory::record(double t, const double* x, const double* xdot) {
 }
 
 void StateHistory::at(double /*now*/, double s, VectorN& q, VectorN& qd) const {
-  if (count_ == 0 || s < initial_.t) {  // the initial history: the start held
+  SEPDYN_DEMAND(initial_.q.size() > 0);  // start() first: nothing before the run's start
+  if (count_ == 0 || s < initial_.t) {   // the initial history: the start held
     q = initial_.q;
     qd = initial_.qd;
     return;

@@ -8,9 +8,8 @@
 #include <string>
 
 #include "scenario_input.hpp"
+#include "support/example_files.hpp"
 #include <gtest/gtest.h>
-
-#include "sepdyn/io/study_file.hpp"
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "support/example_files.hpp"
 #include <gtest/gtest.h>
 
 #include "sepdyn/io/scenario_file.hpp"
@@ -27,25 +28,23 @@ double max_abs(const std::vector<double>& v) {
 
 TEST(EnergyAccount, EveryExampleBalancesItsEnergyAtEverySample) {
   int checked = 0;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(
-           std::filesystem::path(SEPDYN_SOURCE_DIR) / "examples")) {
-    if (e.path().extension() != ".yaml") continue;
-    const ScenarioFile file = load_scenario(e.path().string());
+  for (const std::string& path : test::example_scenarios()) {
+    const ScenarioFile file = load_scenario(path);
     const SimulationResult r = run(file.scenario);
-    ASSERT_TRUE(r.completed) << e.path() << ": " << r.error;
+    ASSERT_TRUE(r.completed) << path << ": " << r.error;
     const Trajectory& tr = r.trajectory;
     // the scale of the balance: the largest energy or work in it
     const double scale =
         std::max({1.0, max_abs(tr.series("energy")), max_abs(tr.series("work_drive")),
                   max_abs(tr.series("work_actuators")), max_abs(tr.series("impact_losses"))});
     const auto residual = tr.series("energy_residual");
-    EXPECT_LT(max_abs(residual), 1e-6 * scale) << e.path();
+    EXPECT_LT(max_abs(residual), 1e-6 * scale) << path;
     // dissipation only grows
     const auto friction = tr.series("friction_dissipation");
     const auto impacts = tr.series("impact_losses");
     for (std::size_t i = 1; i < tr.num_rows(); ++i) {
-      ASSERT_GE(friction[i] - friction[i - 1], -1e-7 * scale) << e.path() << " row " << i;
-      ASSERT_GE(impacts[i] - impacts[i - 1], 0.0) << e.path() << " row " << i;
+      ASSERT_GE(friction[i] - friction[i - 1], -1e-7 * scale) << path << " row " << i;
+      ASSERT_GE(impacts[i] - impacts[i - 1], 0.0) << path << " row " << i;
     }
     // the impacts' losses are the events' (Kelvin) losses; each record of one impact carries
     // the whole impact's loss
@@ -54,7 +53,7 @@ TEST(EnergyAccount, EveryExampleBalancesItsEnergyAtEverySample) {
       if (ev.energy_lost > 0.0 && ev.time != last_impact) lost += ev.energy_lost;
       if (ev.energy_lost > 0.0) last_impact = ev.time;
     }
-    EXPECT_NEAR(impacts.back(), lost, 1e-9 * scale) << e.path();
+    EXPECT_NEAR(impacts.back(), lost, 1e-9 * scale) << path;
     ++checked;
   }
   EXPECT_GE(checked, 10);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "support/example_files.hpp"
 #include "support/recorded_gaps.hpp"
 #include <gtest/gtest.h>
 
@@ -16,16 +17,6 @@
 
 namespace sepdyn {
 namespace {
-
-std::vector<std::string> example_files() {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(
-           std::filesystem::path(SEPDYN_SOURCE_DIR) / "examples")) {
-    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 // the invariants of one run, each failure naming the contact and the time
 void expect_physical_contacts(const ScenarioFile& file, const SimulationResult& r) {
@@ -86,7 +77,7 @@ void expect_physical_contacts(const ScenarioFile& file, const SimulationResult& 
 }
 
 TEST(ContactInvariants, HoldAtEverySampleOfEveryExample) {
-  const auto files = example_files();
+  const auto files = test::example_scenarios();
   ASSERT_GE(files.size(), 10u);
   for (const std::string& path : files) {
     const ScenarioFile file = load_scenario(path);

@@ -26,29 +26,41 @@ struct Deficit {
   double weights, proprioceptive;  // W and w_p after the deficit
 };
 
-// the static lean in the world, by Newton
-double static_lean(const Deficit& d) {
+// the static lean in the world on a floor tilted by `tilt` or accelerating at `accel` along
+// the body's forward x, by Newton: the weight's and the inertial load's moment about the ankle,
+// m_b h (g sin phi + a cos phi), against the channels' and the passive stiffness's
+double static_lean(const Deficit& d, double tilt, double accel = 0.0) {
   double phi = 0.0;
   for (int i = 0; i < 50; ++i) {
-    const double f = kKp * (d.weights * phi - d.proprioceptive * kTilt) +
-                     kStiffness * (phi - kTilt) - kBodyMass * kG * kH * std::sin(phi);
-    phi -= f / (kKp * d.weights + kStiffness - kBodyMass * kG * kH * std::cos(phi));
+    const double f = kKp * (d.weights * phi - d.proprioceptive * tilt) + kStiffness * (phi - tilt) -
+                     kBodyMass * kH * (kG * std::sin(phi) + accel * std::cos(phi));
+    phi -= f / (kKp * d.weights + kStiffness -
+                kBodyMass * kH * (kG * std::cos(phi) - accel * std::sin(phi)));
   }
   return phi;
 }
 
-// the static centre of pressure along the sole, the ankle at a = phi - beta to the foot
-double static_cop(double phi) {
-  const double a = phi - kTilt, m = kBodyMass + kFootMass;
+// the static centre of pressure along the sole, the ankle at phi - tilt to the foot: where the
+// resultant of the weight and the inertial load through the whole centre of mass meets the sole
+double static_cop(double phi, double tilt, double accel = 0.0) {
+  const double a = phi - tilt, m = kBodyMass + kFootMass;
   const double x = (kFootMass * 0.05 - kBodyMass * kH * std::sin(a)) / m;
   const double y = (kFootMass * 0.03 + kBodyMass * (kAnkleHeight + kH * std::cos(a))) / m;
-  return x - y * std::tan(kTilt);
+  return x - y * (std::tan(tilt) + accel / kG);
 }
 
-SimulationResult run_with(const char* deficit) {
-  std::vector<std::string> sets = {"controller.channels.vestibular.noise.psd=1e-300"};
-  if (deficit[0]) sets.push_back(std::string("controller.deficit=") + deficit);
-  return run(load_scenario(kFile, sets).scenario);
+SimulationResult run_with(const std::string& file, const char* deficit) {
+  std::vector<std::string> sets = {
+      "controller.channels.vestibular.noise.psd=1e-300",
+      std::string("controller.deficit=") + (deficit[0] ? deficit : "[]")};
+  return run(load_scenario(file, sets).scenario);
+}
+
+bool lost(const SimulationResult& r, const char* contact) {
+  for (const ContactEvent& e : r.events) {
+    if (e.contact == contact && e.to == ContactMode::Separated) return true;
+  }
+  return false;
 }
 
 TEST(Deficits, EachSettlesAtItsStaticLeanOrFallsWhereTheStaticCopLeavesTheFoot) {
@@ -59,8 +71,8 @@ TEST(Deficits, EachSettlesAtItsStaticLeanOrFallsWhereTheStaticCopLeavesTheFoot) 
                               {"neuropathy", 0.65, 0.35}};
   int falls = 0;
   for (const Deficit& d : deficits) {
-    const double phi = static_lean(d), cop = static_cop(phi);
-    const SimulationResult r = run_with(d.name);
+    const double phi = static_lean(d, kTilt), cop = static_cop(phi, kTilt);
+    const SimulationResult r = run_with(kFile, d.name);
     ASSERT_TRUE(r.completed) << d.name << ": " << r.error;
     const Trajectory& tr = r.trajectory;
     const std::size_t last = tr.num_rows() - 1;
@@ -80,6 +92,39 @@ TEST(Deficits, EachSettlesAtItsStaticLeanOrFallsWhereTheStaticCopLeavesTheFoot) 
     }
   }
   EXPECT_EQ(falls, 1) << "only neuropathy's static centre of pressure lies behind the heel";
+}
+
+// examples/standing/vehicle-braking.yaml: the same person on a level vehicle floor that brakes at
+// 0.3 m/s^2 from the start. The inertial load leans the body forwards; the floor's friction
+// carries m a in all, and the deficit that softens the stance most (neuropathy) tips onto its
+// toe and falls forwards.
+TEST(Deficits, OnABrakingVehicleEachLeansToItsStaticAngleOrFallsForwards) {
+  const std::string file =
+      std::string(SEPDYN_SOURCE_DIR) + "/examples/standing/vehicle-braking.yaml";
+  constexpr double kFloor = -0.3, kToe = 0.20;  // m/s^2: the floor's acceleration along x
+  const Deficit deficits[] = {
+      {"", 1.0, 0.7}, {"eyes-closed", 0.8, 0.7}, {"neuropathy", 0.65, 0.35}};
+  for (const Deficit& d : deficits) {
+    const double phi = static_lean(d, 0.0, kFloor), cop = static_cop(phi, 0.0, kFloor);
+    const SimulationResult r = run_with(file, d.name);
+    ASSERT_TRUE(r.completed) << d.name << ": " << r.error;
+    const Trajectory& tr = r.trajectory;
+    const std::size_t last = tr.num_rows() - 1;
+    if (cop < kToe) {
+      EXPECT_TRUE(r.stopped_by.empty()) << d.name << " should stand: " << r.stopped_by;
+      EXPECT_LT(phi, 0.0) << "a forward lean";
+      EXPECT_NEAR(tr.at(last, "thf") + tr.at(last, "ankle"), phi, 2e-5) << d.name;
+      EXPECT_NEAR(tr.at(last, "foot.cop"), cop, 2e-5) << d.name;
+      // the floor's friction decelerates the whole person with the floor
+      EXPECT_NEAR(tr.at(last, "heel.shear") + tr.at(last, "toe.shear"),
+                  (kBodyMass + kFootMass) * kFloor, 1e-3)
+          << d.name;
+    } else {
+      EXPECT_EQ(std::string(d.name), "neuropathy");
+      EXPECT_FALSE(r.stopped_by.empty()) << d.name << " should fall";
+      EXPECT_TRUE(lost(r, "heel")) << d.name << " tips onto its toe";
+    }
+  }
 }
 
 }  // namespace
