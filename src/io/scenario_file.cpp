@@ -872,7 +872,7 @@ ScenarioFile parse_scenario(const std::string& text,
   bool project = false;
   double tolerance = 1e-9;
   if (auto init = root.optional_child("initial")) {
-    init->expect_keys({"q", "qd", "project", "tolerance"});
+    init->expect_keys({"q", "qd", "project", "tolerance", "history"});
     for (const char* key : {"q", "qd"}) {
       const auto values = init->optional_child(key);
       if (!values) continue;
@@ -897,6 +897,26 @@ ScenarioFile parse_scenario(const std::string& text,
     }
     project = init->flag("project", false);
     tolerance = init->number("tolerance", 1e-9, positive, "must be > 0 (m, m/s)");
+    // delayed feedback: the past before the start, per body coordinate (docs/senses.md)
+    if (auto history = init->optional_child("history")) {
+      if (controller->delays().empty()) {
+        init->fail("history", "given",
+                   "the controller reads no delayed signal, so the run has no past to give");
+      }
+      for (const auto& [given, profile] : history->entries()) {
+        const std::string& name = given;  // a lambda cannot capture a structured binding (clang 14)
+        const int k = located(*history, name, [&] {
+          return model.coordinate_index(name, history->path() + "." + name);
+        });
+        const Coordinate& c = model.coordinates()[k];
+        if (c.is_base || c.base >= 0) {
+          history->fail(name, "given",
+                        "a base or driven coordinate's past is not integrated; give the past of "
+                        "a body coordinate");
+        }
+        s.simulation.initial_history.push_back({k, parse_profile(profile, ctx)});
+      }
+    }
   }
   try {
     s.system =

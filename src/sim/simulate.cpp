@@ -473,7 +473,7 @@ SimulationResult simulate(const System& system,
   try {
     // the past before the start, before anything evaluates the dynamics: the mode search and
     // the solver's reset read it too
-    if (history) history->start(t0, x.data());
+    if (history) history->start(t0, x.data(), options.initial_history);
     integrator->reset(t0, x);
     // modes that cannot hold at the start (a foot that would pull, a shear outside the cone)
     // become the consistent ones, as an event at the start

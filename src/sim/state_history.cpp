@@ -22,8 +22,9 @@ void StateHistory::to_point(double t, const double* x, const double* xdot, Point
   for (std::size_t i = 0; i < nd; ++i) p.qdd[dynamic[i]] = xdot[nd + i];
 }
 
-void StateHistory::start(double t0, const double* x0) {
+void StateHistory::start(double t0, const double* x0, std::vector<HistoryFunction> functions) {
   first_ = count_ = 0;
+  functions_ = std::move(functions);
   system_.expand(t0, x0, ws_);
   initial_.t = t0;
   initial_.q = ws_.data.q;
@@ -62,6 +63,13 @@ void StateHistory::at(double /*now*/, double s, VectorN& q, VectorN& qd) const {
   if (count_ == 0 || s < initial_.t) {   // the initial history: the start held
     q = initial_.q;
     qd = initial_.qd;
+    if (s < initial_.t) {
+      for (const HistoryFunction& f : functions_) {
+        const ProfileSample p = f.profile.sample(s);
+        q[f.coordinate] = p.value;
+        qd[f.coordinate] = p.rate;
+      }
+    }
     return;
   }
   // the first point later than s (the right limit at a jump's instant)

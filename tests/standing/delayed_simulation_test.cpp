@@ -174,6 +174,52 @@ TEST(DelayedSimulation, TheDelayedRightHandSideAllocatesNothing) {
   EXPECT_LE(history.size(), 42u);  // the 0.4 s horizon of 0.01 s steps, and one before
 }
 
+// An initial history given as a function: th(s) = A sin(w s) before the start. Without gravity,
+// on [0, tau] the torque reads only that past, u(t) = -KP A sin(w (t - tau)) - KD A w cos(w
+// (t - tau)), so J th'' = u integrates in closed form (the method of steps' first interval).
+TEST(DelayedSimulation, AnInitialHistoryFunctionDrivesTheFirstDelayInClosedForm) {
+  constexpr double kA = 0.03, kW = 2.0, kTau = 0.2;
+  const ScenarioFile f = load_scenario(
+      kFile, {"model.gravity=0", "initial.q.th=0", "initial.qd.th=" + number(kA * kW),
+              "initial.history.th.type=sine", "initial.history.th.amplitude=" + number(kA),
+              "initial.history.th.angular_frequency=" + number(kW), "simulation.end_time=1",
+              "simulation.output_interval=0.01"});
+  const SimulationResult r = run(f.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  const auto closed_form = [&](double t) {
+    const double c = std::cos(kW * kTau), sn = std::sin(kW * kTau);
+    const double sin_part = c * t / kW - (std::sin(kW * (t - kTau)) + sn) / (kW * kW);
+    const double cos_part = (c - std::cos(kW * (t - kTau))) / (kW * kW) + sn * t / kW;
+    return kA * kW * t - (kKp * kA / kJ) * sin_part - (kKd * kA * kW / kJ) * cos_part;
+  };
+  double worst = 0.0;
+  int checked = 0;
+  for (std::size_t i = 0; i < r.trajectory.num_rows(); ++i) {
+    const double t = r.trajectory.at(i, "time");
+    if (t > kTau + 1e-12) break;
+    worst = std::max(worst, std::abs(r.trajectory.at(i, "th") - closed_form(t)));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 21);
+  EXPECT_LT(worst, 1e-8) << "the past before the start is the function, not the start held";
+  // held constant instead, the first delay's torque is KP times the start: another motion
+  const SimulationResult held =
+      run(load_scenario(kFile, {"model.gravity=0", "initial.q.th=0",
+                                "initial.qd.th=" + number(kA * kW), "simulation.end_time=1"})
+              .scenario);
+  EXPECT_GT(std::abs(held.trajectory.at(20, "th") - r.trajectory.at(20, "th")), 1e-4);
+}
+
+TEST(DelayedSimulation, AnInitialHistoryNeedsADelayAndABodyCoordinate) {
+  EXPECT_THAT(
+      [] {
+        load_scenario(kFile, {"controller.delay=0", "initial.history.th.type=constant"});
+      },
+      ThrowsMessage<InputError>(HasSubstr("initial.history")));
+  EXPECT_THAT([] { load_scenario(kFile, {"initial.history.nothing.type=constant"}); },
+              ThrowsMessage<InputError>(HasSubstr("nothing")));
+}
+
 TEST(DelayedSimulation, RefusesBadDelays) {
   EXPECT_THAT([] { load_scenario(kFile, {"controller.delay=-0.1"}); },
               ThrowsMessage<InputError>(HasSubstr("controller.delay")));

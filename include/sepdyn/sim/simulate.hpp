@@ -9,6 +9,7 @@
 
 #include "sepdyn/sim/integrator.hpp"
 #include "sepdyn/sim/mode_switching.hpp"
+#include "sepdyn/sim/state_history.hpp"
 #include "sepdyn/sim/trajectory.hpp"
 
 namespace sepdyn {
@@ -38,6 +39,9 @@ struct SimulationOptions {
   double max_samples = 1e6;
   /// The run ends, completed, at the first sample that meets one of these.
   std::vector<StopCondition> stop_when;
+  /// Delayed feedback: the past before the start of the coordinates given one (the others
+  /// hold their initial values); used only when the controller has delays.
+  std::vector<HistoryFunction> initial_history;
   /// When set and true (a signal handler's flag), the run ends within the integrator's next
   /// step, not completed, with SimulationResult::interrupted; what was recorded is kept.
   const std::atomic<bool>* interrupt = nullptr;

@@ -8,15 +8,23 @@
 /// from qd and qdd), accurate to fourth order in the step, the order of ARKODE's own dense
 /// output; a run keeps its steps shorter than the shortest delay, so a delayed time always
 /// falls among recorded steps. Before the run's start the history is the initial state held
-/// constant (the usual initial function of a delay-differential equation). An impact records
-/// two points at its instant, before and after, so the past keeps the jump.
+/// constant (the usual initial function of a delay-differential equation), or, for the
+/// coordinates given one, a function of time (HistoryFunction). An impact records two points at
+/// its instant, before and after, so the past keeps the jump.
 
 #include <vector>
 
 #include "sepdyn/control/delayed_coordinates.hpp"
+#include "sepdyn/model/motion_profile.hpp"
 #include "sepdyn/sim/system.hpp"
 
 namespace sepdyn {
+
+/// A coordinate's past before the run's start: q(s) = profile(s) and qd(s) its rate, s < t0.
+struct HistoryFunction {
+  int coordinate = 0;  ///< index in q
+  MotionProfile profile = MotionProfile::constant(0.0);
+};
 
 class StateHistory final : public DelayedCoordinates {
  public:
@@ -24,8 +32,9 @@ class StateHistory final : public DelayedCoordinates {
   StateHistory(const System& system, double horizon);
 
   /// Starts again at t0 with the state x0 held before it: empty but for that initial history,
-  /// so that f(t0, x0) can be evaluated and record()ed as the first point.
-  void start(double t0, const double* x0);
+  /// so that f(t0, x0) can be evaluated and record()ed as the first point. The coordinates of
+  /// `functions` follow them before t0 instead of being held.
+  void start(double t0, const double* x0, std::vector<HistoryFunction> functions = {});
   /// Records the solution (x, xdot = f(t, x)) at a step's end, t >= the latest point's time.
   /// A point at the latest time with the same state is dropped; with another state (after an
   /// impact) it is kept as the right limit. Amortised allocation-free (the buffer grows to the
@@ -42,6 +51,7 @@ class StateHistory final : public DelayedCoordinates {
     double t = 0.0;
     VectorN q, qd, qdd;
   };
+  std::vector<HistoryFunction> functions_;
   const Point& point(std::size_t i) const { return points_[(first_ + i) % points_.size()]; }
   void to_point(double t, const double* x, const double* xdot, Point& p);
 
