@@ -28,6 +28,7 @@ add_library(sepdyn
   model/model.cpp
   model/paper_biped.cpp
   model/human.cpp
+  model/skateboard.cpp
   dynamics/data.cpp
   dynamics/kinematics.cpp
   dynamics/dynamics.cpp

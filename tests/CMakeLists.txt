@@ -14,6 +14,7 @@ set(SEPDYN_TESTS
   model/motion_profile_test.cpp
   model/model_test.cpp
   model/paper_biped_test.cpp
+  model/skateboard_test.cpp
   dynamics/kinematics_test.cpp
   dynamics/dynamics_test.cpp
   contact/contact_test.cpp

@@ -175,7 +175,8 @@ int analyze_along(const std::string& file,
     std::printf("  %14.6g %16.6g  %s\n", along.values[i], re,
                 std::isnan(re) ? ("no equilibrium: " + along.failures[i].substr(0, 60)).c_str()
                 : re < 0.0     ? "stable"
-                               : "not stable");
+                : std::abs(re) <= 1e-9 ? "marginal (on the axis)"
+                                       : "not stable");
   }
   if (along.crossings.empty()) std::printf("no crossing of the imaginary axis in the range\n");
   for (const sepdyn::StabilityCrossing& c : along.crossings) {
@@ -186,6 +187,41 @@ int analyze_along(const std::string& file,
   }
   return write_analysis(s, out_dir, {{"along", sepdyn::stability_along_json(along)}},
                         options.quiet);
+}
+
+// a skateboard: the critical speed above which the straight run is self-stable, the first
+// stabilising crossing along the speed from standing still (docs/skateboard.md)
+nlohmann::json critical_speed(const std::string& file,
+                              const std::vector<std::string>& sets,
+                              const sepdyn::ScenarioFile& s) {
+  constexpr double kMaxSpeed = 20.0;  // m/s: beyond any board's
+  const sepdyn::ParameterAxis axis = sepdyn::parse_parameter_axis(
+      "critical speed", "model.parameters.speed=0:" + std::to_string(kMaxSpeed) + ":201");
+  const auto scenario_at = [&](double value) {
+    std::vector<std::string> with = sets;
+    char text[64];
+    std::snprintf(text, sizeof text, "model.parameters.speed=%.17g", value);
+    with.emplace_back(text);
+    return load(file, with).scenario;
+  };
+  const sepdyn::StabilityAlong along =
+      sepdyn::stability_along(scenario_at, axis, s.scenario.simulation.start_time);
+  nlohmann::json j;
+  j["searched_m_s"] = {0.0, kMaxSpeed};
+  j["critical_speed_m_s"] = nullptr;
+  for (const sepdyn::StabilityCrossing& c : along.crossings) {
+    if (!c.stabilising) continue;
+    j["critical_speed_m_s"] = c.value;
+    j["kind"] = c.kind;
+    std::printf("critical speed: %.9g m/s (%s); the straight run is self-stable above it\n",
+                c.value, c.kind.c_str());
+    break;
+  }
+  if (j["critical_speed_m_s"].is_null()) {
+    std::printf("critical speed: none in 0 to %g m/s (the straight run is %s throughout)\n",
+                kMaxSpeed, along.leading_real_part.front() > 1e-9 ? "unstable" : "stable");
+  }
+  return j;
 }
 
 // --chart: the rightmost root over a grid of two fields
@@ -282,6 +318,12 @@ int analyze(const std::string& file,
   print_stability(lin, st);
   nlohmann::json json = sepdyn::analysis_json(s.scenario, eq, lin, st);
   if (!lin.delays.empty()) json["delay"] = analyze_delays(lin, options);
+  if (s.resolved.contains("model") &&
+      s.resolved["model"].value("builtin", "") == "skateboard-frontal") {
+    const nlohmann::json speed = critical_speed(file, sets, s);
+    json["critical_speed_m_s"] = speed["critical_speed_m_s"];
+    json["critical_speed"] = speed;
+  }
   const sepdyn::MinimalChart chart(s.scenario, eq.q, t);
   std::optional<sepdyn::LyapunovEstimate> lyapunov;
   if (st.stable && lin.delays.empty()) {  // a quadratic form of z(t) alone proves nothing delayed

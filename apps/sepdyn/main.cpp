@@ -189,8 +189,13 @@ int main(int argc, char** argv) {
   try {
     if (*list_cmd) {
       std::printf(
-          "built-in models:\n  paper-biped    the paper's three-link biped on a rotating "
-          "platform\n");
+          "built-in models (model: {builtin: NAME}):\n"
+          "  paper-biped          the paper's three-link biped on a rotating platform\n"
+          "  human-sagittal       a person from height and mass (Winter's table): foot, shank, "
+          "thigh, trunk\n"
+          "  human-frontal        a person in the frontal plane: trunk, two legs and feet\n"
+          "  skateboard-frontal   a skateboard's roll with lean steering and a rigid rider "
+          "(Hubbard)\n");
       std::printf("example scenarios (built in; files under examples/):\n");
       for (const auto& s : sepdyn::builtin::scenarios())
         std::printf("  %-28s %s\n", s.path, s.description);

@@ -25,6 +25,13 @@ struct Sample {
     eigenvalues.real().maxCoeff(&k);
     return eigenvalues[k];
   }
+  // a real part above round-off: an undamped system's pair on the axis (real part 0 to
+  // round-off) is not unstable, so that its boundary is found
+  bool unstable() const {
+    const std::complex<double> lead = leading();
+    return lead.real() > kMarginal * std::max(1.0, std::abs(lead));
+  }
+  static constexpr double kMarginal = 1e-9;
 };
 
 // the equilibrium at `value`, searched from `start` (a neighbouring value's; empty: the
@@ -71,31 +78,30 @@ StabilityAlong stability_along(const ScenarioAt& scenario_at,
   for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
     if (!samples[i].ok || !samples[i + 1].ok) continue;
     double a = out.values[i], b = out.values[i + 1];
-    double ra = out.leading_real_part[i], rb = out.leading_real_part[i + 1];
-    if ((ra < 0.0) == (rb < 0.0)) continue;
-    const bool stabilising = (rb < 0.0) == (a < b);  // stable at the larger value
-    Sample at_b = samples[i + 1];
-    // bisection keeps the bracket [a, b] with the sign change inside it
+    Sample at_a = samples[i], at_b = samples[i + 1];
+    if (at_a.unstable() == at_b.unstable()) continue;
+    const bool stabilising = at_a.unstable() == (a < b);  // stable at the larger value
+    // bisection keeps the bracket [a, b] with the change inside it
     for (int k = 0; k < 200; ++k) {
       const double scale = std::max({std::abs(a), std::abs(b), 1e-12});
       if (std::abs(b - a) <= relative_tolerance * scale) break;
       const double m = 0.5 * (a + b);
       const Sample s = sample_at(scenario_at, m, time, at_b.q);
       if (!s.ok) break;  // the equilibrium ends inside the bracket: keep what is known
-      const double rm = s.leading().real();
-      if ((rm < 0.0) == (ra < 0.0)) {
+      if (s.unstable() == at_a.unstable()) {
         a = m;
-        ra = rm;
+        at_a = s;
       } else {
         b = m;
-        rb = rm;
         at_b = s;
       }
     }
     StabilityCrossing c;
     c.value = 0.5 * (a + b);
-    const std::complex<double> lead = at_b.leading();
-    // a pair crosses with a non-zero imaginary part; a real eigenvalue through zero has none
+    // the unstable side's leading eigenvalue: a pair crosses with a non-zero imaginary part, a
+    // real eigenvalue through zero has none (an undamped pair that splits into two real roots
+    // at zero is a divergence)
+    const std::complex<double> lead = (at_a.unstable() ? at_a : at_b).leading();
     const bool pair = std::abs(lead.imag()) > 1e-6 * std::max(1.0, std::abs(lead));
     c.kind = pair ? "flutter" : "divergence";
     c.frequency = pair ? std::abs(lead.imag()) : 0.0;

@@ -49,12 +49,17 @@ const VectorN& bias_forces(const Model& model, Data& data) {
   const bool spin = model.has_spin();
   const double betad = spin ? data.qd[model.spin_index()] : 0.0;
   double spin_row = 0.0;
+  const bool turning = model.has_turning_frame();
+  const double v = model.turning_frame().speed;
+  const double psid = turning ? model.turning_frame().rate(data.q) : 0.0;
   for (std::size_t b = 1; b < bodies.size(); ++b) {
     const double m = bodies[b].mass;
     const BodyKinematics& k = data.bodies[b];
     // generalized force of m (Jdot qd) + gravity - centrifugal, through J^T
     Vector2 w = m * k.com_bias;
     w.y() += m * g;
+    // a turning frame: its centripetal acceleration v psid, less the centrifugal psid^2 x
+    if (turning) w.x() += m * (v * psid - psid * psid * k.com.x());
     if (spin) {
       const double rho = model.spin_radius() + k.com.x();
       w.x() -= m * betad * betad * rho;

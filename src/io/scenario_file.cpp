@@ -15,6 +15,7 @@
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/model/human.hpp"
 #include "sepdyn/model/paper_biped.hpp"
+#include "sepdyn/model/skateboard.hpp"
 #include "sepdyn/sim/initial_state.hpp"
 #include "sepdyn/sim/mode_switching.hpp"
 #include "sepdyn/sim/paper_cases.hpp"
@@ -198,7 +199,7 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
                                        const std::optional<Reader>& base,
                                        Context& ctx,
                                        const std::string& prefix = "") {
-  m.choice("builtin", {"paper-biped", "human-sagittal", "human-frontal"});
+  m.choice("builtin", {"paper-biped", "human-sagittal", "human-frontal", "skateboard-frontal"});
   PaperBipedParameters p;
   if (auto q = m.optional_child("parameters")) {
     q->expect_keys({"r", "l2", "l3", "k1", "k2", "k3", "I1", "I2", "I3", "m1", "m2", "m3", "g",
@@ -456,6 +457,35 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
       add_human_sagittal(b, p);
     }
     add_base(b, base, ctx);
+    return b.build();
+  }
+  if (m.has("builtin") && m.text("builtin") == "skateboard-frontal") {
+    m.expect_keys({"builtin", "rider", "parameters"});
+    m.choice("rider", {"rigid"}, "rigid");
+    SkateboardParameters p;
+    if (auto q = m.optional_child("parameters")) {
+      q->expect_keys({"rider_mass", "rider_com_height", "rider_inertia", "board_mass",
+                      "board_inertia", "deck_height", "truck_stiffness", "truck_damping",
+                      "pivot_angle", "wheelbase", "speed", "g"});
+      p.rider_mass = q->number("rider_mass", p.rider_mass);
+      p.rider_com_height = q->number("rider_com_height", p.rider_com_height);
+      p.rider_inertia = q->number("rider_inertia", p.rider_inertia);
+      p.board_mass = q->number("board_mass", p.board_mass);
+      p.board_inertia = q->number("board_inertia", p.board_inertia);
+      p.deck_height = q->number("deck_height", p.deck_height);
+      p.truck_stiffness = q->number("truck_stiffness", p.truck_stiffness);
+      p.truck_damping = q->number("truck_damping", p.truck_damping);
+      p.pivot_angle = q->number("pivot_angle", p.pivot_angle);
+      p.wheelbase = q->number("wheelbase", p.wheelbase);
+      p.speed = q->number("speed", p.speed);
+      p.gravity = q->number("g", p.gravity);
+      located(m, "parameters", [&] { check_skateboard(p, q->path()); });
+    } else {
+      check_skateboard(p, m.path() + ".parameters");
+    }
+    if (base) root.fail("base", "given", "the skateboard rolls on the ground; it takes no base");
+    ModelBuilder b("skateboard-frontal", "ground");
+    add_skateboard_frontal(b, p);
     return b.build();
   }
   if (m.has("builtin")) {
@@ -887,7 +917,12 @@ ScenarioFile parse_scenario(const std::string& text,
                        "a base coordinate starts on its profile; change base." +
                            std::string(c.name == "beta" ? "spin" : c.name) + ".profile instead");
         }
-        if (c.base >= 0) {
+        // a dynamic drive without a servo is a spring and damper: its profile only starts it
+        const bool spring = c.base >= 0 && [&] {
+          const BaseCoordinateSpec& d = model.base_coordinates()[c.base].spec;
+          return d.mode == BaseMode::Dynamic && d.servo.gain == 0.0;
+        }();
+        if (c.base >= 0 && !spring) {
           values->fail(name, "given",
                        "a driven coordinate starts on its profile; change its drive's profile "
                        "instead");

@@ -184,6 +184,15 @@ ModelBuilder& ModelBuilder::set_spin_radius(double radius) {
   return *this;
 }
 
+ModelBuilder& ModelBuilder::set_turning_frame(const std::string& coordinate,
+                                              double speed,
+                                              double curvature_gain) {
+  turning_coordinate_ = coordinate;
+  turning_speed_ = speed;
+  turning_gain_ = curvature_gain;
+  return *this;
+}
+
 ModelBuilder& ModelBuilder::set_gravity(double g) {
   gravity_ = g;
   return *this;
@@ -547,6 +556,16 @@ Model ModelBuilder::build() const {
       column -= sense * m.bodies_[index_of[a.reaction_body]].angle_jacobian;
     m.actuator_map_.col(static_cast<Eigen::Index>(i)) = column;
     m.actuators_.push_back(a);
+  }
+  if (!turning_coordinate_.empty()) {
+    check_input(std::isfinite(turning_speed_), "model.turning_frame.speed", turning_speed_,
+                "must be finite (m/s)");
+    check_input(std::isfinite(turning_gain_), "model.turning_frame.curvature_gain", turning_gain_,
+                "must be finite (1/m)");
+    check_input(!m.has_spin(), "model.turning_frame", "given",
+                "a turning frame and a spinning base cannot be combined");
+    m.turning_ = {m.coordinate_index(turning_coordinate_, "model.turning_frame.coordinate"),
+                  turning_speed_, turning_gain_};
   }
   return m;
 }

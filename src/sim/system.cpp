@@ -313,6 +313,15 @@ void System::account_rates(const Workspace& ws, double* rate) const {
   double actuators = 0.0;
   for (const MapEntry& e : actuator_map_) actuators += e.gain * ws.u[e.actuator] * qd[e.coordinate];
   double drive = 0.0, damper = 0.0;
+  if (model_.has_turning_frame()) {
+    // the turning frame's inertial loads are the base's motion: their power goes with the drives'
+    const double v = model_.turning_frame().speed;
+    const double psid = model_.turning_frame().rate(ws.data.q);
+    for (std::size_t b = 1; b < model_.bodies().size(); ++b) {
+      const BodyKinematics& k = ws.data.bodies[b];
+      drive -= model_.bodies()[b].mass * (v * psid - psid * psid * k.com.x()) * k.com_velocity.x();
+    }
+  }
   for (const BaseCoordinate& b : model_.base_coordinates()) {
     drive += drive_load(ws, b.index) * qd[b.index];
     damper -= b.spec.damping * qd[b.index] * qd[b.index];

@@ -162,6 +162,18 @@ struct Coordinate {
   int base = -1;
 };
 
+/// A frame that moves forwards (along x cross y, out of the plane) at `speed` and turns about the
+/// vertical at psidot = speed * curvature_gain * q[coordinate]: a skateboard's heading, steered
+/// by the board's roll. Every body feels the turning frame's in-plane inertial loads: -m v psidot
+/// along x (the frame's centripetal acceleration) and m psidot^2 x (centrifugal); the Coriolis and
+/// Euler loads act out of the plane. psidot > 0 turns towards +x.
+struct TurningFrame {
+  int coordinate = -1;          ///< index in q (-1: no turning frame)
+  double speed = 0.0;           ///< m/s
+  double curvature_gain = 0.0;  ///< 1/m per unit of the coordinate
+  double rate(const VectorN& q) const { return speed * curvature_gain * q[coordinate]; }
+};
+
 /// The immutable model. Build with ModelBuilder.
 class Model {
  public:
@@ -183,6 +195,8 @@ class Model {
   bool has_spin() const { return spin_index_ >= 0; }
   int spin_index() const { return spin_index_; }       ///< index of beta in q, -1 without spin
   double spin_radius() const { return spin_radius_; }  ///< distance of the axis from x = 0, m
+  bool has_turning_frame() const { return turning_.coordinate >= 0; }
+  const TurningFrame& turning_frame() const { return turning_; }
   const std::string& name() const { return name_; }
 
   /// Index of a coordinate by name; throws InputError naming `field` if unknown.
@@ -210,6 +224,7 @@ class Model {
   double gravity_ = 9.81;
   int spin_index_ = -1;
   double spin_radius_ = 0.0;
+  TurningFrame turning_;
 };
 
 /// Describes a model step by step; `build()` validates and compiles it.
@@ -270,6 +285,11 @@ class ModelBuilder {
   ModelBuilder& set_spin_radius(double radius);
   /// Gravitational acceleration, m/s^2, >= 0, along -y.
   ModelBuilder& set_gravity(double g);
+  /// The plane moves forwards at `speed` and turns at speed * curvature_gain * `coordinate`
+  /// (TurningFrame): a skateboard's lean steering.
+  ModelBuilder& set_turning_frame(const std::string& coordinate,
+                                  double speed,
+                                  double curvature_gain);
 
   /// Validates the description (every error names the field, the value and the rule) and
   /// returns the immutable model.
@@ -294,6 +314,8 @@ class ModelBuilder {
   std::vector<std::pair<std::string, BaseCoordinateSpec>> drives_;
   double spin_radius_ = 0.0;
   double gravity_ = 9.81;
+  std::string turning_coordinate_;
+  double turning_speed_ = 0.0, turning_gain_ = 0.0;
 };
 
 }  // namespace sepdyn
