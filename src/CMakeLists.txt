@@ -29,6 +29,7 @@ add_library(sepdyn
   model/paper_biped.cpp
   model/human.cpp
   model/skateboard.cpp
+  model/sea_spectrum.cpp
   dynamics/data.cpp
   dynamics/kinematics.cpp
   dynamics/dynamics.cpp

@@ -15,6 +15,7 @@ set(SEPDYN_TESTS
   model/model_test.cpp
   model/paper_biped_test.cpp
   model/skateboard_test.cpp
+  model/sea_spectrum_test.cpp
   dynamics/kinematics_test.cpp
   dynamics/dynamics_test.cpp
   contact/contact_test.cpp

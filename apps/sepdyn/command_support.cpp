@@ -1,8 +1,11 @@
 #include "command_support.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "builtin_scenarios.hpp"
@@ -31,11 +34,23 @@ int interrupting_signal() {
 }
 
 sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides) {
+  sepdyn::ScenarioFile s;
   if (file.empty()) {
     const auto& d = sepdyn::builtin::scenarios().front();
-    return sepdyn::parse_scenario(d.text, d.path, overrides);
+    s = sepdyn::parse_scenario(d.text, d.path, overrides);
+  } else {
+    s = sepdyn::load_scenario(file, overrides);
   }
-  return sepdyn::load_scenario(file, overrides);
+  // once per file and process: a sweep or a scan reloads it for every value, on any thread
+  static std::mutex lock;
+  static std::vector<std::string> said;
+  const std::lock_guard<std::mutex> hold(lock);
+  for (const std::string& w : s.warnings) {
+    if (std::find(said.begin(), said.end(), w) != said.end()) continue;
+    said.push_back(w);
+    std::fprintf(stderr, "sepdyn: warning: %s\n", w.c_str());
+  }
+  return s;
 }
 
 std::string results_folder(const OutputFolder& folder,

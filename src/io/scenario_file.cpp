@@ -15,6 +15,7 @@
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/model/human.hpp"
 #include "sepdyn/model/paper_biped.hpp"
+#include "sepdyn/model/sea_spectrum.hpp"
 #include "sepdyn/model/skateboard.hpp"
 #include "sepdyn/sim/initial_state.hpp"
 #include "sepdyn/sim/mode_switching.hpp"
@@ -42,17 +43,40 @@ struct Context {
   std::string directory;  // for relative table files
   double disturbance_period = 0.0;
   std::vector<ContactSpec> model_contacts;  // contacts a built-in model supplies
+  std::vector<std::string> warnings;        // accepted, but worth saying (ScenarioFile::warnings)
 };
 
 // ---- motion profiles -------------------------------------------------------------------------
 
 MotionProfile parse_profile(const Reader& r, Context& ctx) {
-  r.expect_keys(
-      {"type",      "of",    "initial", "value", "rate",         "amplitude",  "angular_frequency",
-       "frequency", "phase", "offset",  "from",  "to",           "start",      "duration",
-       "file",      "time",  "values",  "terms", "coefficients", "max_file_mb"});
-  const std::string type = r.choice(
-      "type", {"constant", "constant_rate", "polynomial", "sine", "smooth_ramp", "table", "sum"});
+  r.expect_keys({"type",
+                 "of",
+                 "initial",
+                 "value",
+                 "rate",
+                 "amplitude",
+                 "angular_frequency",
+                 "frequency",
+                 "phase",
+                 "offset",
+                 "from",
+                 "to",
+                 "start",
+                 "duration",
+                 "file",
+                 "time",
+                 "values",
+                 "terms",
+                 "coefficients",
+                 "max_file_mb",
+                 "hs",
+                 "tp",
+                 "gamma",
+                 "components",
+                 "seed",
+                 "band"});
+  const std::string type = r.choice("type", {"constant", "constant_rate", "polynomial", "sine",
+                                             "smooth_ramp", "table", "sum", "sea"});
   const std::string of = r.choice("of", {"value", "rate"}, "value");
   MotionProfile p;
   if (type == "constant") {
@@ -94,6 +118,35 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
     } catch (const InputError& e) {
       throw InputError(r.where() + ": " + r.path() + ": " + e.what());
     }
+  } else if (type == "sea") {
+    // an irregular sea's elevation (docs/deck.md): JONSWAP, gamma 1 for Pierson-Moskowitz
+    SeaState sea;
+    sea.significant_height = r.number("hs");
+    sea.peak_period = r.number("tp");
+    sea.gamma = r.number("gamma", sea.gamma);
+    sea.components = static_cast<int>(r.number(
+        "components", sea.components, [](double v) { return v == std::floor(v); },
+        "must be a whole number"));
+    const double seed = r.number(
+        "seed", 1.0, [](double v) { return v >= 0.0 && v == std::floor(v) && v < 9.0e15; },
+        "must be a whole number >= 0");
+    sea.seed = static_cast<std::uint64_t>(seed);
+    if (r.has("band")) {
+      const std::vector<double> band = r.numbers("band");
+      if (band.size() != 2)
+        r.fail("band", std::to_string(band.size()) + " numbers", "give [low, high]");
+      sea.low = band[0];
+      sea.high = band[1];
+    }
+    located(r, "hs", [&] { check_sea_state(sea, r.path()); });
+    if (!jonswap_valid(sea)) {
+      ctx.warnings.push_back(r.where("tp") + ": " + r.path() +
+                             ".tp = " + std::to_string(sea.peak_period) +
+                             " s: outside JONSWAP's usual range for this hs, 3.6 sqrt(hs) < tp < "
+                             "5 sqrt(hs); DNV-RP-C205 gives gamma = " +
+                             std::to_string(suggested_gamma(sea)) + " for this sea");
+    }
+    p = sea_elevation(sea);
   } else {  // sum
     const auto terms = r.list("terms", true);
     if (terms.empty()) r.fail("terms", "[]", "a sum needs at least one term");
@@ -994,6 +1047,7 @@ ScenarioFile parse_scenario(const std::string& text,
     out.outputs.report = o->flag("report", true);
   }
   out.disturbance_period = ctx.disturbance_period;
+  out.warnings = ctx.warnings;
   return out;
 }
 

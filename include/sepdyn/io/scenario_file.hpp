@@ -27,6 +27,9 @@ struct ScenarioFile {
   std::string source;       ///< the file (or "<string>")
   /// Period of the base's disturbance (s) when it is periodic (a sine profile), else 0.
   double disturbance_period = 0.0;
+  /// What was accepted but is worth saying ("file:line: ..."): a sea outside its spectrum's
+  /// usual range. `sepdyn run` and `check` print them.
+  std::vector<std::string> warnings;
 };
 
 /// Parses scenario text. `source` names it in messages; `overrides` are "key.path=value" pairs

@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// Irregular seas: the JONSWAP and Pierson-Moskowitz wave spectra, and a seeded sea surface
+/// synthesised from one of them as a sum of random-phase harmonics (docs/deck.md).
+///
+/// JONSWAP, as in DNV-RP-C205 (for the peak frequency w_p = 2 pi / T_p):
+///   S(w) = A_g S_PM(w) gamma^exp(-(w - w_p)^2 / (2 sigma^2 w_p^2)),
+///   S_PM(w) = (5/16) H_s^2 w_p^4 w^-5 exp(-5/4 (w_p / w)^4),  A_g = 1 - 0.287 ln(gamma),
+/// sigma = 0.07 for w <= w_p and 0.09 above. gamma = 1 is Pierson-Moskowitz. Its area, the
+/// variance m0, is H_s^2 / 16 to within a few per cent (A_g's approximation).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sepdyn/model/motion_profile.hpp"
+
+namespace sepdyn {
+
+struct SeaState {
+  double significant_height = 1.0;  ///< H_s, m, > 0
+  double peak_period = 8.0;         ///< T_p, s, > 0
+  double gamma = 3.3;               ///< the peak enhancement, in [1, 7] (1: Pierson-Moskowitz)
+  int components = 200;             ///< harmonics, >= 1
+  double low = 0.5, high = 5.0;     ///< the band, as multiples of w_p
+  std::uint64_t seed = 1;
+};
+
+/// S(w), m^2 s / rad (one-sided).
+double jonswap_density(const SeaState& sea, double angular_frequency);
+
+/// JONSWAP's usual range of validity, 3.6 sqrt(H_s) < T_p < 5 sqrt(H_s) (T_p in s, H_s in m);
+/// Pierson-Moskowitz (gamma = 1) is taken anywhere.
+bool jonswap_valid(const SeaState& sea);
+
+/// DNV-RP-C205's gamma for the sea's T_p / sqrt(H_s) = r: 5 for r <= 3.6, exp(5.75 - 1.15 r)
+/// between, 1 (Pierson-Moskowitz) for r >= 5.
+double suggested_gamma(const SeaState& sea);
+
+/// Throws InputError naming `field`.<name> for a value out of range.
+void check_sea_state(const SeaState& sea, const std::string& field);
+
+/// The surface elevation as a profile: sum_i a_i cos(w_i t + phi_i) over `components` equal
+/// bins of [low, high] w_p, w_i at each bin's centre, a_i = sqrt(2 S(w_i) dw), phi_i uniform in
+/// [0, 2 pi) from a 64-bit Mersenne twister seeded with `seed` (the same on every platform).
+/// It repeats after 2 pi / dw.
+MotionProfile sea_elevation(const SeaState& sea);
+
+}  // namespace sepdyn
