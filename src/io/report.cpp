@@ -129,7 +129,9 @@ nlohmann::json make_report_data(const ScenarioFile& file,
 
   // animation frames, in the base frame
   nlohmann::json times = nlohmann::json::array(), segments = nlohmann::json::array(),
-                 arrows = nlohmann::json::array();
+                 arrows = nlohmann::json::array(), coms = nlohmann::json::array(),
+                 cops = nlohmann::json::array();
+  const bool has_cop = std::find(tr.names().begin(), tr.names().end(), "cop_x") != tr.names().end();
   const std::size_t rows = tr.num_rows();
   const std::size_t stride = std::max<std::size_t>(1, (rows + kMaxFrames - 1) / kMaxFrames);
   Data data(model);
@@ -150,13 +152,13 @@ nlohmann::json make_report_data(const ScenarioFile& file,
       for (const Point& p : model.points()) {
         if (p.body != static_cast<int>(b)) continue;
         const Vector2 end = in_base(point_position(data, p.body, p.local));
-        frame.push_back({point(origin), point(end)});
+        frame.push_back({point(origin), point(end), b});
         any = true;
         xmin = std::min({xmin, origin.x(), end.x()});
         xmax = std::max({xmax, origin.x(), end.x()});
         ymax = std::max({ymax, origin.y(), end.y()});
       }
-      if (!any) frame.push_back({point(origin), point(in_base(data.bodies[b].com))});
+      if (!any) frame.push_back({point(origin), point(in_base(data.bodies[b].com)), b});
     }
     nlohmann::json frame_forces = nlohmann::json::array();
     for (std::size_t c = 0; c < system.contacts().size(); ++c) {
@@ -173,12 +175,21 @@ nlohmann::json make_report_data(const ScenarioFile& file,
     times.push_back(tr.at(r, 0));
     segments.push_back(frame);
     arrows.push_back(frame_forces);
+    // the whole centre of mass, and the centre of pressure on the surface (none: separated)
+    coms.push_back(point(in_base(Vector2(tr.at(r, "com_x"), tr.at(r, "com_y")))));
+    const double cop = has_cop ? tr.at(r, "cop_x") : NAN;
+    cops.push_back(std::isfinite(cop) ? nlohmann::json(std::round(cop * 1e4) / 1e4 + 0.0)
+                                      : nlohmann::json());
   }
   const double width = std::max(1.0, xmax - xmin), height = std::max(1.0, ymax);
   nlohmann::json animation;
   animation["time"] = times;
   animation["segments"] = segments;
   animation["forces"] = arrows;
+  animation["com"] = coms;
+  animation["cop"] = cops;
+  animation["bodies"] = nlohmann::json::array();
+  for (const Body& body : model.bodies()) animation["bodies"].push_back(body.name);
   animation["centre"] = {std::isfinite(xmin) ? 0.5 * (xmin + xmax) : 0.0, 0.0};
   animation["scale"] = std::min(500.0 / (width + 1.0), 300.0 / (height + 0.3));
   animation["force_scale"] =

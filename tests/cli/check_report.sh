@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Opens report.html pages in headless Chromium and checks their self-tests: three plots holding
 # every sample of the run and a fourth of the signal picker's choice, which the picker switches;
-# an animation that advances; no console errors. For the report of `sepdyn analyze`, the
+# PNG and SVG exports that make images; an animation that advances and moves the plots' time
+# cursor; no console errors. For the report of `sepdyn analyze`, the
 # eigenvalue map and the basin map with the Lyapunov estimate drawn; for `sepdyn report` over
 # two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
@@ -26,6 +27,8 @@ expect '"runs":1'
 expect "\"points\":\[$samples,$samples,$samples,$samples\]"
 expect '"series":\[3,4,3,1\]'
 expect '"switched":true'
+expect '"exports":{"png":true,"svg":true}'
+expect '"cursorLinked":true'
 
 expect '"advanced":true'
 expect '"errors":\[\]'
