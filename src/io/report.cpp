@@ -1,9 +1,12 @@
 #include "sepdyn/io/report.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -16,11 +19,11 @@
 namespace sepdyn {
 namespace {
 
-constexpr std::size_t kMaxFrames = 400;
+constexpr std::size_t kMaxFrames = 250;
 
-// a drawing's coordinates to 1 / `scale` (0.1 mm for positions, 0.01 N for forces): the page
+// a drawing's coordinates to 1 / `scale` (1 mm for positions, 0.1 N for forces): the page
 // draws a few hundred pixels, and rounded numbers print short (+ 0.0: no "-0")
-nlohmann::json point(const Vector2& p, double scale = 1e4) {
+nlohmann::json point(const Vector2& p, double scale = 1e3) {
   return {std::round(p.x() * scale) / scale + 0.0, std::round(p.y() * scale) / scale + 0.0};
 }
 
@@ -43,26 +46,88 @@ std::vector<std::size_t> plotted_rows(std::size_t rows) {
 
 }  // namespace
 
+namespace {
+
+// RFC 4648 base64 of bytes
+void append_base64(const std::vector<unsigned char>& bytes, std::string& out) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3) {
+    const std::uint32_t v = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
+    for (const int shift : {18, 12, 6, 0}) out += kDigits[(v >> shift) & 63];
+  }
+  if (const std::size_t rest = bytes.size() - i; rest > 0) {
+    const std::uint32_t v = (bytes[i] << 16) | (rest > 1 ? bytes[i + 1] << 8 : 0);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += rest > 1 ? kDigits[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+}
+
+constexpr std::uint16_t kLevels = 65534, kNotFinite = 65535;
+
+// a value as the page draws it: float, non-finite as NaN, beyond float's range its largest
+float plotted(double v) {
+  if (!std::isfinite(v)) return std::numeric_limits<float>::quiet_NaN();
+  return std::abs(v) < 3.4e38 ? static_cast<float>(v) : (v > 0 ? 3.4e38f : -3.4e38f);
+}
+
+}  // namespace
+
 std::string columns_text(const Trajectory& trajectory) {
   const std::vector<std::size_t> rows = plotted_rows(trajectory.num_rows());
   std::string out = "{";
+  std::vector<unsigned char> bytes;
+  std::vector<float> column(rows.size());
   char number[32];
   for (std::size_t c = 0; c < trajectory.num_columns(); ++c) {
     if (c) out += ',';
-    out += nlohmann::json(trajectory.names()[c]).dump() + ":[";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (i) out += ',';
-      const double v = trajectory.at(rows[i], c);
-      if (!std::isfinite(v)) {
+    out += nlohmann::json(trajectory.names()[c]).dump() + ":";
+    for (std::size_t i = 0; i < rows.size(); ++i) column[i] = plotted(trajectory.at(rows[i], c));
+    const bool constant =
+        !column.empty() && std::all_of(column.begin(), column.end(), [&](float v) {
+          return std::bit_cast<std::uint32_t>(v) == std::bit_cast<std::uint32_t>(column[0]);
+        });
+    if (constant) {
+      out += "{\"constant\":";
+      if (std::isnan(column[0])) {
         out += "null";
-        continue;
+      } else {
+        const auto r = std::to_chars(number, number + sizeof number, column[0]);
+        out.append(number, r.ptr);
       }
-      // beyond float's range: its largest value, signed (a plot cannot show more)
-      const float f = std::abs(v) < 3.4e38 ? static_cast<float>(v) : (v > 0 ? 3.4e38f : -3.4e38f);
-      const auto r = std::to_chars(number, number + sizeof number, f);
-      out.append(number, r.ptr);
+      out += ",\"rows\":" + std::to_string(rows.size()) + "}";
+      continue;
     }
-    out += ']';
+    // quantised to 16 bits over the column's span (1.5e-5 of it, far below a pixel), little-
+    // endian, in base64: 2.7 characters a value; 65535 is a non-finite value
+    float lo = INFINITY, hi = -INFINITY;
+    for (const float v : column) {
+      if (std::isnan(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    bytes.clear();
+    for (const float v : column) {
+      const std::uint16_t k =
+          std::isnan(v) ? kNotFinite
+          : hi > lo     ? static_cast<std::uint16_t>(std::lround(
+                              static_cast<double>(v - lo) / static_cast<double>(hi - lo) * kLevels))
+                        : 0;
+      bytes.push_back(static_cast<unsigned char>(k & 0xff));
+      bytes.push_back(static_cast<unsigned char>(k >> 8));
+    }
+    out += "{\"min\":";
+    out.append(number,
+               std::to_chars(number, number + sizeof number, std::isfinite(lo) ? lo : 0.0f).ptr);
+    out += ",\"max\":";
+    out.append(number,
+               std::to_chars(number, number + sizeof number, std::isfinite(hi) ? hi : 0.0f).ptr);
+    out += ",\"q\":\"";
+    append_base64(bytes, out);
+    out += "\"}";
   }
   return out + "}";
 }
@@ -170,7 +235,7 @@ nlohmann::json make_report_data(const ScenarioFile& file,
           contact.spec.base_point + ck.gap[0] * contact.tangent + ck.gap[1] * contact.normal;
       const Vector2 f = shear * contact.tangent + normal * contact.normal;
       fmax = std::max(fmax, f.norm());
-      frame_forces.push_back({point(at), point(f, 1e2)});
+      frame_forces.push_back({point(at), point(f, 1e1)});
     }
     times.push_back(tr.at(r, 0));
     segments.push_back(frame);

@@ -4,12 +4,14 @@
 #include "sepdyn/io/csv.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -104,28 +106,69 @@ TEST(Csv, AnUnwritableFileIsAnInputErrorNamingIt) {
   }
 }
 
-// the report's columns: every value to float precision (what the plot can show), non-finite
-// ones as null, and a long run cut to kMaxPlottedRows rows at a stride, its last row kept
-TEST(ReportColumns, FloatPrecisionNullsAndABoundedRowCount) {
+// the report's columns, decoded as the page decodes them
+std::vector<double> decoded(const nlohmann::json& column) {
+  if (column.contains("constant")) {
+    return std::vector<double>(
+        column["rows"].get<std::size_t>(),
+        column["constant"].is_null() ? NAN : column["constant"].get<double>());
+  }
+  const std::string text = column["q"];
+  std::vector<unsigned char> bytes;
+  std::uint32_t bits = 0;
+  int count = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    const auto at =
+        std::string_view("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/")
+            .find(c);
+    bits = (bits << 6) | static_cast<std::uint32_t>(at);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      bytes.push_back(static_cast<unsigned char>(bits >> count));
+    }
+  }
+  const double lo = column["min"], hi = column["max"];
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < bytes.size(); i += 2) {
+    const int k = bytes[i] | (bytes[i + 1] << 8);
+    out.push_back(k == 65535 ? NAN : lo + (hi - lo) * k / 65534.0);
+  }
+  return out;
+}
+
+// the report's columns: every value to 1 / 65534 of its column's span (far below a pixel),
+// non-finite ones as such, a constant column as its value, and a long run cut to
+// kMaxPlottedRows rows at a stride, its last row kept
+TEST(ReportColumns, SixteenBitLevelsConstantsAndABoundedRowCount) {
   Trajectory tr = two_columns();
-  const double values[] = {0.1, 1.0 / 3.0, -2.5e-13, 1e300, NAN, INFINITY};
+  const double values[] = {0.1, 1.0 / 3.0, -2.5e-13, 1e300, NAN, INFINITY, -0.75};
   for (std::size_t i = 0; i < std::size(values); ++i)
     tr.add_row({0.01 * static_cast<double>(i), values[i]});
   const nlohmann::json columns = nlohmann::json::parse(columns_text(tr));
-  ASSERT_EQ(columns["value"].size(), std::size(values));
-  for (std::size_t i = 0; i < 3; ++i)
-    EXPECT_EQ(columns["value"][i].get<float>(), static_cast<float>(values[i])) << i;
-  EXPECT_EQ(columns["value"][3].get<float>(), 3.4e38f) << "beyond float: its largest, not inf";
-  EXPECT_TRUE(columns["value"][4].is_null());
-  EXPECT_TRUE(columns["value"][5].is_null());
+  const std::vector<double> v = decoded(columns["value"]);
+  ASSERT_EQ(v.size(), std::size(values));
+  EXPECT_EQ(columns["value"]["max"].get<float>(), 3.4e38f) << "beyond float: its largest";
+  EXPECT_TRUE(std::isnan(v[4]));
+  EXPECT_TRUE(std::isnan(v[5]));
+  const std::vector<double> t = decoded(columns["time"]);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(t[i], 0.01 * static_cast<double>(i), 0.06 / 65534.0) << i;
+
+  Trajectory flat = two_columns();
+  for (int i = 0; i < 5; ++i) flat.add_row({static_cast<double>(i), 2.5});
+  const nlohmann::json constant = nlohmann::json::parse(columns_text(flat))["value"];
+  EXPECT_EQ(constant["constant"].get<double>(), 2.5);
+  EXPECT_EQ(constant["rows"].get<int>(), 5);
 
   Trajectory big = two_columns();
   const std::size_t rows = 3 * kMaxPlottedRows + 7;
   for (std::size_t i = 0; i < rows; ++i) big.add_row({static_cast<double>(i), 0.0});
-  const nlohmann::json cut = nlohmann::json::parse(columns_text(big));
-  EXPECT_LE(cut["time"].size(), kMaxPlottedRows + 1);
-  EXPECT_GE(cut["time"].size(), kMaxPlottedRows / 2);
-  EXPECT_EQ(cut["time"].back().get<double>(), static_cast<double>(rows - 1)) << "the last row";
+  const std::vector<double> cut = decoded(nlohmann::json::parse(columns_text(big))["time"]);
+  EXPECT_LE(cut.size(), kMaxPlottedRows + 1);
+  EXPECT_GE(cut.size(), kMaxPlottedRows / 2);
+  EXPECT_EQ(cut.back(), static_cast<double>(rows - 1)) << "the last row";
 }
 
 }  // namespace

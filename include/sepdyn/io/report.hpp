@@ -28,9 +28,11 @@ nlohmann::json make_report_data(const ScenarioFile& file,
 /// and timeseries.csv keeps them all.
 constexpr std::size_t kMaxPlottedRows = 20000;
 
-/// The run's columns as the text of a JSON object, {"time": [...], ...}, written directly (no
-/// JSON values built): each number in float precision, the shortest text that reads back to the
-/// same float (a plot needs no more); a non-finite one as null; at most kMaxPlottedRows rows.
+/// The run's columns as the text of a JSON object, written directly (no JSON values built), at
+/// most kMaxPlottedRows rows. Each column is {"min": a, "max": b, "q": base64 of little-endian
+/// 16-bit levels k, the value a + (b - a) k / 65534, 65535 for a non-finite one}: 1.5e-5 of its
+/// span, far below a pixel; or, when every value is the same float, {"constant": value or
+/// null, "rows": count}. The page decodes them; timeseries.csv keeps every value exactly.
 std::string columns_text(const Trajectory& trajectory);
 
 /// The whole page as text; `columns` is columns_text's (or "{}").
