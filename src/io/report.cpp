@@ -180,17 +180,34 @@ nlohmann::json make_report_data(const ScenarioFile& file,
                      : NAN);
     for (const auto& [name, v] : summary["settle_time_s"].items()) {
       if (name != "definition")
-        table["settle time " + name + " [s]"] = v.is_number() ? format(v.get<double>()) : "-";
+        table["settle time " + name + " [s]"] =
+            v.is_number() ? format(v.get<double>()) : "not settled (or never moved)";
     }
     for (const auto& [name, v] : summary["contacts"].items()) {
-      table[name + " min normal [N]"] =
+      table[name + " least normal force [N]"] =
           v["min_normal_N"].is_number() ? format(v["min_normal_N"].get<double>()) : "-";
-      table[name + " friction needed"] =
-          v["friction_needed"].is_number() ? format(v["friction_needed"].get<double>()) : "-";
+      table[name + " friction needed (stuck) / available"] =
+          (v["friction_needed"].is_number() ? format(v["friction_needed"].get<double>())
+                                            : std::string("never stuck")) +
+          " / " + format(v.value("friction_available", NAN));
     }
   }
   table["wall time [s]"] = format(result.wall_time);
   d["table"] = table;
+  d["definitions"] = {
+      summary.contains("settle_time_s") ? summary["settle_time_s"].value("definition", "") : "",
+      summary.value("contacts_definition", "")};
+  // the events in full, for the page's table
+  nlohmann::json detail = nlohmann::json::array();
+  for (const ContactEvent& e : result.events) {
+    detail.push_back({{"time", e.time},
+                      {"contact", e.contact},
+                      {"kind", to_string(e.kind)},
+                      {"modes", std::string(to_string(e.from)) + " -> " + to_string(e.to)},
+                      {"impulse_Ns", std::hypot(e.impulse[0], e.impulse[1])},
+                      {"energy_lost_J", e.energy_lost}});
+  }
+  d["event_table"] = detail;
 
   // animation frames, in the base frame
   nlohmann::json times = nlohmann::json::array(), segments = nlohmann::json::array(),

@@ -158,18 +158,24 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   for (const Contact& c : system.contacts()) {
     const auto shear = tr.series(c.spec.name + ".shear");
     const auto normal = tr.series(c.spec.name + ".normal");
+    const auto mode = tr.series(c.spec.name + ".mode");
+    // the friction demand: |shear| / normal while stuck (sliding, the ratio is mu_k by law)
     double min_normal = INFINITY, mu = 0.0;
+    bool stuck = false;
     for (std::size_t r = 0; r < normal.size(); ++r) {
       min_normal = std::min(min_normal, normal[r]);
-      if (normal[r] > 0.0) mu = std::max(mu, std::abs(shear[r]) / normal[r]);
+      if (normal[r] > 0.0 && mode[r] == static_cast<double>(ContactMode::Stuck)) {
+        mu = std::max(mu, std::abs(shear[r]) / normal[r]);
+        stuck = true;
+      }
     }
-    contacts[c.spec.name] = {
-        {"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
-        {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
-        {"support", c.surface == 0},
-        {"min_normal_N", number_or_null(min_normal)},
-        {"friction_needed", min_normal > 0.0 ? nlohmann::json(mu) : nlohmann::json()},
-        {"loses_contact", min_normal <= 0.0}};
+    contacts[c.spec.name] = {{"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
+                             {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
+                             {"support", c.surface == 0},
+                             {"min_normal_N", number_or_null(min_normal)},
+                             {"friction_needed", stuck ? nlohmann::json(mu) : nlohmann::json()},
+                             {"friction_available", c.spec.friction_static},
+                             {"loses_contact", min_normal <= 0.0}};
     if (model.has_spin()) {
       // the friction the resultant of the in-plane shear and the lateral load needs
       const auto lateral = tr.series(c.spec.name + ".lateral");
@@ -185,6 +191,10 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     }
   }
   s["contacts"] = contacts;
+  s["contacts_definition"] =
+      "friction_needed: the largest |shear| / normal while the contact is stuck (null: never "
+      "stuck with a load); friction_available: its static coefficient mu_s; min_normal_N: the "
+      "least normal force (0: it separates)";
   if (model.has_spin() && !system.contacts().empty()) {
     // the out-of-plane loads: their peak, and the half-width of foot that would carry their
     // moment about the radial axis

@@ -39,6 +39,14 @@ selftest=$(selftest_of "$work/analyze/report.html")
 echo "analysis self-test: $selftest"
 expect '"errors":\[\]'
 expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*}'
+expect '"verdict":true'
+# a run with contact events lists them, one row each (and a header)
+"$sepdyn" run -q -o "$work/drop" "$(dirname "$0")/../../examples/separation/drop.yaml" > /dev/null
+events=$(/usr/bin/python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["events"]))' "$work/drop/summary.json")
+selftest=$(selftest_of "$work/drop/report.html")
+echo "events self-test: $selftest"
+expect '"errors":\[\]'
+expect "\"eventRows\":$((events + 1))"
 # the overlay of two runs: each figure has both runs' signals (case 1: 3 angles, 2 contacts'
 # shear and normal, 3 torques), the picker one per run
 "$sepdyn" run -q -o "$work/kp600" --set controller.kp=600 > /dev/null
