@@ -516,22 +516,25 @@ Model parse_model(const Reader& root, Context& ctx, std::vector<std::string>& su
     m.expect_keys({"builtin", "rider", "parameters"});
     m.choice("rider", {"rigid"}, "rigid");
     SkateboardParameters p;
+    using S = SkateboardParameters;
+    const std::pair<const char*, double S::*> fields[] = {
+        {"rider_mass", &S::rider_mass},
+        {"rider_com_height", &S::rider_com_height},
+        {"rider_inertia", &S::rider_inertia},
+        {"board_mass", &S::board_mass},
+        {"board_inertia", &S::board_inertia},
+        {"deck_height", &S::deck_height},
+        {"truck_stiffness", &S::truck_stiffness},
+        {"truck_damping", &S::truck_damping},
+        {"pivot_angle", &S::pivot_angle},
+        {"wheelbase", &S::wheelbase},
+        {"speed", &S::speed},
+        {"g", &S::gravity}};
     if (auto q = m.optional_child("parameters")) {
-      q->expect_keys({"rider_mass", "rider_com_height", "rider_inertia", "board_mass",
-                      "board_inertia", "deck_height", "truck_stiffness", "truck_damping",
-                      "pivot_angle", "wheelbase", "speed", "g"});
-      p.rider_mass = q->number("rider_mass", p.rider_mass);
-      p.rider_com_height = q->number("rider_com_height", p.rider_com_height);
-      p.rider_inertia = q->number("rider_inertia", p.rider_inertia);
-      p.board_mass = q->number("board_mass", p.board_mass);
-      p.board_inertia = q->number("board_inertia", p.board_inertia);
-      p.deck_height = q->number("deck_height", p.deck_height);
-      p.truck_stiffness = q->number("truck_stiffness", p.truck_stiffness);
-      p.truck_damping = q->number("truck_damping", p.truck_damping);
-      p.pivot_angle = q->number("pivot_angle", p.pivot_angle);
-      p.wheelbase = q->number("wheelbase", p.wheelbase);
-      p.speed = q->number("speed", p.speed);
-      p.gravity = q->number("g", p.gravity);
+      std::vector<std::string> keys;
+      for (const auto& field : fields) keys.emplace_back(field.first);
+      q->expect_keys(keys);
+      for (const auto& [key, member] : fields) p.*member = q->number(key, p.*member);
       located(m, "parameters", [&] { check_skateboard(p, q->path()); });
     } else {
       check_skateboard(p, m.path() + ".parameters");
