@@ -81,6 +81,7 @@ add_library(sepdyn
   analysis/delay_stability.cpp
   analysis/stability_chart.cpp
   analysis/sweep.cpp
+  analysis/random_axis.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)

@@ -47,6 +47,7 @@ set(SEPDYN_TESTS
   analysis/domain_of_attraction_test.cpp
   analysis/stability_along_test.cpp
   analysis/sweep_test.cpp
+  analysis/random_sweep_test.cpp
   standing/delay_margin_test.cpp
   standing/delayed_simulation_test.cpp
   standing/finite_foot_test.cpp

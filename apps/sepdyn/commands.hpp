@@ -1,6 +1,7 @@
 #pragma once
 // The sepdyn commands; each returns the process's exit code.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,11 @@ int analyze(const std::string& file,
             const AnalyzeOptions& options);
 
 struct SweepOptions {
-  std::vector<std::string> grid;     // PATH=FROM:TO:COUNT, one per axis
+  std::vector<std::string> grid;    // PATH=FROM:TO:COUNT, one per axis
+  std::vector<std::string> random;  // PATH=DIST, one per random axis
+  std::size_t samples = 0;          // draws of the random axes (0: 1, or 100 with --random)
+  std::uint64_t seed = 1;
+  bool lhs = false;
   std::vector<std::string> metrics;  // COLUMN:min|max|final
   int threads = 0;                   // 0: every core
   bool resume = false, quiet = false;

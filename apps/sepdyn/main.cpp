@@ -104,11 +104,18 @@ int main(int argc, char** argv) {
                         "output folder (default: out/<scenario name>-sweep)");
   sweep_cmd->add_flag("--force", output.force, "replace an earlier sweep's results in the folder");
   sweep_cmd->add_option("--set", sets, "override a field for every run: key.path=value");
-  sweep_cmd
-      ->add_option("--grid", sw.grid,
-                   "an axis of the grid, PATH=FROM:TO:COUNT (any --set path; repeatable: the full "
-                   "grid of all axes is run)")
-      ->required();
+  sweep_cmd->add_option("--grid", sw.grid,
+                        "an axis of the grid, PATH=FROM:TO:COUNT (any --set path; repeatable: the "
+                        "full grid of all axes is run)");
+  sweep_cmd->add_option("--random", sw.random,
+                        "a random axis, PATH=uniform:A:B, normal:MEAN:SD, lognormal:MU:SIGMA or "
+                        "list:V1,V2,... (repeatable; drawn --samples times at every grid point)");
+  sweep_cmd->add_option("--samples", sw.samples, "draws of the random axes (default 100)")
+      ->check(CLI::PositiveNumber);
+  sweep_cmd->add_option("--seed", sw.seed, "the random axes' seed (default 1)");
+  sweep_cmd->add_flag("--lhs", sw.lhs,
+                      "Latin hypercube: each random axis's draws one in each of its equal-"
+                      "probability strata");
   sweep_cmd->add_option("--metrics", sw.metrics, "extra columns: COLUMN:min|max|final")
       ->delimiter(',');
   sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)")

@@ -28,6 +28,19 @@ int sweep(const std::string& file,
   spec.threads = options.threads;
   for (const std::string& g : options.grid)
     spec.grid.push_back(sepdyn::parse_parameter_axis("--grid", g));
+  for (const std::string& r : options.random)
+    spec.random.push_back(sepdyn::parse_random_axis("--random", r));
+  if (spec.grid.empty() && spec.random.empty())
+    throw sepdyn::InputError(
+        "sweep: give at least one --grid PATH=FROM:TO:COUNT or --random PATH=DIST");
+  if (options.samples > 0 && spec.random.empty())
+    throw sepdyn::InputError("--samples = " + std::to_string(options.samples) +
+                             ": it draws the --random axes, and none is given");
+  spec.samples = options.samples > 0 ? options.samples : 100;
+  spec.seed = options.seed;
+  spec.latin_hypercube = options.lhs;
+  if (options.lhs && spec.random.empty())
+    throw sepdyn::InputError("--lhs: it stratifies the --random axes, and none is given");
   for (const std::string& m : options.metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("--metrics", m));
   const sepdyn::ScenarioFile scenario = load(file, sets);

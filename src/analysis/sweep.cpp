@@ -30,7 +30,7 @@ SweepMetric parse_sweep_metric(const std::string& field, const std::string& text
 std::size_t sweep_size(const SweepSpec& spec) {
   std::size_t n = 1;
   for (const ParameterAxis& a : spec.grid) n *= static_cast<std::size_t>(a.count);
-  return n;
+  return n * (spec.random.empty() ? 1 : spec.samples);
 }
 
 namespace {
@@ -43,9 +43,21 @@ std::string number_text(double v) {
   return text;
 }
 
-// the grid's values of run `index` (row-major: the last axis fastest)
-std::vector<double> grid_values(const SweepSpec& spec, std::size_t index) {
-  std::vector<double> values(spec.grid.size());
+// the grid's values of run `index` (row-major: the last axis fastest; the samples faster
+// still), then the random axes' for its sample
+std::vector<double> grid_values(const SweepSpec& spec,
+                                std::size_t index,
+                                const std::vector<std::vector<std::size_t>>& strata) {
+  std::vector<double> values(spec.grid.size() + spec.random.size());
+  if (!spec.random.empty()) {
+    const std::size_t sample = index % spec.samples;
+    index /= spec.samples;
+    for (std::size_t r = 0; r < spec.random.size(); ++r) {
+      const double u =
+          random_unit(r, sample, spec.seed, spec.latin_hypercube ? &strata[r] : nullptr);
+      values[spec.grid.size() + r] = random_value(spec.random[r], u);
+    }
+  }
   for (std::size_t a = spec.grid.size(); a-- > 0;) {
     const auto n = static_cast<std::size_t>(spec.grid[a].count);
     values[a] = spec.grid[a].values()[index % n];
@@ -54,13 +66,17 @@ std::vector<double> grid_values(const SweepSpec& spec, std::size_t index) {
   return values;
 }
 
-SweepRow sweep_run(const SweepSpec& spec, std::size_t index) {
+SweepRow sweep_run(const SweepSpec& spec,
+                   std::size_t index,
+                   const std::vector<std::vector<std::size_t>>& strata) {
   SweepRow row;
   row.run = index;
-  row.values = grid_values(spec, index);
+  row.values = grid_values(spec, index, strata);
   std::vector<std::string> sets = spec.sets;
-  for (std::size_t a = 0; a < spec.grid.size(); ++a) {
-    sets.push_back(spec.grid[a].path + "=" + number_text(row.values[a]));
+  for (std::size_t a = 0; a < row.values.size(); ++a) {
+    const std::string& path =
+        a < spec.grid.size() ? spec.grid[a].path : spec.random[a - spec.grid.size()].path;
+    sets.push_back(path + "=" + number_text(row.values[a]));
     if (a) row.set += ' ';
     row.set.append("--set ").append(sets.back());
   }
@@ -120,8 +136,15 @@ std::string field_text(double v) {
 std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done,
                                 const std::function<void(std::size_t, std::size_t)>& progress) {
-  check_input(!spec.grid.empty(), "--grid", "none", "give at least one PATH=FROM:TO:COUNT");
+  check_input(!spec.grid.empty() || !spec.random.empty(), "--grid", "none",
+              "give at least one PATH=FROM:TO:COUNT (or a --random axis)");
+  check_input(spec.samples >= 1, "--samples", spec.samples, "must be at least 1");
   const std::size_t total = sweep_size(spec);
+  std::vector<std::vector<std::size_t>> strata;
+  if (spec.latin_hypercube) {
+    for (std::size_t r = 0; r < spec.random.size(); ++r)
+      strata.push_back(latin_strata(r, spec.samples, spec.seed));
+  }
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < total; ++i)
     if (!done.count(i)) todo.push_back(i);
@@ -137,7 +160,7 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, todo[k]);
+            rows[k] = sweep_run(spec, todo[k], strata);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             const std::size_t n = ++count;
@@ -167,6 +190,7 @@ void write_sweep_csv(const SweepSpec& spec,
   if (!append) {
     out << "run";
     for (const ParameterAxis& a : spec.grid) out << ',' << csv_quoted(a.path);
+    for (const RandomAxis& a : spec.random) out << ',' << csv_quoted(a.path);
     out << ",status,end_time_s,first_event_time_s,first_event,min_normal_N,friction_needed,"
            "energy_residual_J,wall_time_s";
     for (const SweepMetric& m : spec.metrics) out << ',' << csv_quoted(m.name());

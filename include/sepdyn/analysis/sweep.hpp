@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sepdyn/analysis/parameter_axis.hpp"
+#include "sepdyn/analysis/random_axis.hpp"
 
 namespace sepdyn {
 
@@ -25,18 +26,24 @@ struct SweepMetric {
 SweepMetric parse_sweep_metric(const std::string& field, const std::string& text);
 
 struct SweepSpec {
-  std::string file;                  ///< the scenario file
-  std::vector<std::string> sets;     ///< --set overrides applied to every run
-  std::vector<ParameterAxis> grid;   ///< the full grid of their values, first axis slowest
-  std::vector<SweepMetric> metrics;  ///< extra columns
-  int threads = 0;                   ///< workers (0: every core)
+  std::string file;                 ///< the scenario file
+  std::vector<std::string> sets;    ///< --set overrides applied to every run
+  std::vector<ParameterAxis> grid;  ///< the full grid of their values, first axis slowest
+  /// Random axes, `samples` draws of each at every grid point (random_axis.hpp), from `seed`;
+  /// Latin hypercube strata with `latin_hypercube`.
+  std::vector<RandomAxis> random;
+  std::size_t samples = 1;
+  std::uint64_t seed = 1;
+  bool latin_hypercube = false;
+  std::vector<SweepMetric> metrics;              ///< extra columns
+  int threads = 0;                               ///< workers (0: every core)
   const std::atomic<bool>* interrupt = nullptr;  ///< stops the sweep: runs not done are left out
 };
 
 /// One run of the sweep.
 struct SweepRow {
-  std::size_t run = 0;            ///< its index in the grid (row-major, first axis slowest)
-  std::vector<double> values;     ///< the grid's values for it
+  std::size_t run = 0;            ///< its index (grid point slowest, then the sample)
+  std::vector<double> values;     ///< the grid's values for it, then the random axes'
   std::string set;                ///< the exact `--set` arguments that reproduce it alone
   std::string status;             ///< completed, stopped (a stop_when), failed, invalid
   std::string message;            ///< why it failed or was invalid
@@ -58,7 +65,7 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done = {},
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// Number of runs in the grid.
+/// Number of runs: the grid's points times the samples.
 std::size_t sweep_size(const SweepSpec& spec);
 
 /// Writes sweep.csv: run, the grid's paths, status and the metrics, the message and the set.
