@@ -29,6 +29,9 @@ expect '"series":\[3,4,3,1\]'
 expect '"switched":true'
 expect '"exports":{"png":true,"svg":true}'
 expect '"cursorLinked":true'
+# the canvases are drawn on: at least 1 % of their pixels inked
+printf '%s' "$selftest" | grep -o '"inked":[0-9.]*' | awk -F: '{ exit !($2 >= 0.01) }' \
+  || { echo "FAIL: the page's canvases are blank"; exit 1; }
 
 expect '"advanced":true'
 expect '"errors":\[\]'
