@@ -34,10 +34,10 @@ int report(const std::vector<std::string>& folders,
   std::vector<sepdyn::RunFolder> runs;
   for (const std::string& folder : folders) runs.push_back(sepdyn::read_run_folder(folder));
   // default: beside the runs, in the first one's parent folder
+  fs::path first = fs::path(folders.front()).lexically_normal();
+  if (first.filename().empty()) first = first.parent_path();  // "out/run/": the folder "out/run"
   const std::string path =
-      !output.empty()
-          ? output
-          : (fs::path(folders.front()).lexically_normal().parent_path() / "overlay.html").string();
+      !output.empty() ? output : (first.parent_path() / "overlay.html").string();
   if (fs::exists(path) && !force) {
     throw sepdyn::InputError("-o = '" + path +
                              "': the file exists (pass --force to replace it, or another -o)");
