@@ -215,6 +215,10 @@ done
 [ $? = 2 ] || fail "a study's folder must be refused without --force"
 "$sepdyn" check "$src/examples/standing/deficits-compared.yaml" | grep -q "5 runs" \
   || fail "check must list a study's runs"
+# the default page goes beside the folders, also when one is given with a trailing slash
+"$sepdyn" report -q --force "$work/study/healthy/" "$work/study/neuropathy" > /dev/null \
+  && [ -f "$work/study/overlay.html" ] && [ ! -f "$work/study/healthy/overlay.html" ] \
+  || fail "report must write overlay.html beside the run folders"
 "$sepdyn" report "$work/nowhere" > /dev/null 2>&1
 [ $? = 2 ] || fail "report on a folder that is not a run must exit 2"
 
