@@ -19,7 +19,13 @@ nlohmann::json vector_json(const Eigen::VectorXd& v) {
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
   nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) j.push_back(vector_json(m.row(r).transpose()));
+  // element by element: a row of a matrix with no columns (B without actuators) is a block of
+  // null data, which Eigen offsets
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(finite_or_null(m(r, c)));
+    j.push_back(std::move(row));
+  }
   return j;
 }
 

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/equilibrium.hpp"
 #include "sepdyn/analysis/linearization.hpp"
 #include "sepdyn/analysis/stability_along.hpp"
@@ -62,6 +63,9 @@ TEST(Skateboard, AboveItTheRollSwaysAtTheLinearFrequency) {
     ASSERT_EQ(lin.eigenvalues.size(), 2);
     EXPECT_NEAR(std::abs(lin.eigenvalues[0].imag()), omega(v), 1e-6 * omega(v)) << v;
     EXPECT_NEAR(lin.eigenvalues[0].real(), 0.0, 1e-9) << "no damping, c = 0";
+    // no actuators: B has no columns, and analysis.json writes a row of nothing per state
+    EXPECT_EQ(lin.B.cols(), 0);
+    EXPECT_EQ(matrix_json(lin.B).dump(), "[[],[]]");
   }
   // the run: a small lean sways with the period 2 pi / omega (upward zero crossings)
   const SimulationResult r =
