@@ -30,7 +30,10 @@ void BM_WholeRun(benchmark::State& state) {
     benchmark::DoNotOptimize(write_outputs(file, result, dir));
   }
 }
-BENCHMARK(BM_WholeRun)->Name("WholeRun/case2_file_run_outputs")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeRun)
+    ->Name("WholeRun/case2_file_run_outputs")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();  // the outputs are written on two threads
 
 void BM_SimulationAlone(benchmark::State& state) {
   const ScenarioFile file = load_scenario(kCase2);

@@ -62,6 +62,7 @@ add_library(sepdyn
   io/summary.cpp
   io/strategy.cpp
   io/report.cpp
+  io/report_animation.cpp
   io/overlay_report.cpp
   io/study_file.cpp
   io/run_outputs.cpp

@@ -1,17 +1,13 @@
 #include "sepdyn/analysis/analysis_json.hpp"
 
-#include <cmath>
+#include "sepdyn/common/json_number.hpp"
 
 namespace sepdyn {
 namespace {
 
-nlohmann::json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
 nlohmann::json vector_json(const Eigen::VectorXd& v) {
   nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(finite_or_null(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(number_or_null(v[i]));
   return j;
 }
 
@@ -23,7 +19,7 @@ nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
   // null data, which Eigen offsets
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(finite_or_null(m(r, c)));
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(number_or_null(m(r, c)));
     j.push_back(std::move(row));
   }
   return j;
@@ -47,7 +43,7 @@ nlohmann::json analysis_json(const Scenario& scenario,
   }
   for (int a = 0; a < model.num_actuators(); ++a) u[model.actuators()[a].name] = eq.u[a];
   j["equilibrium"]["contact_forces"] = forces;
-  j["equilibrium"]["centre_of_pressure_m"] = finite_or_null(eq.centre_of_pressure);
+  j["equilibrium"]["centre_of_pressure_m"] = number_or_null(eq.centre_of_pressure);
   j["equilibrium"]["actuators_Nm"] = u;
   j["minimal_coordinates"] = lin.tangent.cols();
   nlohmann::json tangent = nlohmann::json::object();
@@ -81,7 +77,7 @@ nlohmann::json analysis_json(const Scenario& scenario,
   j["neutral_modes"] = st.neutral;
   j["largest_real_part"] = st.largest_real_part;
   j["stability_margin_1_s"] = -st.largest_real_part;
-  j["predicted_settling_time_s"] = finite_or_null(st.settling_time);
+  j["predicted_settling_time_s"] = number_or_null(st.settling_time);
   j["settling_definition"] = "ln(50) / (slowest decay rate): 2 % of the slowest mode's envelope";
   return j;
 }
@@ -105,7 +101,7 @@ nlohmann::json lyapunov_json(const LyapunovEstimate& e) {
            "contact mode holds"},
           {"P", matrix_json(e.P)},
           {"Q", matrix_json(e.Q)},
-          {"level", finite_or_null(e.level)},
+          {"level", number_or_null(e.level)},
           {"limited_by", e.limited_by},
           {"limiting_point", vector_json(e.limiting_point)},
           {"rays", e.rays},
@@ -126,7 +122,7 @@ nlohmann::json basin_json(const BasinMap& map, const std::vector<std::array<doub
                      {"y", c.y},
                      {"outcome", to_string(c.outcome)},
                      {"time_s", c.time},
-                     {"level", finite_or_null(c.level)},
+                     {"level", number_or_null(c.level)},
                      {"final_norm", c.final_norm}});
     if (!c.error.empty()) cells.back()["error"] = c.error;
     ++counts[to_string(c.outcome)];

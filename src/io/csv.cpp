@@ -48,31 +48,78 @@ std::string csv_quoted(const std::string& field) {
 }
 
 CsvStream::CsvStream(std::string path, const Trajectory& trajectory)
-    : path_(std::move(path)), out_(path_, std::ios::binary) {
+    : path_(std::move(path)), out_(path_, std::ios::binary), columns_(trajectory.num_columns()) {
   if (!out_) throw InputError("output file '" + path_ + "': cannot be opened for writing");
-  block_.reserve(2 * kBlockBytes);
-  append_header(trajectory, block_);
-  flush_block();
+  std::string header;
+  append_header(trajectory, header);
+  out_.write(header.data(), static_cast<std::streamsize>(header.size()));
+  out_.flush();
+  writer_ = std::thread([this] { write_rows(); });
 }
 
-void CsvStream::append_new_rows(const Trajectory& trajectory) {
-  for (; rows_written_ < trajectory.num_rows(); ++rows_written_) {
-    append_row(trajectory, rows_written_, block_);
-    if (block_.size() >= kBlockBytes) flush_block();
+CsvStream::~CsvStream() {
+  try {
+    close();
+  } catch (const InputError&) {  // a destructor does not throw: close() reports it
   }
 }
 
-void CsvStream::flush_block() {
-  out_.write(block_.data(), static_cast<std::streamsize>(block_.size()));
+void CsvStream::append_new_rows(const Trajectory& trajectory) {
+  const std::size_t rows = trajectory.num_rows();
+  if (rows <= rows_queued_) return;
+  {
+    const std::lock_guard lock(mutex_);
+    for (std::size_t r = rows_queued_; r < rows; ++r)
+      for (std::size_t c = 0; c < columns_; ++c) queue_.push_back(trajectory.at(r, c));
+  }
+  rows_queued_ = rows;
+  // the writer wakes for a block's worth (a wake-up per row costs the run a context switch)
+  if ((rows_queued_ - rows_notified_) * columns_ >= kBlockBytes / 16) {
+    rows_notified_ = rows_queued_;
+    wake_.notify_one();
+  }
+}
+
+void CsvStream::write_rows() {
+  std::vector<double> values;
+  std::string block;
+  block.reserve(2 * kBlockBytes);
+  char text[32];
+  for (bool last = false; !last;) {
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+      values.swap(queue_);
+      last = closing_;  // nothing is queued after close(): this batch is the last
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const auto r = std::to_chars(text, text + sizeof text, values[i]);
+      block.append(text, r.ptr);
+      block += (i + 1) % columns_ == 0 ? '\n' : ',';
+      // whole rows only reach the disk: a run killed outright leaves no half row
+      if ((i + 1) % columns_ == 0 && block.size() >= kBlockBytes) {
+        out_.write(block.data(), static_cast<std::streamsize>(block.size()));
+        out_.flush();
+        block.clear();
+      }
+    }
+    values.clear();
+  }
+  out_.write(block.data(), static_cast<std::streamsize>(block.size()));
   out_.flush();
-  block_.clear();
+  failed_ = !out_;
 }
 
 void CsvStream::close() {
-  if (!out_.is_open()) return;
-  flush_block();
+  if (!writer_.joinable()) return;
+  {
+    const std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  wake_.notify_one();
+  writer_.join();
   out_.close();
-  if (!out_) throw InputError("output file '" + path_ + "': write failed");
+  if (failed_ || !out_) throw InputError("output file '" + path_ + "': write failed");
 }
 
 void write_csv(const Trajectory& trajectory, std::ostream& out) {
@@ -89,9 +136,10 @@ void write_csv(const Trajectory& trajectory, std::ostream& out) {
 }
 
 void write_csv(const Trajectory& trajectory, const std::string& path) {
-  CsvStream csv(path, trajectory);
-  csv.append_new_rows(trajectory);
-  csv.close();
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
+  write_csv(trajectory, out);
+  if (!out.flush()) throw InputError("output file '" + path + "': write failed");
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/common/json_number.hpp"
 #include "sepdyn/io/csv.hpp"
 #include "sepdyn/io/report.hpp"
 
@@ -17,10 +18,6 @@ const nlohmann::json& member(const nlohmann::json& object, const char* key) {
   static const nlohmann::json none;
   const auto at = object.find(key);
   return at == object.end() ? none : *at;
-}
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
 // the names of a summary's group (plots.angles, ...), in the order of the first run that has

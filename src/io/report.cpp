@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -14,18 +15,10 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/contact/contact.hpp"
-#include "sepdyn/dynamics/kinematics.hpp"
+#include "sepdyn/io/report_animation.hpp"
 
 namespace sepdyn {
 namespace {
-
-constexpr std::size_t kMaxFrames = 250;
-
-// a drawing's coordinates to 1 / `scale` (1 mm for positions, 0.1 N for forces): the page
-// draws a few hundred pixels, and rounded numbers print short (+ 0.0: no "-0")
-nlohmann::json point(const Vector2& p, double scale = 1e3) {
-  return {std::round(p.x() * scale) / scale + 0.0, std::round(p.y() * scale) / scale + 0.0};
-}
 
 std::string format(double v) {
   if (!std::isfinite(v)) return "-";
@@ -152,7 +145,6 @@ nlohmann::json make_report_data(const ScenarioFile& file,
                                 const nlohmann::json& summary) {
   const Trajectory& tr = result.trajectory;
   const System& system = *file.scenario.system;
-  const Model& model = system.model();
   nlohmann::json d;
   d["name"] = file.scenario.name;
   d["description"] = file.scenario.description;
@@ -209,78 +201,6 @@ nlohmann::json make_report_data(const ScenarioFile& file,
   }
   d["event_table"] = detail;
 
-  // animation frames, in the base frame
-  nlohmann::json times = nlohmann::json::array(), segments = nlohmann::json::array(),
-                 arrows = nlohmann::json::array(), coms = nlohmann::json::array(),
-                 cops = nlohmann::json::array();
-  const bool has_cop = std::find(tr.names().begin(), tr.names().end(), "cop_x") != tr.names().end();
-  const std::size_t rows = tr.num_rows();
-  const std::size_t stride = std::max<std::size_t>(1, (rows + kMaxFrames - 1) / kMaxFrames);
-  Data data(model);
-  ContactKinematics ck;
-  double xmin = INFINITY, xmax = -INFINITY, ymax = 0.0, fmax = 0.0;
-  const int n = model.num_coordinates();
-  Eigen::VectorXd q(n), qd = Eigen::VectorXd::Zero(n);
-  for (std::size_t r = 0; r < rows; r += stride) {
-    for (int k = 0; k < n; ++k) q[k] = tr.at(r, 1 + static_cast<std::size_t>(k));
-    forward_kinematics(model, data, q, qd);
-    const Matrix2 R = base_rotation(data);
-    const Vector2 o = data.bodies[0].origin;
-    auto in_base = [&](const Vector2& p) { return Vector2(R.transpose() * (p - o)); };
-    nlohmann::json frame = nlohmann::json::array();
-    for (std::size_t b = 1; b < model.bodies().size(); ++b) {
-      const Vector2 origin = in_base(data.bodies[b].origin);
-      bool any = false;
-      for (const Point& p : model.points()) {
-        if (p.body != static_cast<int>(b)) continue;
-        const Vector2 end = in_base(point_position(data, p.body, p.local));
-        frame.push_back({point(origin), point(end), b});
-        any = true;
-        xmin = std::min({xmin, origin.x(), end.x()});
-        xmax = std::max({xmax, origin.x(), end.x()});
-        ymax = std::max({ymax, origin.y(), end.y()});
-      }
-      if (!any) frame.push_back({point(origin), point(in_base(data.bodies[b].com)), b});
-    }
-    nlohmann::json frame_forces = nlohmann::json::array();
-    for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-      const Contact& contact = system.contacts()[c];
-      contact_kinematics(model, data, contact, ck);
-      const double shear = tr.at(r, contact.spec.name + ".shear");
-      const double normal = tr.at(r, contact.spec.name + ".normal");
-      const Vector2 at =
-          contact.spec.base_point + ck.gap[0] * contact.tangent + ck.gap[1] * contact.normal;
-      const Vector2 f = shear * contact.tangent + normal * contact.normal;
-      fmax = std::max(fmax, f.norm());
-      frame_forces.push_back({point(at), point(f, 1e1)});
-    }
-    times.push_back(tr.at(r, 0));
-    segments.push_back(frame);
-    arrows.push_back(frame_forces);
-    // the whole centre of mass, and the centre of pressure on the surface (none: separated)
-    coms.push_back(point(in_base(Vector2(tr.at(r, "com_x"), tr.at(r, "com_y")))));
-    const double cop = has_cop ? tr.at(r, "cop_x") : NAN;
-    cops.push_back(std::isfinite(cop) ? nlohmann::json(std::round(cop * 1e4) / 1e4 + 0.0)
-                                      : nlohmann::json());
-  }
-  const double width = std::max(1.0, xmax - xmin), height = std::max(1.0, ymax);
-  nlohmann::json animation;
-  animation["time"] = times;
-  animation["segments"] = segments;
-  animation["forces"] = arrows;
-  animation["com"] = coms;
-  animation["cop"] = cops;
-  animation["bodies"] = nlohmann::json::array();
-  for (const Body& body : model.bodies()) animation["bodies"].push_back(body.name);
-  animation["centre"] = {std::isfinite(xmin) ? 0.5 * (xmin + xmax) : 0.0, 0.0};
-  animation["scale"] = std::min(500.0 / (width + 1.0), 300.0 / (height + 0.3));
-  animation["force_scale"] =
-      fmax > 0.0 ? 0.5 * height / fmax : 0.0;  // the largest force: half the height
-  animation["frame_interval"] = times.size() > 1
-                                    ? (times.back().get<double>() - times.front().get<double>()) /
-                                          static_cast<double>(times.size() - 1)
-                                    : 0.05;
-  d["animation"] = animation;
   return d;
 }
 
@@ -318,7 +238,8 @@ std::string escape_html(const std::string& text) {
 
 std::string render_report(const nlohmann::json& data,
                           const std::string& title,
-                          const std::string& columns) {
+                          const std::string& columns,
+                          const std::string& animation) {
   // keep "</script>" inside strings from closing the script element
   const auto script_safe = [](std::string json) {
     for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
@@ -327,15 +248,13 @@ std::string render_report(const nlohmann::json& data,
   };
   const std::string css = report_assets::kUplotCss, js = report_assets::kUplotJs;
   const std::string heading = escape_html(title), json = script_safe(data.dump()),
-                    table = script_safe(columns);
+                    table = script_safe(columns), frames = script_safe(animation);
   // the template's markers in the order they appear, each replaced once: the page is appended
   // piece by piece (replacing in place would move the rest of it once per marker)
   std::vector<std::pair<std::string_view, const std::string*>> markers = {
-      {"@TITLE@", &heading},
-      {"/*UPLOT_CSS*/", &css},
-      {"/*UPLOT_JS*/", &js},
-      {"/*SEPDYN_DATA*/", &json},
-      {"/*SEPDYN_COLUMNS*/", &table}};
+      {"@TITLE@", &heading},          {"/*UPLOT_CSS*/", &css},
+      {"/*UPLOT_JS*/", &js},          {"/*SEPDYN_DATA*/", &json},
+      {"/*SEPDYN_COLUMNS*/", &table}, {"/*SEPDYN_ANIMATION*/", &frames}};
   const std::string_view page_template = report_assets::kTemplate;
   std::vector<std::pair<std::size_t, std::size_t>> at;  // (position in the template, marker)
   for (std::size_t m = 0; m < markers.size(); ++m) {
@@ -365,9 +284,13 @@ void write_report(const ScenarioFile& file,
                   const nlohmann::json& extra) {
   std::ofstream out(path);
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
+  // the columns (the page's largest part) on a thread of their own, beside the rest
+  std::future<std::string> columns =
+      std::async(std::launch::async, [&] { return columns_text(result.trajectory); });
   nlohmann::json data = make_report_data(file, result, summary);
   data.update(extra);
-  out << render_report(data, file.scenario.name, columns_text(result.trajectory));
+  const std::string animation = animation_text(*file.scenario.system, result.trajectory);
+  out << render_report(data, file.scenario.name, columns.get(), animation);
 }
 
 }  // namespace sepdyn

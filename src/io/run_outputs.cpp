@@ -1,6 +1,7 @@
 #include "sepdyn/io/run_outputs.hpp"
 
 #include <filesystem>
+#include <memory>
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/csv.hpp"
@@ -97,17 +98,24 @@ std::vector<std::string> write_outputs(const ScenarioFile& file,
     return renames.back().first;
   };
   try {
+    const std::string csv_path = file.outputs.csv ? target(kCsvName) : std::string();
+    const std::string report_path = file.outputs.report ? target("report.html") : std::string();
+    const std::string summary_path = file.outputs.summary ? target("summary.json") : std::string();
+    // the table is formatted and written on the stream's own thread, beside the summary and the
+    // report on this one
+    std::unique_ptr<CsvStream> own;
+    if (!csv && file.outputs.csv) {
+      own = std::make_unique<CsvStream>(csv_path, result.trajectory);
+      csv = own.get();
+    }
     if (csv) {
-      SEPDYN_DEMAND(csv->path() == target(kCsvName));
+      SEPDYN_DEMAND(csv->path() == csv_path);
       csv->append_new_rows(result.trajectory);
-      csv->close();
-    } else if (file.outputs.csv) {
-      write_csv(result.trajectory, target(kCsvName));
     }
     const nlohmann::json summary = make_summary(file, result);
-    if (file.outputs.report)
-      write_report(file, result, summary, target("report.html"), report_extra);
-    if (file.outputs.summary) write_summary(summary, target("summary.json"));
+    if (file.outputs.report) write_report(file, result, summary, report_path, report_extra);
+    if (file.outputs.summary) write_summary(summary, summary_path);
+    if (csv) csv->close();
   } catch (...) {
     std::error_code ignored;
     for (const auto& [from, to] : renames) std::filesystem::remove(from, ignored);

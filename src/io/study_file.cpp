@@ -52,6 +52,8 @@ std::vector<Entry> entries(const io::Reader& root, const std::string& key, bool 
 }  // namespace
 
 bool is_study_text(const std::string& text) {
+  // most files never name it: no second parse of a scenario before its own
+  if (text.find("study") == std::string::npos) return false;
   try {
     const YAML::Node root = YAML::Load(text);
     return root.IsMap() && root["study"];

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/common/json_number.hpp"
 #include "sepdyn/io/report.hpp"
 #include "sepdyn/io/strategy.hpp"
 
@@ -14,10 +15,6 @@ namespace {
 
 constexpr double kSettleBand = 0.02;
 constexpr double kStill = 1e-9;
-
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
 
 }  // namespace
 

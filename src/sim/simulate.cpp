@@ -429,6 +429,13 @@ SimulationResult simulate(const System& system,
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
   result.trajectory = make_trajectory(system);
+  // the samples' rows at once (a growing table is copied and its new pages faulted in at each
+  // doubling), up to 64 MB; the run may add a few more, or stop early
+  const double expected =
+      std::floor((options.end_time - options.start_time) / options.output_interval + 1e-9) + 2.0;
+  result.trajectory.reserve_rows(static_cast<std::size_t>(std::min(
+      expected,
+      8e6 / static_cast<double>(std::max<std::size_t>(1, result.trajectory.num_columns())))));
   const std::vector<std::size_t> stop_at = stop_columns(options.stop_when, result.trajectory);
   Workspace ws = system.make_workspace();
   IntegratorOptions integrator_options = options.integrator;

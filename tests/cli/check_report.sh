@@ -2,7 +2,8 @@
 # Opens report.html pages in headless Chromium and checks their self-tests: three plots holding
 # every sample of the run and a fourth of the signal picker's choice, which the picker switches;
 # PNG and SVG exports that make images; an animation that advances and moves the plots' time
-# cursor; no console errors. For the report of `sepdyn analyze`, the
+# cursor; a world view that turns with the platform; no console errors; screenshots of each page
+# kind that are not blank. For the report of `sepdyn analyze`, the
 # eigenvalue map and the basin map with the Lyapunov estimate drawn; for `sepdyn report` over
 # two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
@@ -18,6 +19,29 @@ selftest_of() {
     --user-data-dir="$work/profile" --virtual-time-budget=5000 --dump-dom "file://$1" 2>/dev/null)
   printf '%s' "$dom" | grep -o 'data-selftest="[^"]*"' | sed -e 's/^data-selftest="//' -e 's/"$//' -e 's/&quot;/"/g'
 }
+# a screenshot of the page's first screen: the share of its pixels that are not blank (white or
+# near it), read by Pillow. A blank page reads below 0.005, so the check can fail.
+inked_screenshot() {
+  timeout 120 "$chromium" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/profile" --window-size=1200,1000 --virtual-time-budget=5000 \
+    --screenshot="$work/shot.png" "file://$1" > /dev/null 2>&1
+  /usr/bin/python3 -c '
+import sys
+from PIL import Image
+im = Image.open(sys.argv[1]).convert("L")
+print(round(sum(1 for v in im.getdata() if v < 235) / (im.width * im.height), 4))' "$work/shot.png"
+}
+screenshot_check() {
+  local share
+  share=$(inked_screenshot "$1")
+  echo "screenshot of $(basename "$(dirname "$1")")/$(basename "$1"): $share of its pixels drawn"
+  awk -v s="$share" -v lo="$2" 'BEGIN { exit !(s >= lo) }' || { echo "FAIL: the screenshot of $1 is blank ($share < $2)"; exit 1; }
+}
+printf '<!DOCTYPE html><html><body></body></html>' > "$work/blank.html"
+blank=$(inked_screenshot "$work/blank.html")
+awk -v s="$blank" 'BEGIN { exit !(s < 0.005) }' || { echo "FAIL: a blank page reads $blank"; exit 1; }
+screenshot_check "$work/run/report.html" 0.03
 selftest=$(selftest_of "$work/run/report.html")
 echo "self-test: $selftest"
 [ -n "$selftest" ] || { echo "FAIL: the page did not run its self-test"; exit 1; }
@@ -34,6 +58,11 @@ printf '%s' "$selftest" | grep -o '"inked":[0-9.]*' | awk -F: '{ exit !($2 >= 0.
   || { echo "FAIL: the page's canvases are blank"; exit 1; }
 
 expect '"advanced":true'
+# the world view beside the platform's frame: drawn, and from above turning with the spin (case 1
+# spins the platform at 1 rad/s)
+expect '"fromAbove":true,"turns":true'
+printf '%s' "$selftest" | grep -o '"world":{"inked":[0-9.]*' | awk -F: '{ exit !($3 >= 0.005) }' \
+  || { echo "FAIL: the world view is blank"; exit 1; }
 expect '"errors":\[\]'
 expect '"analysis":{"eigenvalues":0,"cells":0,"trace":0}'
 # the analysis report: two eigenvalues (case 1 has one minimal coordinate), 7 x 5 basin cells
@@ -43,6 +72,7 @@ echo "analysis self-test: $selftest"
 expect '"errors":\[\]'
 expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*}'
 expect '"verdict":true'
+screenshot_check "$work/analyze/report.html" 0.03
 # a run with contact events lists them, one row each (and a header)
 "$sepdyn" run -q -o "$work/drop" "$(dirname "$0")/../../examples/separation/drop.yaml" > /dev/null
 events=$(/usr/bin/python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["events"]))' "$work/drop/summary.json")
@@ -58,6 +88,7 @@ selftest=$(selftest_of "$work/overlay.html")
 echo "overlay self-test: $selftest"
 expect '"errors":\[\]'
 expect '"runs":2'
+screenshot_check "$work/overlay.html" 0.02
 expect '"series":\[6,8,6,2\]'
 expect "\"points\":\[$samples,$samples,$samples,$samples\]"
 expect '"switched":true'

@@ -4,10 +4,14 @@
 /// in the shortest form that reads back to the same double (std::to_chars), so a CSV holds
 /// the run's values exactly.
 
+#include <condition_variable>
 #include <cstddef>
 #include <fstream>
 #include <iosfwd>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "sepdyn/sim/trajectory.hpp"
 
@@ -15,24 +19,33 @@ namespace sepdyn {
 
 /// A CSV file written as a run records it: the header at once, then rows in blocks of about
 /// 64 kB, each flushed to disk, so that a run killed outright leaves its rows up to the last
-/// block. Not thread-safe.
+/// block. The rows are formatted and written on a thread of the stream's own: the run only copies
+/// its new rows into a queue, so the text costs it nothing. One thread appends and closes.
 class CsvStream {
  public:
   /// Opens `path` and writes the header of `trajectory`'s columns; throws InputError if the file
   /// cannot be opened.
   CsvStream(std::string path, const Trajectory& trajectory);
-  /// Appends the rows of `trajectory` not written yet (the trajectory only grows).
+  ~CsvStream();
+  CsvStream(const CsvStream&) = delete;
+  CsvStream& operator=(const CsvStream&) = delete;
+  /// Queues the rows of `trajectory` not queued yet (the trajectory only grows).
   void append_new_rows(const Trajectory& trajectory);
-  /// Writes what is buffered and closes the file; throws InputError if a write failed.
+  /// Writes every queued row and closes the file; throws InputError if a write failed.
   void close();
   const std::string& path() const { return path_; }
 
  private:
-  void flush_block();
+  void write_rows();  // the writer thread
   std::string path_;
   std::ofstream out_;
-  std::string block_;
-  std::size_t rows_written_ = 0;
+  std::size_t columns_ = 0, rows_queued_ = 0, rows_notified_ = 0;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<double> queue_;  // row-major values waiting for the writer (under mutex_)
+  bool closing_ = false;       // under mutex_
+  bool failed_ = false;        // set by the writer, read after it has joined
+  std::thread writer_;
 };
 
 /// A field as RFC 4180 has it: quoted (its quotes doubled) when it holds a comma, a quote or a

@@ -18,8 +18,8 @@ namespace sepdyn {
 /// records them too, so that an overlay of runs (overlay_report.hpp) draws the same figures.
 nlohmann::json plot_groups(const System& system);
 
-/// The page's data but its columns: the animation frames, the summary table, the plot groups,
-/// and `plotted_samples` (see columns_text).
+/// The page's data but its columns and animation: the summary table, the plot groups, the
+/// events, and `plotted_samples` (see columns_text).
 nlohmann::json make_report_data(const ScenarioFile& file,
                                 const SimulationResult& result,
                                 const nlohmann::json& summary);
@@ -35,10 +35,12 @@ constexpr std::size_t kMaxPlottedRows = 20000;
 /// null, "rows": count}. The page decodes them; timeseries.csv keeps every value exactly.
 std::string columns_text(const Trajectory& trajectory);
 
-/// The whole page as text; `columns` is columns_text's (or "{}").
+/// The whole page as text; `columns` is columns_text's (or "{}"), `animation` animation_text's
+/// (report_animation.hpp), or "null" for a page without one (an overlay of runs).
 std::string render_report(const nlohmann::json& data,
                           const std::string& title,
-                          const std::string& columns = "{}");
+                          const std::string& columns = "{}",
+                          const std::string& animation = "null");
 
 /// Writes report.html; throws InputError if it cannot be written.
 /// `extra` is merged into the page's data (e.g. "compare": a reduction study, drawn on log axes).

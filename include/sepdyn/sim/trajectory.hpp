@@ -20,6 +20,8 @@ class Trajectory {
   /// Appends a row of num_columns() zeros and returns it to be filled (valid until the next
   /// row is added): a row without a temporary.
   double* new_row();
+  /// Room for `rows` rows (of the columns added so far) without reallocating.
+  void reserve_rows(std::size_t rows) { values_.reserve(rows * num_columns()); }
 
   std::size_t num_columns() const { return names_.size(); }
   std::size_t num_rows() const { return num_columns() ? values_.size() / num_columns() : 0; }
