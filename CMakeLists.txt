@@ -6,6 +6,7 @@ option(SEPDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(SEPDYN_NAN_INIT "Initialise Eigen matrices with NaN (catches reads of unset entries)" OFF)
 option(SEPDYN_BUILD_TESTS "Build the test suite" ON)
 option(SEPDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SEPDYN_PYTHON "Build the Python package (pybind11, Debian's /usr/bin/python3) when found" ON)
 option(SEPDYN_FUZZ "Build the libFuzzer target fuzz/scenario_fuzzer (clang; implies SEPDYN_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -54,8 +55,28 @@ if(SEPDYN_NAN_INIT)
   target_compile_definitions(sepdyn_options INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN)
 endif()
 
+# the Python package, with Debian's interpreter (the python3 first on PATH may lack NumPy); not
+# under the sanitizers, whose runtimes would have to be preloaded into the interpreter
+set(SEPDYN_PYTHON_BUILT OFF)
+if(SEPDYN_PYTHON AND NOT SEPDYN_SANITIZE)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the package is built for")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(SEPDYN_PYTHON_BUILT ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static library goes into a Python module
+  else()
+    message(STATUS "pybind11 or the Python headers not found: the Python package is not built "
+                   "(apt-get install pybind11-dev python3-dev python3-numpy)")
+  endif()
+endif()
+
 add_subdirectory(src)
 add_subdirectory(apps/sepdyn)
+if(SEPDYN_PYTHON_BUILT)
+  add_subdirectory(python)
+endif()
 add_subdirectory(fuzz)
 
 if(SEPDYN_BUILD_TESTS)

@@ -131,3 +131,12 @@ if(SEPDYN_CHROMIUM)
 else()
   message(STATUS "chromium not found: the report_in_chromium test is not registered (apt-get install chromium)")
 endif()
+
+# the Python package (pytest, Debian's), when it is built; alone, since it times two threads
+if(SEPDYN_PYTHON_BUILT)
+  add_test(NAME python_package COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_package PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEPDYN_CLI=$<TARGET_FILE:sepdyn_cli>;SEPDYN_SOURCE=${PROJECT_SOURCE_DIR}"
+    RUN_SERIAL TRUE TIMEOUT 300)
+endif()

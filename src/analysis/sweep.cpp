@@ -83,7 +83,8 @@ SweepRow sweep_run(const SweepSpec& spec,
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
   try {
-    ScenarioFile file = load_scenario(spec.file, sets);
+    ScenarioFile file = spec.file.empty() ? parse_scenario(spec.text, "<string>", sets)
+                                          : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
     const SimulationResult r = run(file.scenario);
     row.wall_time = r.wall_time;

@@ -1,0 +1,209 @@
+// The compiled half of the Python package `sepdyn` (python/sepdyn/__init__.py is the other):
+// scenarios in, NumPy arrays and JSON text out. Every call that simulates releases the GIL, so
+// Python threads (and Dask workers) run in parallel. An InputError is raised in Python as
+// sepdyn.InputError, with the CLI's message.
+
+#include <cstring>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "sepdyn/analysis/analysis_json.hpp"
+#include "sepdyn/analysis/equilibrium.hpp"
+#include "sepdyn/analysis/linearization.hpp"
+#include "sepdyn/analysis/lyapunov.hpp"
+#include "sepdyn/analysis/minimal_chart.hpp"
+#include "sepdyn/analysis/stability.hpp"
+#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/common/error.hpp"
+#include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/summary.hpp"
+#include "sepdyn/sim/simulate.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+// a scenario as Python holds it: a file (path) or YAML text, and its --set overrides
+sepdyn::ScenarioFile load(const std::string& path,
+                          const std::string& text,
+                          const std::vector<std::string>& sets) {
+  return path.empty() ? sepdyn::parse_scenario(text, "<string>", sets)
+                      : sepdyn::load_scenario(path, sets);
+}
+
+// the parsed scenario's warnings and its resolved fields (JSON text)
+py::tuple check(const std::string& path,
+                const std::string& text,
+                const std::vector<std::string>& sets) {
+  const sepdyn::ScenarioFile file = load(path, text, sets);
+  return py::make_tuple(file.resolved.dump(), file.warnings, file.scenario.name);
+}
+
+py::dict columns_of(const sepdyn::Trajectory& tr) {
+  py::dict out;
+  const std::size_t rows = tr.num_rows();
+  for (std::size_t c = 0; c < tr.num_columns(); ++c) {
+    py::array_t<double> column(static_cast<py::ssize_t>(rows));
+    double* data = column.mutable_data();
+    for (std::size_t r = 0; r < rows; ++r) data[r] = tr.at(r, c);
+    out[py::str(tr.names()[c])] = column;
+  }
+  return out;
+}
+
+// (timeseries, units, summary JSON, events, completed, error)
+py::tuple run(const std::string& path,
+              const std::string& text,
+              const std::vector<std::string>& sets) {
+  sepdyn::SimulationResult result;
+  std::string summary;
+  {
+    const py::gil_scoped_release release;
+    const sepdyn::ScenarioFile file = load(path, text, sets);
+    result = sepdyn::run(file.scenario);
+    summary = sepdyn::make_summary(file, result).dump();
+  }
+  py::dict units;
+  for (std::size_t c = 0; c < result.trajectory.num_columns(); ++c)
+    units[py::str(result.trajectory.names()[c])] = result.trajectory.units()[c];
+  py::list events;
+  for (const sepdyn::ContactEvent& e : result.events) {
+    py::dict d;
+    d["time"] = e.time;
+    d["contact"] = e.contact;
+    d["kind"] = std::string(to_string(e.kind));
+    d["from"] = std::string(to_string(e.from));
+    d["to"] = std::string(to_string(e.to));
+    d["impulse_Ns"] = py::make_tuple(e.impulse[0], e.impulse[1]);
+    d["energy_lost_J"] = e.energy_lost;
+    events.append(d);
+  }
+  return py::make_tuple(columns_of(result.trajectory), units, summary, events, result.completed,
+                        result.error);
+}
+
+// analysis.json's text for the equilibrium, its linearisation, stability and (when stable and
+// undelayed) the Lyapunov estimate of the domain of attraction: `sepdyn analyze`'s core
+std::string analyze(const std::string& path,
+                    const std::string& text,
+                    const std::vector<std::string>& sets) {
+  const py::gil_scoped_release release;
+  const sepdyn::ScenarioFile file = load(path, text, sets);
+  const sepdyn::Scenario& s = file.scenario;
+  const double t = s.simulation.start_time;
+  std::vector<std::string> outputs;
+  for (const auto& c : s.system->contacts()) {
+    outputs.push_back(c.spec.name + ".shear");
+    outputs.push_back(c.spec.name + ".normal");
+  }
+  if (!s.system->contacts().empty()) outputs.push_back("cop_x");
+  const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s, t);
+  const sepdyn::Linearization lin = sepdyn::linearize(s, eq, t, outputs);
+  const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);
+  nlohmann::json json = sepdyn::analysis_json(s, eq, lin, st);
+  if (st.stable && lin.delays.empty()) {
+    const sepdyn::MinimalChart chart(s, eq.q, t);
+    json["lyapunov"] = sepdyn::lyapunov_json(sepdyn::estimate_domain_of_attraction(chart, lin.A));
+  }
+  return json.dump();
+}
+
+// the sweep's table as columns named as sweep.csv names them: run, the axes' values, status,
+// the metrics, message, set
+py::dict sweep(const std::string& path,
+               const std::string& text,
+               const std::vector<std::string>& sets,
+               const std::vector<std::string>& grid,
+               const std::vector<std::string>& random,
+               std::size_t samples,
+               std::uint64_t seed,
+               bool lhs,
+               const std::vector<std::string>& metrics,
+               int threads,
+               const std::optional<std::vector<std::size_t>>& runs) {
+  sepdyn::SweepSpec spec;
+  spec.file = path;
+  spec.text = text;
+  spec.sets = sets;
+  for (const std::string& g : grid) spec.grid.push_back(sepdyn::parse_parameter_axis("grid", g));
+  for (const std::string& r : random) spec.random.push_back(sepdyn::parse_random_axis("random", r));
+  spec.samples = samples;
+  spec.seed = seed;
+  spec.latin_hypercube = lhs;
+  for (const std::string& m : metrics)
+    spec.metrics.push_back(sepdyn::parse_sweep_metric("metrics", m));
+  spec.threads = threads;
+  // a subset of the runs (for a caller that distributes them, e.g. over Dask workers): the
+  // others count as done
+  std::set<std::size_t> done;
+  if (runs) {
+    const std::size_t total = sepdyn::sweep_size(spec);
+    std::set<std::size_t> wanted;
+    for (const std::size_t r : *runs) {
+      sepdyn::check_input(r < total, "runs", r,
+                          "must be a run index below the sweep's " + std::to_string(total));
+      wanted.insert(r);
+    }
+    for (std::size_t i = 0; i < total; ++i)
+      if (!wanted.count(i)) done.insert(i);
+  }
+  std::vector<sepdyn::SweepRow> rows;
+  {
+    const py::gil_scoped_release release;
+    rows = sepdyn::run_sweep(spec, done);
+  }
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  const auto numbers = [&](auto value) {
+    py::array_t<double> a(n);
+    for (py::ssize_t i = 0; i < n; ++i)
+      a.mutable_data()[i] = value(rows[static_cast<std::size_t>(i)]);
+    return a;
+  };
+  const auto texts = [&](auto value) {
+    py::list l;
+    for (const sepdyn::SweepRow& r : rows) l.append(value(r));
+    return l;
+  };
+  py::dict out;
+  py::array_t<long long> run(n);
+  for (py::ssize_t i = 0; i < n; ++i)
+    run.mutable_data()[i] = static_cast<long long>(rows[static_cast<std::size_t>(i)].run);
+  out["run"] = run;
+  std::vector<std::string> axes;
+  for (const auto& a : spec.grid) axes.push_back(a.path);
+  for (const auto& a : spec.random) axes.push_back(a.path);
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    out[py::str(axes[a])] = numbers([a](const sepdyn::SweepRow& r) { return r.values[a]; });
+  out["status"] = texts([](const sepdyn::SweepRow& r) { return r.status; });
+  out["end_time_s"] = numbers([](const sepdyn::SweepRow& r) { return r.end_time; });
+  out["first_event_time_s"] = numbers([](const sepdyn::SweepRow& r) { return r.first_event_time; });
+  out["first_event"] = texts([](const sepdyn::SweepRow& r) { return r.first_event; });
+  out["min_normal_N"] = numbers([](const sepdyn::SweepRow& r) { return r.min_normal; });
+  out["friction_needed"] = numbers([](const sepdyn::SweepRow& r) { return r.friction_needed; });
+  out["energy_residual_J"] = numbers([](const sepdyn::SweepRow& r) { return r.energy_residual; });
+  out["wall_time_s"] = numbers([](const sepdyn::SweepRow& r) { return r.wall_time; });
+  for (std::size_t m = 0; m < spec.metrics.size(); ++m)
+    out[py::str(spec.metrics[m].name())] =
+        numbers([m](const sepdyn::SweepRow& r) { return r.metrics[m]; });
+  out["message"] = texts([](const sepdyn::SweepRow& r) { return r.message; });
+  out["set"] = texts([](const sepdyn::SweepRow& r) { return r.set; });
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_sepdyn, m) {
+  m.doc() = "sepdyn's compiled core; use the package `sepdyn`";
+  py::register_exception<sepdyn::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<sepdyn::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  m.def("check", &check);
+  m.def("run", &run);
+  m.def("analyze", &analyze);
+  m.def("sweep", &sweep);
+}

@@ -1,0 +1,194 @@
+"""The Python package against the command line, its errors, the GIL release, and a Dask sweep.
+
+Run by CTest (tests/CMakeLists.txt) with PYTHONPATH=build/python and SEPDYN_CLI, SEPDYN_SOURCE.
+"""
+
+import csv
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy
+import pytest
+
+import sepdyn
+
+SOURCE = os.environ["SEPDYN_SOURCE"]
+CLI = os.environ["SEPDYN_CLI"]
+CASE1 = os.path.join(SOURCE, "examples", "paper", "case1.yaml")
+CASE2 = os.path.join(SOURCE, "examples", "paper", "case2.yaml")
+
+
+def cli_run(tmp_path, *args):
+    out = tmp_path / "cli"
+    subprocess.run([CLI, "run", CASE1, "-q", "-o", str(out), *args], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(out / "summary.json") as f:
+        summary = json.load(f)
+    with open(out / "timeseries.csv") as f:
+        rows = list(csv.reader(f))
+    columns = {name: numpy.array([float(r[i]) for r in rows[1:]]) for i, name in enumerate(rows[0])}
+    return summary, columns
+
+
+def test_case1_matches_the_command_line(tmp_path):
+    summary, columns = cli_run(tmp_path, "--set", "controller.kp=600")
+    r = sepdyn.run(sepdyn.load(CASE1).set("controller.kp", 600))
+    assert r.completed
+    assert set(r.timeseries) == set(columns)
+    # the CSV holds shortest round-trip doubles: the same run gives the very same numbers
+    for name, values in columns.items():
+        numpy.testing.assert_array_equal(r.timeseries[name], values, err_msg=name)
+    assert r.summary["final"] == summary["final"]
+    assert r.summary["contacts"] == summary["contacts"]
+    assert r.units["th1"] == "rad"
+
+
+def test_case1_physics(tmp_path):
+    r = sepdyn.run(CASE1)
+    ts = r.timeseries
+    # both feet stay down (case 1 is double support throughout) and the platform spins at 1 rad/s
+    assert ts["foot2.normal"].min() > 0 and ts["foot3.normal"].min() > 0
+    assert r.events == []
+    numpy.testing.assert_allclose(numpy.gradient(ts["beta"], ts["time"])[5:-5], 1.0, rtol=1e-6)
+
+
+def test_analyze_matches_the_command_line(tmp_path):
+    a = sepdyn.analyze(CASE1)
+    out = tmp_path / "an"
+    subprocess.run([CLI, "analyze", CASE1, "-q", "-o", str(out), "--no-basin"], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(out / "analysis.json") as f:
+        cli = json.load(f)
+    numpy.testing.assert_array_equal(a.A, numpy.array(cli["linearization"]["A"]))
+    numpy.testing.assert_array_equal(
+        a.eigenvalues, [complex(e["real"], e["imag"]) for e in cli["eigenvalues"]])
+    assert a["verdict"] == cli["verdict"] == "stable"
+    # the eigenvalues are those of A
+    numpy.testing.assert_allclose(sorted(numpy.linalg.eigvals(a.A), key=lambda z: z.imag),
+                                  sorted(a.eigenvalues, key=lambda z: z.imag), rtol=1e-9)
+    assert a.lyapunov["level"] > 0
+    assert a.B.shape == (2, 3) and a.C.shape[1] == 2
+
+
+def test_sweep_matches_the_command_line(tmp_path):
+    table = sepdyn.sweep(CASE1, grid={"controller.kp": (400, 800, 3)}, threads=2)
+    out = tmp_path / "sw"
+    subprocess.run([CLI, "sweep", CASE1, "--grid", "controller.kp=400:800:3", "-q", "-o",
+                    str(out)], check=True, stdout=subprocess.DEVNULL)
+    with open(out / "sweep.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["run"]) for r in rows] == list(table["run"])
+    assert [r["status"] for r in rows] == table["status"]
+    # every column but the wall time, to the last bit (sweep.csv writes 17 digits)
+    for name, column in table.items():
+        if name == "wall_time_s":
+            continue
+        if isinstance(column, numpy.ndarray):
+            numpy.testing.assert_array_equal(
+                [float(r[name]) if r[name] else float("nan") for r in rows], column, err_msg=name)
+        else:
+            assert [r[name] for r in rows] == column, name
+
+
+def test_errors_name_the_field():
+    s = sepdyn.load(CASE1)
+    with pytest.raises(sepdyn.InputError, match="controller.kp"):
+        s.set("controller.kp", "abc")
+    with pytest.raises(sepdyn.InputError, match="no_such_field"):
+        s.set("controller.no_such_field", 1)
+    assert s.sets == []  # a refused field leaves the scenario as it was
+    with pytest.raises(sepdyn.InputError, match="missing.yaml"):
+        sepdyn.load(os.path.join(SOURCE, "missing.yaml"))
+    with pytest.raises(sepdyn.InputError):
+        sepdyn.load("simulation: {end_time: -1}\n")
+    with pytest.raises(sepdyn.InputError, match="samples"):
+        sepdyn.sweep(s, random={"controller.kp": "uniform:400:800"}, samples=0)
+    with pytest.raises(sepdyn.InputError, match="grid"):
+        sepdyn.sweep(s, grid={"controller.kp": (800, 400, 0)})
+    with pytest.raises(sepdyn.InputError, match="lognormal"):
+        sepdyn.sweep(s, random={"controller.kp": "lognormal:1:-2"}, samples=2)
+    with pytest.raises(sepdyn.InputError, match="nothing = a map: unknown key"):
+        sepdyn.sweep(s, grid={"nothing.here": (0, 1, 2)})
+    with pytest.raises(TypeError):
+        sepdyn.load(42)
+
+
+def test_text_scenario_equals_its_file():
+    with open(CASE1) as f:
+        text = f.read()
+    a, b = sepdyn.run(text), sepdyn.run(CASE1)
+    numpy.testing.assert_array_equal(a.timeseries["th1"], b.timeseries["th1"])
+
+
+def test_the_gil_is_released():
+    s = sepdyn.load(CASE2)
+    n = 12
+
+    def work():
+        for _ in range(n):
+            sepdyn.run(s)
+
+    work()  # warm
+    start = time.perf_counter()
+    work()
+    work()
+    serial = time.perf_counter() - start
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    start = time.perf_counter()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    parallel = time.perf_counter() - start
+    print(f"two threads: {parallel:.3f} s, one after the other: {serial:.3f} s")
+    if (os.cpu_count() or 1) < 2:
+        pytest.skip("one core: threads cannot run side by side")
+    assert parallel < 0.8 * serial
+
+
+def test_dask_sweep_gives_the_same_table():
+    distributed = pytest.importorskip("distributed")
+    s = sepdyn.load(CASE1)
+    grid = {"controller.kp": (400, 800, 3), "controller.kd": (80, 120, 2)}
+    whole = sepdyn.sweep(s, grid=grid)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        futures = client.map(lambda i: sepdyn.sweep(s, grid=grid, runs=[i]), range(6))
+        parts = client.gather(futures)
+    for name, column in whole.items():
+        if name == "wall_time_s":
+            continue
+        joined = [p[name][0] for p in parts]
+        if isinstance(column, numpy.ndarray):
+            numpy.testing.assert_array_equal(numpy.array(joined), column, err_msg=name)
+        else:
+            assert joined == column, name
+
+
+def python_blocks(path):
+    blocks, block = [], None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("```python"):
+                block = []
+            elif line.startswith("```") and block is not None:
+                blocks.append("".join(block))
+                block = None
+            elif block is not None:
+                block.append(line)
+    return blocks
+
+
+@pytest.mark.parametrize("page", ["docs/python.md", "README.md"])
+def test_the_docs_python_blocks_run(page, tmp_path, monkeypatch):
+    blocks = python_blocks(os.path.join(SOURCE, page))
+    assert blocks, f"{page} shows no Python"
+    for entry in ("examples", "docs"):
+        os.symlink(os.path.join(SOURCE, entry), tmp_path / entry)
+    monkeypatch.chdir(tmp_path)  # where the examples' paths hold and a figure may be written
+    for code in blocks:
+        exec(compile(code, page, "exec"), {})
