@@ -7,6 +7,7 @@ option(SEPDYN_NAN_INIT "Initialise Eigen matrices with NaN (catches reads of uns
 option(SEPDYN_BUILD_TESTS "Build the test suite" ON)
 option(SEPDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SEPDYN_PYTHON "Build the Python package (pybind11, Debian's /usr/bin/python3) when found" ON)
+option(SEPDYN_MPI "Build sweeps over MPI ranks (OpenMPI) when found" ON)
 option(SEPDYN_FUZZ "Build the libFuzzer target fuzz/scenario_fuzzer (clang; implies SEPDYN_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -69,6 +70,18 @@ if(SEPDYN_PYTHON AND NOT SEPDYN_SANITIZE)
   else()
     message(STATUS "pybind11 or the Python headers not found: the Python package is not built "
                    "(apt-get install pybind11-dev python3-dev python3-numpy)")
+  endif()
+endif()
+
+# MPI sweeps; not under the sanitizers (OpenMPI's own allocations would be reported as leaks)
+set(SEPDYN_MPI_BUILT OFF)
+if(SEPDYN_MPI AND NOT SEPDYN_SANITIZE)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(SEPDYN_MPI_BUILT ON)
+  else()
+    message(STATUS "OpenMPI not found: sweeps run on one machine only "
+                   "(apt-get install libopenmpi-dev openmpi-bin)")
   endif()
 endif()
 

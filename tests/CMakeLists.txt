@@ -140,3 +140,16 @@ if(SEPDYN_PYTHON_BUILT)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SEPDYN_CLI=$<TARGET_FILE:sepdyn_cli>;SEPDYN_SOURCE=${PROJECT_SOURCE_DIR}"
     RUN_SERIAL TRUE TIMEOUT 300)
 endif()
+
+# a sweep over 2 MPI ranks against the threaded one (and Python's), when OpenMPI is built in
+if(SEPDYN_MPI_BUILT)
+  find_program(SEPDYN_MPIRUN NAMES mpirun REQUIRED)
+  set(SEPDYN_MPI_PYTHON "")
+  if(SEPDYN_PYTHON_BUILT)
+    set(SEPDYN_MPI_PYTHON ${PROJECT_BINARY_DIR}/python)
+  endif()
+  add_test(NAME sweep_over_mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_mpi.sh
+           $<TARGET_FILE:sepdyn_cli> ${SEPDYN_MPIRUN} ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/mpi_check ${SEPDYN_MPI_PYTHON})
+  set_tests_properties(sweep_over_mpi PROPERTIES PASS_REGULAR_EXPRESSION "mpi OK" TIMEOUT 300)
+endif()

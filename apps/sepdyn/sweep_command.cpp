@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "mpi_sweep.hpp"
 
 #include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/common/error.hpp"
@@ -44,26 +46,51 @@ int sweep(const std::string& file,
   for (const std::string& m : options.metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("--metrics", m));
   const sepdyn::ScenarioFile scenario = load(file, sets);
+  // under mpirun or srun: every rank has built the same spec; rank 0 alone owns the folder
+  std::unique_ptr<MpiWorld> world;
+#ifdef SEPDYN_WITH_MPI
+  if (launched_as_mpi_ranks()) {
+    world = std::make_unique<MpiWorld>();
+    std::string args = file;
+    for (const auto* list : {&sets, &options.grid, &options.random, &options.metrics})
+      for (const std::string& a : *list) args += "\n" + a;
+    args += "\n" + std::to_string(spec.samples) + " " + std::to_string(spec.seed) +
+            (spec.latin_hypercube ? " lhs" : "");
+    char hash[32];
+    std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(args));
+    world->check_same_sweep("sepdyn " SEPDYN_VERSION_TEXT " sweep of " +
+                            std::to_string(sepdyn::sweep_size(spec)) + " runs, arguments " + hash);
+  }
+#endif
+  const bool root = !world || world->rank() == 0;
   // --resume continues the folder's sweep.csv; otherwise the folder must be free (or --force)
   OutputFolder folder = output;
   std::string out_dir =
       folder.path.empty() ? "out/" + scenario.scenario.name + "-sweep" : folder.path;
-  const std::string csv = out_dir + "/sweep.csv";
+  std::string csv = out_dir + "/sweep.csv";
   std::set<std::size_t> done;
-  if (options.resume) {
-    std::filesystem::create_directories(out_dir);
-    done = sepdyn::runs_in_sweep_csv(csv);
-  } else {
-    folder.path = out_dir;
-    out_dir = results_folder(folder, scenario, "-sweep");
-    std::error_code ignored;
-    if (folder.force) std::filesystem::remove(csv, ignored);
-    if (std::filesystem::exists(csv)) {
-      throw sepdyn::InputError("output folder '" + out_dir +
-                               "': holds an earlier sweep (sweep.csv); pass --resume to continue "
-                               "it or --force to replace it");
+  std::string refused;
+  try {
+    if (root && options.resume) {
+      std::filesystem::create_directories(out_dir);
+      done = sepdyn::runs_in_sweep_csv(csv);
+    } else if (root) {
+      folder.path = out_dir;
+      out_dir = results_folder(folder, scenario, "-sweep");
+      csv = out_dir + "/sweep.csv";
+      std::error_code ignored;
+      if (folder.force) std::filesystem::remove(csv, ignored);
+      if (std::filesystem::exists(csv)) {
+        throw sepdyn::InputError("output folder '" + out_dir +
+                                 "': holds an earlier sweep (sweep.csv); pass --resume to "
+                                 "continue it or --force to replace it");
+      }
     }
+  } catch (const sepdyn::InputError& e) {
+    if (!world) throw;
+    refused = e.what();
   }
+  if (world) world->share_verdict(refused);  // every rank stops, or none
   spec.interrupt = &handle_interrupts();
   const std::size_t total = sepdyn::sweep_size(spec);
   const auto start = std::chrono::steady_clock::now();
@@ -86,7 +113,20 @@ int sweep(const std::string& file,
                    eta);
     }
   };
-  const std::vector<sepdyn::SweepRow> rows = sepdyn::run_sweep(spec, done, progress);
+  std::vector<sepdyn::SweepRow> rows;
+  if (world) {
+#ifdef SEPDYN_WITH_MPI
+    sepdyn::check_sweep(spec);
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < total; ++i)
+      if (!done.count(i)) todo.push_back(i);
+    rows = mpi_sweep(*world, spec, todo, [&](std::size_t n) { progress(n + done.size(), total); });
+    if (!root) return kOk;  // rank 0 writes the table
+    sepdyn::check_not_all_invalid(rows, todo.size());
+#endif
+  } else {
+    rows = sepdyn::run_sweep(spec, done, progress);
+  }
   if (terminal && !options.quiet && done.size() + rows.size() < total) std::fprintf(stderr, "\n");
   const bool append = options.resume && !done.empty();
   sepdyn::write_sweep_csv(spec, rows, csv, append);

@@ -134,24 +134,16 @@ std::string field_text(double v) {
 
 }  // namespace
 
-std::vector<SweepRow> run_sweep(const SweepSpec& spec,
-                                const std::set<std::size_t>& done,
-                                const std::function<void(std::size_t, std::size_t)>& progress) {
-  check_input(!spec.grid.empty() || !spec.random.empty(), "--grid", "none",
-              "give at least one PATH=FROM:TO:COUNT (or a --random axis)");
-  check_input(spec.samples >= 1, "--samples", spec.samples, "must be at least 1");
-  const std::size_t total = sweep_size(spec);
+std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
+                                     const std::vector<std::size_t>& todo,
+                                     const std::function<void(std::size_t)>& finished_one) {
   std::vector<std::vector<std::size_t>> strata;
   if (spec.latin_hypercube) {
     for (std::size_t r = 0; r < spec.random.size(); ++r)
       strata.push_back(latin_strata(r, spec.samples, spec.seed));
   }
-  std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < total; ++i)
-    if (!done.count(i)) todo.push_back(i);
   std::vector<SweepRow> rows(todo.size());
   std::vector<char> finished(todo.size(), 0);
-  std::atomic<std::size_t> count{0};
   const int threads = spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency();
   oneapi::tbb::task_arena arena(threads);
   arena.execute([&] {
@@ -164,8 +156,7 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
             rows[k] = sweep_run(spec, todo[k], strata);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
-            const std::size_t n = ++count;
-            if (progress) progress(n + done.size(), total);
+            if (finished_one) finished_one(todo[k]);
           }
         },
         oneapi::tbb::simple_partitioner());
@@ -173,12 +164,38 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
   std::vector<SweepRow> out;
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (finished[k]) out.push_back(std::move(rows[k]));
+  return out;
+}
+
+void check_sweep(const SweepSpec& spec) {
+  check_input(!spec.grid.empty() || !spec.random.empty(), "--grid", "none",
+              "give at least one PATH=FROM:TO:COUNT (or a --random axis)");
+  check_input(spec.samples >= 1, "--samples", spec.samples, "must be at least 1");
+}
+
+void check_not_all_invalid(const std::vector<SweepRow>& rows, std::size_t expected) {
   // a grid path or a metric column that does not exist makes every run invalid: that is the
   // sweep's input error, not a table of failures
-  const bool all_invalid =
-      std::all_of(out.begin(), out.end(), [](const SweepRow& r) { return r.status == "invalid"; });
-  if (!out.empty() && all_invalid && out.size() == todo.size())
-    throw InputError("every run of the sweep is invalid; the first: " + out.front().message);
+  const bool all_invalid = std::all_of(rows.begin(), rows.end(),
+                                       [](const SweepRow& r) { return r.status == "invalid"; });
+  if (!rows.empty() && all_invalid && rows.size() == expected)
+    throw InputError("every run of the sweep is invalid; the first: " + rows.front().message);
+}
+
+std::vector<SweepRow> run_sweep(const SweepSpec& spec,
+                                const std::set<std::size_t>& done,
+                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  check_sweep(spec);
+  const std::size_t total = sweep_size(spec);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < total; ++i)
+    if (!done.count(i)) todo.push_back(i);
+  std::atomic<std::size_t> count{0};
+  std::vector<SweepRow> out = run_sweep_runs(spec, todo, [&](std::size_t) {
+    const std::size_t n = ++count;
+    if (progress) progress(n + done.size(), total);
+  });
+  check_not_all_invalid(out, todo.size());
   return out;
 }
 

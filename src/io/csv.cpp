@@ -68,9 +68,10 @@ void CsvStream::append_new_rows(const Trajectory& trajectory) {
   const std::size_t rows = trajectory.num_rows();
   if (rows <= rows_queued_) return;
   {
+    // the rows are contiguous (row-major): one copy
+    const double* from = trajectory.row_data(rows_queued_);
     const std::lock_guard lock(mutex_);
-    for (std::size_t r = rows_queued_; r < rows; ++r)
-      for (std::size_t c = 0; c < columns_; ++c) queue_.push_back(trajectory.at(r, c));
+    queue_.insert(queue_.end(), from, from + (rows - rows_queued_) * columns_);
   }
   rows_queued_ = rows;
   // the writer wakes for a block's worth (a wake-up per row costs the run a context switch)

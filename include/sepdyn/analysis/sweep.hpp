@@ -66,6 +66,20 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done = {},
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The given runs (indices below sweep_size) on the worker pool, in the order given; runs an
+/// interrupt stopped are left out. `finished_one(run)` is called after each, from its worker.
+/// For a caller that hands the runs out itself (the MPI sweep, a Python pool).
+std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
+                                     const std::vector<std::size_t>& runs,
+                                     const std::function<void(std::size_t)>& finished_one = {});
+
+/// Throws InputError for a sweep without axes or samples.
+void check_sweep(const SweepSpec& spec);
+
+/// Throws InputError when all `expected` runs came back and every one is invalid (a grid path
+/// that does not exist), with the first run's message.
+void check_not_all_invalid(const std::vector<SweepRow>& rows, std::size_t expected);
+
 /// Number of runs: the grid's points times the samples.
 std::size_t sweep_size(const SweepSpec& spec);
 

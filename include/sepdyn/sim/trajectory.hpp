@@ -33,6 +33,8 @@ class Trajectory {
     return values_[row * num_columns() + column];
   }
   double at(std::size_t row, const std::string& name) const { return at(row, column(name)); }
+  /// The values of `row` and the rows after it, contiguous (row-major); valid until a row is added.
+  const double* row_data(std::size_t row) const { return values_.data() + row * num_columns(); }
   /// A whole column as a vector.
   std::vector<double> series(const std::string& name) const;
 

@@ -1,0 +1,99 @@
+// Sweep throughput (issue 19's targets: 1500 runs/s on 2 cores, 90 % scaling): paper case 1
+// (10 s, summary metrics only) over a grid of 64 gains, on 1 and 2 worker threads, against one
+// run's simulation alone; the per-run overhead is the difference. Over MPI ranks (when built), as
+// whole `mpirun -np R sepdyn sweep` processes of 1024 runs, one thread each. Real time throughout.
+
+#include <spawn.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <sys/wait.h>
+
+#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/sim/simulate.hpp"
+
+extern char** environ;
+
+namespace sepdyn {
+namespace {
+
+const std::string kCase1 = std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case1.yaml";
+
+void BM_SweepRuns(benchmark::State& state) {
+  SweepSpec spec;
+  spec.file = kCase1;
+  spec.grid.push_back(parse_parameter_axis("grid", "controller.kp=300:700:64"));
+  spec.threads = static_cast<int>(state.range(0));
+  std::size_t runs = 0;
+  for (auto _ : state) runs += run_sweep(spec).size();
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepRuns)
+    ->Name("Sweep/case1_64_runs/threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// one run's simulation alone, the scenario parsed once: the floor of a sweep's cost per run
+void BM_RunAlone(benchmark::State& state) {
+  const ScenarioFile file = load_scenario(kCase1);
+  for (auto _ : state) benchmark::DoNotOptimize(run(file.scenario).trajectory.num_rows());
+}
+BENCHMARK(BM_RunAlone)->Name("Sweep/case1_simulation_alone")->Unit(benchmark::kMillisecond);
+
+#ifdef SEPDYN_MPIRUN
+void BM_SweepOverMpi(benchmark::State& state) {
+  const std::string ranks = std::to_string(state.range(0));
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_mpi_sweep_bench";
+  std::vector<std::string> args = {SEPDYN_MPIRUN,
+                                   "--oversubscribe",
+                                   "-np",
+                                   ranks,
+                                   SEPDYN_CLI,
+                                   "sweep",
+                                   kCase1,
+                                   "--grid",
+                                   "controller.kp=300:700:1024",
+                                   "--threads",
+                                   "1",
+                                   "-q",
+                                   "--force",
+                                   "-o",
+                                   dir.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  for (auto _ : state) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", 1, 0);
+    pid_t pid = 0;
+    const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    int status = 0;
+    if (failed || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status))
+      throw std::runtime_error("benchmark: mpirun sepdyn sweep failed");
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(
+      1024.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepOverMpi)
+    ->Name("Sweep/mpi_1024_runs/ranks")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+#endif
+
+}  // namespace
+}  // namespace sepdyn
