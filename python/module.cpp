@@ -124,9 +124,13 @@ py::dict sweep(const std::string& path,
                std::size_t samples,
                std::uint64_t seed,
                bool lhs,
+               bool fixed_seeds,
                const std::vector<std::string>& metrics,
                int threads,
-               const std::optional<std::vector<std::size_t>>& runs) {
+               const std::optional<std::vector<std::size_t>>& runs,
+               std::size_t keep,
+               const std::string& keep_if,
+               const std::string& keep_folder) {
   sepdyn::SweepSpec spec;
   spec.file = path;
   spec.text = text;
@@ -136,9 +140,15 @@ py::dict sweep(const std::string& path,
   spec.samples = samples;
   spec.seed = seed;
   spec.latin_hypercube = lhs;
+  spec.fixed_seeds = fixed_seeds;
   for (const std::string& m : metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("metrics", m));
   spec.threads = threads;
+  spec.keep_first = keep;
+  spec.keep_if = keep_if;
+  spec.keep_folder = keep_folder;
+  sepdyn::check_input((keep == 0 && keep_if.empty()) || !keep_folder.empty(), "keep_folder", "''",
+                      "is needed to keep time series (keep or keep_if)");
   // a subset of the runs (for a caller that distributes them, e.g. over Dask workers): the
   // others count as done
   std::set<std::size_t> done;

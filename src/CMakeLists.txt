@@ -15,10 +15,10 @@ if(NOT EXISTS ${UPLOT_DIST}/uPlot.iife.min.js)
 endif()
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
-  COMMAND ${CMAKE_COMMAND} -DTEMPLATE=${SEPDYN_WEB}/report.html
+  COMMAND ${CMAKE_COMMAND} -DTEMPLATE=${SEPDYN_WEB}/report.html -DSWEEP_TEMPLATE=${SEPDYN_WEB}/sweep.html
           -DUPLOT_JS=${UPLOT_DIST}/uPlot.iife.min.js -DUPLOT_CSS=${UPLOT_DIST}/uPlot.min.css
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  DEPENDS ${SEPDYN_WEB}/report.html ${UPLOT_DIST}/uPlot.iife.min.js ${UPLOT_DIST}/uPlot.min.css
+  DEPENDS ${SEPDYN_WEB}/report.html ${SEPDYN_WEB}/sweep.html ${UPLOT_DIST}/uPlot.iife.min.js ${UPLOT_DIST}/uPlot.min.css
           ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
   COMMENT "Embedding the report template and uPlot")
 
@@ -63,6 +63,7 @@ add_library(sepdyn
   io/strategy.cpp
   io/report.cpp
   io/report_animation.cpp
+  io/sweep_report.cpp
   io/overlay_report.cpp
   io/study_file.cpp
   io/run_outputs.cpp

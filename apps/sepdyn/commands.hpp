@@ -54,6 +54,9 @@ struct SweepOptions {
   std::vector<std::string> metrics;  // COLUMN:min|max|final
   int threads = 0;                   // 0: every core
   bool resume = false, quiet = false;
+  bool fixed_seeds = false;  // keep the scenario's noise and sea seeds in every run
+  std::size_t keep = 0;      // time series of the first runs, into <folder>/runs/run-<i>/
+  std::string keep_if;       // and of the runs whose row makes this non-zero
 };
 
 int sweep(const std::string& file,

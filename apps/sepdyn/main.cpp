@@ -120,6 +120,14 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)")
       ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--keep", sw.keep,
+                        "keep the time series of the first N runs (in <folder>/runs/run-<i>/)");
+  sweep_cmd->add_option("--keep-if", sw.keep_if,
+                        "keep the time series of the runs whose row makes EXPR non-zero, e.g. "
+                        "'failed || min_normal_N < 50' (docs/sweeps.md)");
+  sweep_cmd->add_flag("--fixed-seeds", sw.fixed_seeds,
+                      "keep the scenario's noise and sea seeds in every run (default: each run "
+                      "draws its own from --seed and its index)");
   sweep_cmd->add_flag("--resume", sw.resume, "skip the runs the folder's sweep.csv already has");
   sweep_cmd->add_flag("-q,--quiet", sw.quiet, "no progress");
   auto* report_cmd = app.add_subcommand(

@@ -135,12 +135,17 @@ void MpiWorld::check_same_sweep(const std::string& fingerprint) const {
   }
 }
 
-void MpiWorld::share_verdict(const std::string& message_on_root) const {
-  int length = rank_ == 0 ? static_cast<int>(message_on_root.size()) : 0;
+std::string MpiWorld::broadcast(const std::string& text_on_root) const {
+  int length = rank_ == 0 ? static_cast<int>(text_on_root.size()) : 0;
   MPI_Bcast(&length, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string message =
-      rank_ == 0 ? message_on_root : std::string(static_cast<std::size_t>(length), '\0');
-  if (length > 0) MPI_Bcast(message.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  std::string text =
+      rank_ == 0 ? text_on_root : std::string(static_cast<std::size_t>(length), '\0');
+  if (length > 0) MPI_Bcast(text.data(), length, MPI_CHAR, 0, MPI_COMM_WORLD);
+  return text;
+}
+
+void MpiWorld::share_verdict(const std::string& message_on_root) const {
+  const std::string message = broadcast(message_on_root);
   if (!message.empty()) throw sepdyn::InputError(message);
 }
 

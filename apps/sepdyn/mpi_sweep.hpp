@@ -36,6 +36,8 @@ class MpiWorld {
   /// Rank 0's verdict on its set-up (the output folder, --resume), given to every rank: an
   /// empty message goes on; any other is thrown as InputError on every rank.
   void share_verdict(const std::string& message_on_root) const;
+  /// Rank 0's text, on every rank.
+  std::string broadcast(const std::string& text_on_root) const;
 
  private:
   int rank_ = 0, size_ = 1;

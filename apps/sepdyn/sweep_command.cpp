@@ -14,11 +14,53 @@
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "mpi_sweep.hpp"
+#include <nlohmann/json.hpp>
 
 #include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/sweep_report.hpp"
 
 namespace cli {
+namespace {
+
+// sweep.json: the sweep as resolved, written before its first run
+void write_sweep_json(const sepdyn::SweepSpec& spec, const std::string& path, int ranks) {
+  nlohmann::json j;
+  j["sepdyn"] = SEPDYN_VERSION_TEXT;
+  j["file"] = spec.file;
+  j["sets"] = spec.sets;
+  j["grid"] = nlohmann::json::array();
+  for (const auto& a : spec.grid)
+    j["grid"].push_back({{"path", a.path}, {"from", a.from}, {"to", a.to}, {"count", a.count}});
+  j["random"] = nlohmann::json::array();
+  for (const auto& a : spec.random) {
+    nlohmann::json r = {{"path", a.path}, {"distribution", a.distribution}};
+    if (a.distribution == "list") {
+      r["values"] = a.values;
+    } else {
+      r["parameters"] = {a.a, a.b};
+    }
+    j["random"].push_back(r);
+  }
+  j["samples"] = spec.random.empty() ? 1 : spec.samples;
+  j["seed"] = spec.seed;
+  j["latin_hypercube"] = spec.latin_hypercube;
+  j["fixed_seeds"] = spec.fixed_seeds;
+  j["seeds_drawn_per_run"] = sepdyn::sweep_seed_paths(spec);
+  j["metrics"] = nlohmann::json::array();
+  for (const auto& m : spec.metrics) j["metrics"].push_back(m.name());
+  j["keep"] = {{"first", spec.keep_first}, {"if", spec.keep_if}, {"folder", "runs"}};
+  j["keep_if_variables"] = sepdyn::sweep_keep_variables(spec);
+  j["runs"] = sepdyn::sweep_size(spec);
+  j["threads_per_rank"] = spec.threads;
+  j["ranks"] = ranks;
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw sepdyn::InputError("output file '" + path + "': cannot be written");
+}
+
+}  // namespace
+
 int sweep(const std::string& file,
           const OutputFolder& output,
           const std::vector<std::string>& sets,
@@ -41,10 +83,14 @@ int sweep(const std::string& file,
   spec.samples = options.samples > 0 ? options.samples : 100;
   spec.seed = options.seed;
   spec.latin_hypercube = options.lhs;
+  spec.fixed_seeds = options.fixed_seeds;
+  spec.keep_first = options.keep;
+  spec.keep_if = options.keep_if;
   if (options.lhs && spec.random.empty())
     throw sepdyn::InputError("--lhs: it stratifies the --random axes, and none is given");
   for (const std::string& m : options.metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("--metrics", m));
+  sepdyn::check_sweep(spec);
   const sepdyn::ScenarioFile scenario = load(file, sets);
   // under mpirun or srun: every rank has built the same spec; rank 0 alone owns the folder
   std::unique_ptr<MpiWorld> world;
@@ -55,7 +101,8 @@ int sweep(const std::string& file,
     for (const auto* list : {&sets, &options.grid, &options.random, &options.metrics})
       for (const std::string& a : *list) args += "\n" + a;
     args += "\n" + std::to_string(spec.samples) + " " + std::to_string(spec.seed) +
-            (spec.latin_hypercube ? " lhs" : "");
+            (spec.latin_hypercube ? " lhs" : "") + (spec.fixed_seeds ? " fixed" : "") + " keep " +
+            std::to_string(spec.keep_first) + " " + spec.keep_if;
     char hash[32];
     std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(args));
     world->check_same_sweep("sepdyn " SEPDYN_VERSION_TEXT " sweep of " +
@@ -79,7 +126,12 @@ int sweep(const std::string& file,
       out_dir = results_folder(folder, scenario, "-sweep");
       csv = out_dir + "/sweep.csv";
       std::error_code ignored;
-      if (folder.force) std::filesystem::remove(csv, ignored);
+      if (folder.force) {  // sepdyn's own files of the earlier sweep, and nothing else
+        std::filesystem::remove(csv, ignored);
+        std::filesystem::remove(out_dir + "/sweep.json", ignored);
+        std::filesystem::remove(out_dir + "/report.html", ignored);
+        std::filesystem::remove_all(out_dir + "/runs", ignored);
+      }
       if (std::filesystem::exists(csv)) {
         throw sepdyn::InputError("output folder '" + out_dir +
                                  "': holds an earlier sweep (sweep.csv); pass --resume to "
@@ -90,7 +142,12 @@ int sweep(const std::string& file,
     if (!world) throw;
     refused = e.what();
   }
-  if (world) world->share_verdict(refused);  // every rank stops, or none
+  if (world) {
+    world->share_verdict(refused);  // every rank stops, or none
+    out_dir = world->broadcast(out_dir);
+  }
+  spec.keep_folder = out_dir + "/runs";
+  if (root) write_sweep_json(spec, out_dir + "/sweep.json", world ? world->size() : 1);
   spec.interrupt = &handle_interrupts();
   const std::size_t total = sepdyn::sweep_size(spec);
   const auto start = std::chrono::steady_clock::now();
@@ -130,6 +187,7 @@ int sweep(const std::string& file,
   if (terminal && !options.quiet && done.size() + rows.size() < total) std::fprintf(stderr, "\n");
   const bool append = options.resume && !done.empty();
   sepdyn::write_sweep_csv(spec, rows, csv, append);
+  sepdyn::write_sweep_report(out_dir);  // from the whole table, resumed parts included
   std::size_t failed = 0;
   for (const auto& r : rows) failed += r.status == "failed" || r.status == "invalid";
   std::printf("sweep: %zu runs of %zu written to %s (%zu failed or invalid%s)\n", rows.size(),

@@ -155,17 +155,21 @@ def _axes(axes, name):
 
 
 def sweep(scenario, grid=None, random=None, samples=1, seed=1, lhs=False, metrics=(), threads=0,
-          runs=None):
+          runs=None, fixed_seeds=False, keep=0, keep_if="", keep_folder=""):
     """Many runs of one scenario, as `sepdyn sweep`: `grid` maps a field to (from, to, count)
     (or gives "PATH=FROM:TO:COUNT" texts), `random` maps a field to a distribution text
     ("uniform:A:B", "normal:M:SD", "lognormal:MU:S", "list:V,..."), drawn `samples` times from
-    `seed` (Latin hypercube with `lhs`). Returns the table as a dict of columns (NumPy arrays for
-    numbers, lists for texts), one row per run in run order; the same rows as sweep.csv.
-    `runs` (indices) runs only those rows: a caller that spreads a sweep over workers (Dask, say)
-    gets each run's row exactly as the whole sweep would."""
+    `seed` (Latin hypercube with `lhs`). Each run's noise and sea seeds are drawn from `seed` and
+    its index (recorded in its `set`), unless `fixed_seeds`. Returns the table as a dict of
+    columns (NumPy arrays for numbers, lists for texts), one row per run in run order; the same
+    rows as sweep.csv. `runs` (indices) runs only those rows: a caller that spreads a sweep over
+    workers (Dask, say) gets each run's row exactly as the whole sweep would. `keep` (the first
+    runs) and `keep_if` (an expression over the row, as --keep-if) write those runs' time series
+    into `keep_folder`/run-<index>/."""
     s = _scenario(scenario)
     if samples < 1:
         raise InputError(f"samples = {samples}: must be at least 1")
     return _sepdyn.sweep(s._path, s._text, s._sets, _axes(grid, "grid"), _axes(random, "random"),
-                         int(samples), int(seed), bool(lhs), list(metrics), int(threads),
-                         None if runs is None else [int(r) for r in runs])
+                         int(samples), int(seed), bool(lhs), bool(fixed_seeds), list(metrics),
+                         int(threads), None if runs is None else [int(r) for r in runs],
+                         int(keep), str(keep_if), os.fspath(keep_folder))

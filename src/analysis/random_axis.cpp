@@ -47,6 +47,12 @@ std::vector<std::string> split(const std::string& text, char by) {
 
 }  // namespace
 
+std::uint64_t run_seed(std::uint64_t seed, std::size_t run, std::size_t field) {
+  // a stream of its own, apart from the random axes' draws
+  const std::uint64_t x = mix(mix(mix(seed ^ 0x5eedc0ffee5eedULL) + run) + field);
+  return x % 9'000'000'000'000'000ULL;
+}
+
 double normal_quantile(double p) {
   // the lower half by bisection on Phi(x) = erfc(-x / sqrt 2) / 2, accurate into the far tail,
   // then two Newton steps; the upper half by symmetry

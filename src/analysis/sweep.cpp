@@ -1,8 +1,12 @@
 #include "sepdyn/analysis/sweep.hpp"
 
+#include <muParser.h>
+
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -66,9 +70,60 @@ std::vector<double> grid_values(const SweepSpec& spec,
   return values;
 }
 
+std::string variable_name(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return out;
+}
+
+// the row's numbers in sweep_keep_variables' order
+std::vector<double> keep_values(const SweepSpec& spec, const SweepRow& r) {
+  std::vector<double> v = {static_cast<double>(r.run)};
+  v.insert(v.end(), r.values.begin(), r.values.end());
+  v.push_back(r.status == "completed");
+  v.push_back(r.status == "stopped");
+  v.push_back(r.status == "failed" || r.status == "invalid");
+  v.push_back(!r.first_event.empty());
+  for (const double x :
+       {r.end_time, r.first_event_time, r.min_normal, r.friction_needed, r.energy_residual})
+    v.push_back(x);
+  v.insert(v.end(), r.metrics.begin(), r.metrics.end());
+  if (r.metrics.size() < spec.metrics.size())
+    v.resize(v.size() + spec.metrics.size() - r.metrics.size(), kNone);
+  return v;
+}
+
+double evaluate_keep_if(const SweepSpec& spec, std::vector<double> values) {
+  const std::vector<std::string> names = sweep_keep_variables(spec);
+  mu::Parser p;
+  for (std::size_t i = 0; i < names.size(); ++i) p.DefineVar(names[i], &values[i]);
+  p.SetExpr(spec.keep_if);
+  return p.Eval();
+}
+
+void collect_seed_paths(const nlohmann::json& j,
+                        const std::string& path,
+                        std::vector<std::string>& out) {
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      const std::string child = path.empty() ? key : path + "." + key;
+      if (key == "seed" && value.is_number()) {
+        out.push_back(child);
+      } else {
+        collect_seed_paths(value, child, out);
+      }
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      collect_seed_paths(j[i], path + "[" + std::to_string(i) + "]", out);
+  }
+}
+
 SweepRow sweep_run(const SweepSpec& spec,
                    std::size_t index,
-                   const std::vector<std::vector<std::size_t>>& strata) {
+                   const std::vector<std::vector<std::size_t>>& strata,
+                   const std::vector<std::string>& seed_paths) {
   SweepRow row;
   row.run = index;
   row.values = grid_values(spec, index, strata);
@@ -79,6 +134,10 @@ SweepRow sweep_run(const SweepSpec& spec,
     sets.push_back(path + "=" + number_text(row.values[a]));
     if (a) row.set += ' ';
     row.set.append("--set ").append(sets.back());
+  }
+  for (std::size_t k = 0; k < seed_paths.size(); ++k) {
+    sets.push_back(seed_paths[k] + "=" + std::to_string(run_seed(spec.seed, index, k)));
+    row.set.append(" --set ").append(sets.back());
   }
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
@@ -121,6 +180,19 @@ SweepRow sweep_run(const SweepSpec& spec,
         v = stat == "min" ? std::min(v, x) : stat == "max" ? std::max(v, x) : v;
       row.metrics[m] = v;
     }
+    // its time series kept, when asked for
+    const bool keep =
+        index < spec.keep_first ||
+        (!spec.keep_if.empty() && evaluate_keep_if(spec, keep_values(spec, row)) != 0.0);
+    if (keep && !spec.keep_folder.empty()) {
+      const std::filesystem::path dir =
+          std::filesystem::path(spec.keep_folder) / ("run-" + std::to_string(index));
+      std::filesystem::create_directories(dir);
+      write_csv(tr, (dir / "timeseries.csv").string());
+      nlohmann::json kept = summary;
+      kept["sweep_run"] = {{"run", index}, {"set", row.set}};
+      write_summary(kept, (dir / "summary.json").string());
+    }
   } catch (const InputError& e) {
     row.status = "invalid";
     row.message = e.what();
@@ -134,9 +206,34 @@ std::string field_text(double v) {
 
 }  // namespace
 
+std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
+  if (spec.fixed_seeds) return {};
+  std::vector<std::string> found, out;
+  try {
+    const ScenarioFile file = spec.file.empty() ? parse_scenario(spec.text, "<string>", spec.sets)
+                                                : load_scenario(spec.file, spec.sets);
+    collect_seed_paths(file.resolved, "", found);
+  } catch (const InputError&) {
+    return {};  // every run reports the scenario's error itself
+  }
+  const auto fixed = [&](const std::string& path) {
+    for (const auto& a : spec.grid)
+      if (a.path == path) return true;
+    for (const auto& a : spec.random)
+      if (a.path == path) return true;
+    for (const std::string& set : spec.sets)
+      if (set.rfind(path + "=", 0) == 0) return true;
+    return false;
+  };
+  for (const std::string& path : found)
+    if (!fixed(path)) out.push_back(path);
+  return out;
+}
+
 std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
                                      const std::vector<std::size_t>& todo,
                                      const std::function<void(std::size_t)>& finished_one) {
+  const std::vector<std::string> seed_paths = sweep_seed_paths(spec);
   std::vector<std::vector<std::size_t>> strata;
   if (spec.latin_hypercube) {
     for (std::size_t r = 0; r < spec.random.size(); ++r)
@@ -153,7 +250,7 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, todo[k], strata);
+            rows[k] = sweep_run(spec, todo[k], strata, seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             if (finished_one) finished_one(todo[k]);
@@ -167,10 +264,35 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
   return out;
 }
 
+std::vector<std::string> sweep_keep_variables(const SweepSpec& spec) {
+  std::vector<std::string> names = {"run"};
+  for (const ParameterAxis& a : spec.grid) names.push_back(variable_name(a.path));
+  for (const RandomAxis& a : spec.random) names.push_back(variable_name(a.path));
+  for (const char* n :
+       {"completed", "stopped", "failed", "event", "end_time_s", "first_event_time_s",
+        "min_normal_N", "friction_needed", "energy_residual_J"})
+    names.emplace_back(n);
+  for (const SweepMetric& m : spec.metrics) names.push_back(variable_name(m.name()));
+  return names;
+}
+
 void check_sweep(const SweepSpec& spec) {
   check_input(!spec.grid.empty() || !spec.random.empty(), "--grid", "none",
               "give at least one PATH=FROM:TO:COUNT (or a --random axis)");
   check_input(spec.samples >= 1, "--samples", spec.samples, "must be at least 1");
+  if (spec.keep_if.empty()) return;
+  try {
+    SweepRow probe;
+    probe.values.assign(spec.grid.size() + spec.random.size(), 0.0);
+    probe.metrics.assign(spec.metrics.size(), 0.0);
+    evaluate_keep_if(spec, keep_values(spec, probe));
+  } catch (const mu::Parser::exception_type& e) {
+    std::string names;
+    for (const std::string& n : sweep_keep_variables(spec))
+      names += (names.empty() ? "" : ", ") + n;
+    throw InputError("--keep-if = '" + spec.keep_if + "': " + e.GetMsg() +
+                     " (expected an expression over " + names + ")");
+  }
 }
 
 void check_not_all_invalid(const std::vector<SweepRow>& rows, std::size_t expected) {

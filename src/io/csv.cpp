@@ -167,6 +167,25 @@ std::vector<std::string> header_fields(const std::string& line) {
 
 }  // namespace
 
+std::vector<std::vector<std::string>> read_csv_records(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("'" + path + "': cannot be opened for reading");
+  std::vector<std::vector<std::string>> records;
+  std::string record, line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    record += line;
+    // an odd count of quotes: a quoted field holds a line break, and the record goes on
+    if (std::count(record.begin(), record.end(), '"') % 2 == 1) {
+      record += '\n';
+      continue;
+    }
+    if (!record.empty()) records.push_back(header_fields(record));
+    record.clear();
+  }
+  return records;
+}
+
 Trajectory read_csv(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("'" + path + "': cannot be opened for reading");

@@ -3,6 +3,7 @@
 
 namespace sepdyn::report_assets {
 extern const char* const kTemplate;
+extern const char* const kSweepTemplate;  // a sweep's report (web/sweep.html)
 extern const char* const kUplotJs;
 extern const char* const kUplotCss;
 }  // namespace sepdyn::report_assets

@@ -142,3 +142,65 @@ TEST(Sweep, AResumedSweepEndsWithTheWholeSweepsTable) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+// the sea-heave deck for 10 s, twice at the same grid value: only the sea's seed tells them apart
+SweepSpec sea_twice() {
+  SweepSpec spec;
+  spec.file = std::string(SEPDYN_SOURCE_DIR) + "/examples/deck/sea-heave.yaml";
+  spec.sets = {"simulation.end_time=10"};
+  spec.random = {parse_random_axis("--random", "controller.gains[0].kp=list:1500")};
+  spec.samples = 2;
+  spec.seed = 11;
+  spec.metrics = {parse_sweep_metric("--metrics", "heel.normal:max")};
+  spec.threads = 2;
+  return spec;
+}
+
+TEST(Sweep, EachRunDrawsItsOwnSeasAndNoiseFromTheSweepsSeed) {
+  const SweepSpec spec = sea_twice();
+  EXPECT_EQ(sweep_seed_paths(spec), std::vector<std::string>{"base.y.profile.seed"});
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const SweepRow& r : rows) {
+    ASSERT_EQ(r.status, "completed") << r.message;
+    EXPECT_THAT(r.set, HasSubstr("--set base.y.profile.seed=" +
+                                 std::to_string(run_seed(spec.seed, r.run, 0))));
+    // the row is the run its set names: the same sea, the same loads
+    std::vector<std::string> sets = spec.sets;
+    for (const std::string& s : split_set(r.set)) sets.push_back(s);
+    const SimulationResult alone = run(load_scenario(spec.file, sets).scenario);
+    double most = -INFINITY;
+    for (std::size_t i = 0; i < alone.trajectory.num_rows(); ++i)
+      most = std::max(most, alone.trajectory.at(i, "heel.normal"));
+    EXPECT_EQ(r.metrics[0], most) << r.set;
+  }
+  // two seas: the same person at the same gains feels different loads
+  EXPECT_NE(run_seed(spec.seed, 0, 0), run_seed(spec.seed, 1, 0));
+  EXPECT_NE(rows[0].metrics[0], rows[1].metrics[0]);
+  // the seeds depend on the sweep's seed, not on the worker
+  SweepSpec other = spec;
+  other.seed = 12;
+  EXPECT_NE(run_seed(other.seed, 0, 0), run_seed(spec.seed, 0, 0));
+  EXPECT_LT(run_seed(spec.seed, 123456789, 3), 9'000'000'000'000'000ULL);
+}
+
+TEST(Sweep, FixedSeedsKeepTheScenariosOwnSea) {
+  SweepSpec spec = sea_twice();
+  spec.fixed_seeds = true;
+  EXPECT_TRUE(sweep_seed_paths(spec).empty());
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_THAT(rows[0].set, ::testing::Not(HasSubstr("seed")));
+  // common random numbers: the same sea twice, the very same loads
+  EXPECT_EQ(rows[0].metrics[0], rows[1].metrics[0]);
+  // a seed the user sets is left as set
+  spec.fixed_seeds = false;
+  spec.sets.push_back("base.y.profile.seed=3");
+  EXPECT_TRUE(sweep_seed_paths(spec).empty());
+}
+
+}  // namespace
+}  // namespace sepdyn

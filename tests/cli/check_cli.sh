@@ -189,6 +189,22 @@ rows=$(($(wc -l < "$work/sweep/sweep.csv") - 1))
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
   > /dev/null 2>&1
 [ $? = 2 ] || fail "a folder with a sweep must be refused without --resume or --force"
+# --keep and --keep-if keep the time series of exactly the runs they name (case 1: kp = 100 lets
+# foot3 slip, so its least normal force is far below the others'); --force clears them
+"$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep" --grid controller.kp=100:700:4 \
+  --set simulation.end_time=3 --keep 1 --keep-if 'event || controller_kp > 600' > /dev/null \
+  || fail "a sweep with --keep"
+[ "$(ls "$work/keep/runs" | tr '\n' ' ')" = "run-0 run-3 " ] || fail "kept $(ls "$work/keep/runs")"
+[ "$(($(wc -l < "$work/keep/runs/run-3/timeseries.csv") - 1))" = 301 ] || fail "a kept run's time series"
+grep -q '"set": "--set controller.kp=700"' "$work/keep/runs/run-3/summary.json" || fail "a kept run names its set"
+[ -f "$work/keep/sweep.json" ] && [ -f "$work/keep/report.html" ] || fail "sweep.json and report.html"
+"$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep" --grid controller.kp=100:700:2 \
+  --set simulation.end_time=1 --force > /dev/null || fail "--force"
+[ ! -e "$work/keep/runs" ] || fail "--force must remove the earlier sweep's kept runs"
+"$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep2" --grid controller.kp=100:700:2 \
+  --keep-if 'min_normal < 3' 2> "$work/keep-err.txt"
+[ $? = 2 ] && grep -q "min_normal_N" "$work/keep-err.txt" || fail "a bad --keep-if must exit 2 naming the variables"
+[ ! -e "$work/keep2/sweep.csv" ] || fail "a refused sweep writes no table"
 
 # every usage error is exit 2 (not CLI11's own codes); --help is exit 0
 for args in "run --bogus" "frob" "" "analyze --design nope" "check" "run -o"; do

@@ -3,7 +3,7 @@
 # every sample of the run and a fourth of the signal picker's choice, which the picker switches;
 # PNG and SVG exports that make images; an animation that advances and moves the plots' time
 # cursor; a world view that turns with the platform; no console errors; screenshots of each page
-# kind that are not blank. For the report of `sepdyn analyze`, the
+# kind that are not blank; a sweep's heat map and scatter. For the report of `sepdyn analyze`, the
 # eigenvalue map and the basin map with the Lyapunov estimate drawn; for `sepdyn report` over
 # two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
@@ -92,4 +92,22 @@ screenshot_check "$work/overlay.html" 0.02
 expect '"series":\[6,8,6,2\]'
 expect "\"points\":\[$samples,$samples,$samples,$samples\]"
 expect '"switched":true'
+# a sweep's report: a 2-D grid as a heat map (a cell per run, the failed ones listed: case 1's feet
+# slip once the platform spins at 1.5 rad/s), and a grid with a random axis as a scatter
+"$sepdyn" sweep "$(dirname "$0")/../../examples/paper/case1.yaml" -q -o "$work/sweep2" \
+  --grid base.spin.profile.rate=0:3:7 --grid controller.kp=200:800:4 --set simulation.end_time=5 > /dev/null
+failed=$(grep -c ',failed,\|,invalid,' "$work/sweep2/sweep.csv" || true)
+[ "$failed" -gt 0 ] || { echo "FAIL: the sweep was meant to have failures"; exit 1; }
+selftest=$(selftest_of "$work/sweep2/report.html")
+echo "sweep self-test: $selftest"
+expect '"errors":\[\]'
+expect '"runs":28,"points":0,"cells":28'
+expect "\"failures\":$((failed + 1))"
+screenshot_check "$work/sweep2/report.html" 0.05
+"$sepdyn" sweep "$(dirname "$0")/../../examples/paper/case1.yaml" -q -o "$work/sweep1" \
+  --grid controller.kp=200:800:4 --random controller.kd=uniform:20:60 --samples 3 --set simulation.end_time=2 > /dev/null
+selftest=$(selftest_of "$work/sweep1/report.html")
+echo "sweep scatter self-test: $selftest"
+expect '"errors":\[\]'
+expect '"runs":12,"points":12,"cells":0,"failures":0,"heatMap":false'
 echo "report OK ($samples samples)"

@@ -3,6 +3,7 @@
 
 #include "sepdyn/io/csv.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -12,10 +13,12 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sepdyn/common/error.hpp"
 #include "sepdyn/io/report.hpp"
 
 namespace sepdyn {
@@ -80,6 +83,9 @@ TEST(Csv, AStreamWritesWholeRowsToDiskBeforeItIsClosed) {
     if (i % 100 == 0) csv.append_new_rows(tr);
   }
   csv.append_new_rows(tr);
+  // the rows are written on the stream's own thread: on disk soon, before the stream is closed
+  for (int wait = 0; wait < 500 && std::filesystem::file_size(path) <= 65536u; ++wait)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const auto before_close = std::filesystem::file_size(path);
   EXPECT_GT(before_close, 65536u) << "whole blocks are flushed while the run goes on";
   {
@@ -94,6 +100,23 @@ TEST(Csv, AStreamWritesWholeRowsToDiskBeforeItIsClosed) {
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 10000);
   std::filesystem::remove(path);
+}
+
+TEST(Csv, RecordsKeepQuotedCommasQuotesAndLineBreaks) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "sepdyn_csv_records_test.csv").string();
+  const std::vector<std::string> fields = {"plain", "a, comma", "a \"quote\"", "two\nlines", ""};
+  {
+    std::ofstream out(path);
+    for (std::size_t i = 0; i < fields.size(); ++i) out << (i ? "," : "") << csv_quoted(fields[i]);
+    out << "\r\n1,2,3,4,5\n";
+  }
+  const auto records = read_csv_records(path);
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0], fields);
+  EXPECT_EQ(records[1], (std::vector<std::string>{"1", "2", "3", "4", "5"}));
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_csv_records(path), InputError);
 }
 
 TEST(Csv, AnUnwritableFileIsAnInputErrorNamingIt) {

@@ -36,6 +36,10 @@ double random_unit(std::size_t index,
 /// The axis's value at probability u: its distribution's quantile.
 double random_value(const RandomAxis& axis, double u);
 
+/// The seed a sweep gives the `field`-th noise or sea seed of run `run`'s scenario, from the
+/// sweep's `seed`: SplitMix64 of the three, below 9e15 (a scenario's seeds are integers below it).
+std::uint64_t run_seed(std::uint64_t seed, std::size_t run, std::size_t field);
+
 /// The standard normal quantile: x with Phi(x) = p, 0 < p < 1.
 double normal_quantile(double p);
 

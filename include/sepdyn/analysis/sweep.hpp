@@ -36,7 +36,17 @@ struct SweepSpec {
   std::size_t samples = 1;
   std::uint64_t seed = 1;
   bool latin_hypercube = false;
-  std::vector<SweepMetric> metrics;              ///< extra columns
+  /// Keep the scenario's own noise and sea seeds in every run (common random numbers). Without
+  /// it, each run's seeds are drawn from `seed` and the run's index (run_seed), and its `set`
+  /// records them.
+  bool fixed_seeds = false;
+  std::vector<SweepMetric> metrics;  ///< extra columns
+  /// Time series kept (timeseries.csv and summary.json in `keep_folder`/run-<index>/): the
+  /// runs with index below `keep_first`, and those whose row makes `keep_if` non-zero (a
+  /// muparser expression over sweep_keep_variables, e.g. `failed || min_normal_N < 50`).
+  std::size_t keep_first = 0;
+  std::string keep_if;
+  std::string keep_folder;
   int threads = 0;                               ///< workers (0: every core)
   const std::atomic<bool>* interrupt = nullptr;  ///< stops the sweep: runs not done are left out
 };
@@ -73,7 +83,20 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
                                      const std::vector<std::size_t>& runs,
                                      const std::function<void(std::size_t)>& finished_one = {});
 
-/// Throws InputError for a sweep without axes or samples.
+/// The `--set` paths of the scenario's seeds (its sensory noise, its seas) that a sweep draws per
+/// run: every field named `seed` in the resolved scenario, but those an axis or a `--set` fixes.
+/// Empty with `fixed_seeds`, or when the scenario does not load.
+std::vector<std::string> sweep_seed_paths(const SweepSpec& spec);
+
+/// The names `keep_if` may use: `run`; each axis's path with every character but letters and
+/// digits as `_` (controller.kp: `controller_kp`); `completed`, `stopped`, `failed` (failed or
+/// invalid) and `event` (any contact event), each 1 or 0; `end_time_s`, `first_event_time_s`,
+/// `min_normal_N`, `friction_needed`, `energy_residual_J` (NaN when none: every comparison with
+/// it is false); each metric as `column_statistic` (th1:max: `th1_max`).
+std::vector<std::string> sweep_keep_variables(const SweepSpec& spec);
+
+/// Throws InputError for a sweep without axes or samples, or with a `keep_if` that is not a
+/// valid expression over sweep_keep_variables (naming --keep-if and the variables).
 void check_sweep(const SweepSpec& spec);
 
 /// Throws InputError when all `expected` runs came back and every one is invalid (a grid path

@@ -64,4 +64,8 @@ void write_csv(const Trajectory& trajectory, const std::string& path);
 /// field that is not a number.
 Trajectory read_csv(const std::string& path);
 
+/// Reads any CSV (RFC 4180: quoted fields, doubled quotes, line breaks inside quotes) as records
+/// of text fields, the header first; throws InputError if the file cannot be read.
+std::vector<std::vector<std::string>> read_csv_records(const std::string& path);
+
 }  // namespace sepdyn
