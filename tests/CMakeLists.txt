@@ -40,6 +40,7 @@ set(SEPDYN_TESTS
   separation/impact_law_test.cpp
   bodies/subsystems_test.cpp
   bodies/springboard_test.cpp
+  bodies/stack_test.cpp
   analysis/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp

@@ -73,7 +73,10 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
     const ContactKinematics& ck = out.contacts[c];
     const double mu_slip = contacts[c].spec.friction_kinetic * modes.slip[c];
     const Vector2 bias = stabilised_bias(ck, modes.anchor[c], a);
+    const int normal_row = r + (m == ContactMode::Stuck ? 1 : 0);
     for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis, ++r) {
+      out.row_axis[static_cast<std::size_t>(r)] = static_cast<signed char>(axis);
+      out.row_normal[static_cast<std::size_t>(r)] = normal_row;
       for (int i = 0; i < nd; ++i) {
         out.jacobian(r, i) = ck.jacobian(axis, d[i]);
         out.force_directions(r, i) = m == ContactMode::Sliding

@@ -181,6 +181,54 @@ SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out
   return solve_small<N, R>([&](int i, int j) { return M(i, j); }, force, jacobian, rhs, out);
 }
 
+// Of the forces that give the motion (lambda + N z, N the null space of J M^-1 W^T: internal
+// forces, such as two stuck corners pulling against each other), the one whose shears follow the
+// normal forces: min sum over stuck contacts of t_c^2 / n_c, plus the normals' change squared
+// over the largest normal (the least-norm normals stay where the null space allows, and z is
+// unique). With the total shear T fixed by the motion, t_c / n_c is then the same at every
+// corner, T / N, and a box on a tilting plane slips as a whole, at tan(phi) = mu, not corner by
+// corner. Returns false when a null direction would move the system (not internal forces: the
+// motion itself is not unique).
+bool split_shear_by_normals(ConstrainedData& out) {
+  const int rows = out.num_rows;
+  // the null space: of S itself when symmetric, else of S'S (the same right null space)
+  if (out.symmetric) {
+    out.schur_eigen.compute(out.schur);
+  } else {
+    out.schur_eigen.compute(out.schur.transpose() * out.schur);
+  }
+  if (out.schur_eigen.info() != Eigen::Success) return false;
+  const auto& values = out.schur_eigen.eigenvalues();
+  const double largest = values.cwiseAbs().maxCoeff();
+  // (S'S's null eigenvalues come out at its round-off, as S's do: one threshold for both)
+  int k = 0;  // the eigenvalues ascend: the first k span the null space
+  while (k < rows && std::abs(values[k]) <= kRedundantPivot * largest) ++k;
+  if (k == 0) return true;
+  const auto null = out.schur_eigen.eigenvectors().leftCols(k);
+  // internal forces only: W' z = 0, so M^-1 W' z = 0 (to round-off against the forces' effect)
+  const double moved = (out.minv_jt * null).cwiseAbs().maxCoeff();
+  if (moved > 1e-8 * std::max(1.0, out.minv_jt.cwiseAbs().maxCoeff())) return false;
+  double normal_scale = 0.0;
+  for (int r = 0; r < rows; ++r)
+    if (out.row_axis[static_cast<std::size_t>(r)] == 1)
+      normal_scale = std::max(normal_scale, std::abs(out.lambda[r]));
+  if (!(normal_scale > 0.0)) return true;
+  // weights: a shear row by 1 / its contact's normal force (clipped), a normal row by 1 / the
+  // largest normal force
+  VectorC weight(rows);
+  for (int r = 0; r < rows; ++r) {
+    const auto row = static_cast<std::size_t>(r);
+    weight[r] = out.row_axis[row] == 0
+                    ? 1.0 / std::max(out.lambda[out.row_normal[row]], 1e-6 * normal_scale)
+                    : 1.0 / normal_scale;
+  }
+  MatrixC normal_equations = null.transpose() * weight.asDiagonal() * null;
+  VectorC right = -(null.transpose() * weight.cwiseProduct(out.lambda));
+  const VectorC z = normal_equations.ldlt().solve(right);
+  out.lambda.noalias() += null * z;
+  return true;
+}
+
 SolveStatus solve_dynamic(ConstrainedData& out) {
   out.mass_llt.compute(out.mass_dd);
   if (out.mass_llt.info() != Eigen::Success) return SolveStatus::MassMatrixNotPositiveDefinite;
@@ -209,12 +257,29 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
       if (out.schur_cod.rank() == 0) return SolveStatus::ConstraintsSingular;
       out.lambda = -out.schur_cod.solve(out.rhs);
       out.redundant = true;
+      if (!split_shear_by_normals(out)) return SolveStatus::ConstraintsSingular;
     }
   } else {
     out.schur_lu.compute(out.schur);
-    // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it
-    if (!(std::abs(out.schur_lu.determinant()) > 1e-300)) return SolveStatus::ConstraintsSingular;
-    out.lambda = -out.schur_lu.solve(out.rhs);
+    // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it,
+    // unless the singular part is stuck contacts holding each other (a box on a box that slides
+    // beneath it): then, as above, the least-norm forces split by the normals
+    if (out.schur_lu.rcond() > kRedundantPivot) {
+      out.lambda = -out.schur_lu.solve(out.rhs);
+    } else {
+      out.schur_cod.setThreshold(kRedundantPivot);
+      out.schur_cod.compute(out.schur);
+      if (out.schur_cod.rank() == 0) return SolveStatus::ConstraintsSingular;
+      if (out.schur_cod.rank() == out.num_rows) {  // ill-conditioned, not redundant
+        if (!(std::abs(out.schur_lu.determinant()) > 1e-300))
+          return SolveStatus::ConstraintsSingular;
+        out.lambda = -out.schur_lu.solve(out.rhs);
+      } else {
+        out.lambda = -out.schur_cod.solve(out.rhs);
+        out.redundant = true;
+        if (!split_shear_by_normals(out)) return SolveStatus::ConstraintsSingular;
+      }
+    }
   }
   out.free_acceleration.noalias() += out.minv_jt * out.lambda;
   return SolveStatus::Ok;

@@ -133,6 +133,7 @@ void join_simultaneous(const System& system,
   const ContactTolerances& tol = system.tolerances();
   const bool touchdown = triggered(trigger, EventKind::Touchdown);
   const bool lift_off = triggered(trigger, EventKind::LiftOff);
+  const bool slip = triggered(trigger, EventKind::SlipOnset);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (!contacts[c].spec.unilateral || trigger[c] != EventKind::None) continue;
     const ContactKinematics& k = cd.contacts[c];
@@ -144,6 +145,15 @@ void join_simultaneous(const System& system,
                force_before[c][1] < tol.simultaneous_force) {
       trigger[c] = EventKind::LiftOff;
       set_mode(proposed, c, ContactMode::Separated);
+    } else if (slip && before.mode[c] == ContactMode::Stuck &&
+               force_before[c][1] >= tol.unloaded_force &&
+               std::abs(force_before[c][0]) >
+                   contacts[c].spec.friction_static * force_before[c][1] -
+                       tol.simultaneous_force * std::max(1.0, force_before[c][1])) {
+      // a box's corners, whose shears follow their normal forces, reach their cones together:
+      // the box slides as a whole, each corner the way its shear pushes it
+      trigger[c] = EventKind::SlipOnset;
+      set_mode(proposed, c, ContactMode::Sliding, force_before[c][0] > 0.0 ? -1 : 1);
     }
   }
 }

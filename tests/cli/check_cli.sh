@@ -69,8 +69,8 @@ touch "$work/a_file"
 [ $? -eq 2 ] || fail "missing file must exit 2"
 
 "$sepdyn" check "$src/examples/paper/case3.yaml" | grep -q 'valid' || fail "check"
-"$sepdyn" list | grep -q 'examples/paper/case4.yaml' || fail "list"
-"$sepdyn" run --help | grep -q -- '--set' || fail "help"
+"$sepdyn" list > "$work/list.txt" && grep -q 'examples/paper/case4.yaml' "$work/list.txt" || fail "list"  # (no pipe: grep -q would close it early)
+"$sepdyn" run --help > "$work/help.txt" && grep -q -- '--set' "$work/help.txt" || fail "help"
 "$sepdyn" compare "$src/examples/paper/case1.yaml" -q -o "$work/cmp" --inertias 100,1000 --gains 1e6,1e8 --set simulation.end_time=1 > "$work/cmp.txt" || fail "compare"
 head -1 "$work/cmp/compare.csv" | grep -q 'inertia_kgm2,gain_Nm_per_rad,completed,max_err_angle_rad,max_err_force_N' || fail "compare.csv header"
 head -1 "$work/cmp/compare.csv" | grep -q 'max_err_th1_rad' || fail "compare.csv angle column"

@@ -17,9 +17,11 @@
 /// with the force acting along W = J_n - mu_k s J_t (Coulomb friction against the slip direction
 /// s), so J M^-1 W^T is no longer symmetric and is solved by LU; a separated one nothing.
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 
@@ -61,11 +63,18 @@ struct ConstrainedData {
   Eigen::PartialPivLU<MatrixC> schur_lu;  ///< used when a contact slides
   /// Used when the stuck rows are redundant (statically indeterminate): least-norm forces.
   Eigen::CompleteOrthogonalDecomposition<MatrixC> schur_cod;
+  /// The forces that leave the motion unchanged (the schur's null space), for the split that
+  /// follows the normal forces (schur_solve.cpp).
+  Eigen::SelfAdjointEigenSolver<MatrixC> schur_eigen;
   bool redundant = false;     ///< the last solve took the least-norm forces
   VectorN free_force;         ///< f_d
   VectorN free_acceleration;  ///< M_dd^-1 f_d
   VectorC lambda;             ///< multipliers of the active rows
   int num_rows = 0;
+  /// Per active row: 0 a stuck contact's shear, 1 a normal force; and the row of its contact's
+  /// normal force (filled by the assembly: what the split of redundant forces weighs).
+  std::array<signed char, kMaxConstraints> row_axis{};
+  std::array<int, kMaxConstraints> row_normal{};
 
   /// Results.
   VectorN qdd;                         ///< every coordinate's acceleration (dim n)
