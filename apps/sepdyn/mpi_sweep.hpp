@@ -57,6 +57,11 @@ inline bool launched_as_mpi_ranks() {
 }
 inline MpiWorld::MpiWorld() = default;
 inline MpiWorld::~MpiWorld() = default;
+inline void MpiWorld::check_same_sweep(const std::string&) const {}
+inline void MpiWorld::share_verdict(const std::string&) const {}
+inline std::string MpiWorld::broadcast(const std::string& text) const {
+  return text;
+}
 #endif
 
 }  // namespace cli
