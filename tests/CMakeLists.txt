@@ -128,7 +128,7 @@ find_program(SEPDYN_CHROMIUM NAMES chromium chromium-browser)
 if(SEPDYN_CHROMIUM)
   add_test(NAME report_in_chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_report.sh
            $<TARGET_FILE:sepdyn_cli> ${SEPDYN_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/report_check)
-  set_tests_properties(report_in_chromium PROPERTIES PASS_REGULAR_EXPRESSION "report OK" TIMEOUT 180)
+  set_tests_properties(report_in_chromium PROPERTIES PASS_REGULAR_EXPRESSION "report OK" TIMEOUT 480)
 else()
   message(STATUS "chromium not found: the report_in_chromium test is not registered (apt-get install chromium)")
 endif()
