@@ -3,21 +3,17 @@
 // run's simulation alone; the per-run overhead is the difference. Over MPI ranks (when built), as
 // whole `mpirun -np R sepdyn sweep` processes of 1024 runs, one thread each. Real time throughout.
 
-#include <spawn.h>
-
+#include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "spawn_process.hpp"
 #include <benchmark/benchmark.h>
-#include <sys/wait.h>
 
 #include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/simulate.hpp"
-
-extern char** environ;
 
 namespace sepdyn {
 namespace {
@@ -67,22 +63,9 @@ void BM_SweepOverMpi(benchmark::State& state) {
                                    "--force",
                                    "-o",
                                    dir.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  for (auto _ : state) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", 1, 0);
-    pid_t pid = 0;
-    const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    int status = 0;
-    if (failed || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status))
-      throw std::runtime_error("benchmark: mpirun sepdyn sweep failed");
-  }
+  for (auto _ : state) bench::run_process(args);
   state.counters["runs_per_s"] = benchmark::Counter(
       1024.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
