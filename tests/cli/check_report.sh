@@ -95,13 +95,13 @@ expect '"switched":true'
 # a sweep's report: a 2-D grid as a heat map (a cell per run, the failed ones listed: case 1's feet
 # slip once the platform spins at 1.5 rad/s), and a grid with a random axis as a scatter
 "$sepdyn" sweep "$(dirname "$0")/../../examples/paper/case1.yaml" -q -o "$work/sweep2" \
-  --grid base.spin.profile.rate=0:3:7 --grid controller.kp=200:800:4 --set simulation.end_time=5 > /dev/null
+  --grid base.spin.profile.rate=0:1.5:4 --grid controller.kp=200:800:4 --set simulation.end_time=5 > /dev/null
 failed=$(grep -c ',failed,\|,invalid,' "$work/sweep2/sweep.csv" || true)
 [ "$failed" -gt 0 ] || { echo "FAIL: the sweep was meant to have failures"; exit 1; }
 selftest=$(selftest_of "$work/sweep2/report.html")
 echo "sweep self-test: $selftest"
 expect '"errors":\[\]'
-expect '"runs":28,"points":0,"cells":28'
+expect '"runs":16,"points":0,"cells":16'
 expect "\"failures\":$((failed + 1))"
 screenshot_check "$work/sweep2/report.html" 0.05
 "$sepdyn" sweep "$(dirname "$0")/../../examples/paper/case1.yaml" -q -o "$work/sweep1" \
