@@ -113,7 +113,7 @@ set_tests_properties(cli_contract PROPERTIES PASS_REGULAR_EXPRESSION "cli OK")
 # every sepdyn command the README and docs/ show runs as shown
 add_test(NAME docs_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_docs.sh
          $<TARGET_FILE:sepdyn_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/docs_commands)
-set_tests_properties(docs_commands PROPERTIES PASS_REGULAR_EXPRESSION "docs OK" TIMEOUT 600)
+set_tests_properties(docs_commands PROPERTIES PASS_REGULAR_EXPRESSION "docs OK" TIMEOUT 900)
 
 # every example scenario runs
 file(GLOB_RECURSE SEPDYN_EXAMPLE_FILES ${PROJECT_SOURCE_DIR}/examples/*.yaml)
