@@ -11,9 +11,9 @@
 #include "spawn_process.hpp"
 #include <benchmark/benchmark.h>
 
-#include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/simulate.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 namespace sepdyn {
 namespace {

@@ -13,17 +13,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/equilibrium.hpp"
 #include "sepdyn/analysis/linearization.hpp"
 #include "sepdyn/analysis/lyapunov.hpp"
 #include "sepdyn/analysis/minimal_chart.hpp"
 #include "sepdyn/analysis/stability.hpp"
-#include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
 #include "sepdyn/sim/simulate.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 namespace py = pybind11;
 

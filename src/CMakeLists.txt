@@ -30,6 +30,8 @@ add_library(sepdyn
   model/human.cpp
   model/skateboard.cpp
   model/sea_spectrum.cpp
+  model/random_harmonics.cpp
+  model/band_noise.cpp
   dynamics/data.cpp
   dynamics/kinematics.cpp
   dynamics/dynamics.cpp
@@ -67,7 +69,6 @@ add_library(sepdyn
   io/overlay_report.cpp
   io/study_file.cpp
   io/run_outputs.cpp
-  analysis/reduction.cpp
   analysis/minimal_chart.cpp
   analysis/equilibrium.cpp
   analysis/linearization.cpp
@@ -77,13 +78,16 @@ add_library(sepdyn
   analysis/slicot.cpp
   analysis/lyapunov.cpp
   analysis/basin.cpp
-  analysis/analysis_json.cpp
   analysis/parameter_axis.cpp
   analysis/stability_along.cpp
   analysis/delay_stability.cpp
   analysis/stability_chart.cpp
-  analysis/sweep.cpp
   analysis/random_axis.cpp
+  analysis/motion_sickness.cpp
+  io/ergonomics.cpp
+  io/analysis_json.cpp
+  study/reduction.cpp
+  study/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)

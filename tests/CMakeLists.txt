@@ -16,6 +16,8 @@ set(SEPDYN_TESTS
   model/paper_biped_test.cpp
   model/skateboard_test.cpp
   model/sea_spectrum_test.cpp
+  model/band_noise_test.cpp
+  model/rao_test.cpp
   dynamics/kinematics_test.cpp
   dynamics/dynamics_test.cpp
   contact/contact_test.cpp
@@ -38,17 +40,24 @@ set(SEPDYN_TESTS
   separation/mode_consistency_test.cpp
   separation/contact_invariants_test.cpp
   separation/impact_law_test.cpp
+  separation/redundant_landing_test.cpp
   bodies/subsystems_test.cpp
   bodies/springboard_test.cpp
   bodies/stack_test.cpp
-  analysis/reduction_study_test.cpp
+  bodies/platform_subsystem_test.cpp
+  bodies/carry_test.cpp
+  bodies/rolling_resistance_test.cpp
+  bodies/sagittal_board_test.cpp
+  study/reduction_study_test.cpp
   analysis/second_reduction_test.cpp
   analysis/linearization_test.cpp
   analysis/minimal_chart_test.cpp
   analysis/domain_of_attraction_test.cpp
   analysis/stability_along_test.cpp
-  analysis/sweep_test.cpp
-  analysis/random_sweep_test.cpp
+  study/sweep_test.cpp
+  analysis/motion_sickness_test.cpp
+  standing/tipping_test.cpp
+  study/random_sweep_test.cpp
   standing/delay_margin_test.cpp
   standing/delayed_simulation_test.cpp
   standing/finite_foot_test.cpp
@@ -67,6 +76,9 @@ foreach(source ${SEPDYN_TESTS})
   target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# rewrites the paper's case files into subsystems
+target_link_libraries(platform_subsystem_test PRIVATE yaml-cpp)
 
 # every file of the fuzz corpus ends in a result or an InputError, never an internal error
 add_executable(fuzz_corpus_test io/fuzz_corpus_test.cpp)

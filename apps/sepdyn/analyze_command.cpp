@@ -9,12 +9,12 @@
 #include "command_support.hpp"
 #include "commands.hpp"
 
-#include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/delay_stability.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/stability_along.hpp"
 #include "sepdyn/analysis/stability_chart.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/run_outputs.hpp"
 
 namespace cli {

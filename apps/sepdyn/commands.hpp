@@ -7,7 +7,7 @@
 
 #include "command_support.hpp"
 
-#include "sepdyn/analysis/reduction.hpp"
+#include "sepdyn/study/reduction.hpp"
 
 namespace cli {
 

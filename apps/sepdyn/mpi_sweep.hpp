@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 namespace cli {
 

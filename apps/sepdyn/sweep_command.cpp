@@ -16,9 +16,9 @@
 #include "mpi_sweep.hpp"
 #include <nlohmann/json.hpp>
 
-#include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/sweep_report.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 namespace cli {
 namespace {

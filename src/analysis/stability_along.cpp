@@ -111,38 +111,4 @@ StabilityAlong stability_along(const ScenarioAt& scenario_at,
   return out;
 }
 
-nlohmann::json stability_along_json(const StabilityAlong& along) {
-  nlohmann::json j;
-  j["path"] = along.axis.path;
-  j["values"] = along.values;
-  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array(),
-                 lead = nlohmann::json::array(), failures = nlohmann::json::array();
-  for (std::size_t i = 0; i < along.values.size(); ++i) {
-    nlohmann::json r = nlohmann::json::array(), m = nlohmann::json::array();
-    for (Eigen::Index k = 0; k < along.eigenvalues[i].size(); ++k) {
-      r.push_back(along.eigenvalues[i][k].real());
-      m.push_back(along.eigenvalues[i][k].imag());
-    }
-    re.push_back(r);
-    im.push_back(m);
-    lead.push_back(std::isfinite(along.leading_real_part[i])
-                       ? nlohmann::json(along.leading_real_part[i])
-                       : nlohmann::json());
-    failures.push_back(along.failures[i]);
-  }
-  j["eigenvalues_real"] = re;
-  j["eigenvalues_imag"] = im;
-  j["leading_real_part"] = lead;
-  j["no_equilibrium"] = failures;
-  nlohmann::json crossings = nlohmann::json::array();
-  for (const StabilityCrossing& c : along.crossings) {
-    crossings.push_back({{"value", c.value},
-                         {"kind", c.kind},
-                         {"frequency_rad_s", c.frequency},
-                         {"direction", c.stabilising ? "stabilising" : "destabilising"}});
-  }
-  j["crossings"] = crossings;
-  return j;
-}
-
 }  // namespace sepdyn

@@ -55,28 +55,4 @@ StabilityChart stability_chart(const ScenarioAtPoint& scenario_at,
   return chart;
 }
 
-nlohmann::json stability_chart_json(const StabilityChart& chart) {
-  auto axis = [](const ParameterAxis& a) {
-    return nlohmann::json{{"label", a.path}, {"min", a.from}, {"max", a.to}, {"count", a.count}};
-  };
-  nlohmann::json cells = nlohmann::json::array();
-  for (const ChartCell& c : chart.cells) {
-    nlohmann::json j{{"x", c.x}, {"y", c.y}};
-    if (c.ok) {
-      j["rightmost_real"] = c.rightmost.real();
-      j["rightmost_imag"] = std::abs(c.rightmost.imag());
-      j["stable"] = c.rightmost.real() < 0.0;
-    } else {
-      j["stable"] = nullptr;
-      j["failure"] = c.failure;
-    }
-    cells.push_back(std::move(j));
-  }
-  return {{"x", axis(chart.x)},
-          {"y", axis(chart.y)},
-          {"counts",
-           {{"stable", chart.stable}, {"unstable", chart.unstable}, {"failed", chart.failed}}},
-          {"cells", cells}};
-}
-
 }  // namespace sepdyn

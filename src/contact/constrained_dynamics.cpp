@@ -30,6 +30,7 @@ ConstrainedData::ConstrainedData(const Model& model, std::size_t num_contacts) {
   free_acceleration = VectorN::Zero(nd);
   qdd = VectorN::Zero(n);
   contact_force.assign(num_contacts, Vector2::Zero());
+  rolling_moment.assign(num_contacts, 0.0);
 }
 
 void assemble_constrained_system(const std::vector<Contact>& contacts,
@@ -53,13 +54,20 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
     out.free_force[i] = f;
     for (int j = 0; j < nd; ++j) out.mass_dd(i, j) = M(d[i], d[j]);
   }
-  // active constraint rows: stuck (tangent, normal), sliding (normal, force along J_n - mu s J_t)
+  // active constraint rows: stuck (tangent, normal), sliding (normal, force along J_n - mu s J_t);
+  // a wheel held from turning adds its rotation's row, one turning against its rolling
+  // resistance moves its normal force's direction by -c_rr R s J_roll
   int rows = 0;
   out.symmetric = true;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const ContactMode m = modes.mode[c];
-    if (m != ContactMode::Separated) rows += m == ContactMode::Stuck ? 2 : 1;
+    if (m == ContactMode::Separated) continue;
+    rows += m == ContactMode::Stuck ? 2 : 1;
     if (m == ContactMode::Sliding) out.symmetric = false;
+    if (contacts[c].resists_rolling()) {
+      if (modes.roll[c] == 0) ++rows;
+      if (modes.roll[c] != 0) out.symmetric = false;
+    }
   }
   out.num_rows = rows;
   out.jacobian.resize(rows, nd);
@@ -77,6 +85,7 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
     for (int axis = m == ContactMode::Stuck ? 0 : 1; axis < 2; ++axis, ++r) {
       out.row_axis[static_cast<std::size_t>(r)] = static_cast<signed char>(axis);
       out.row_normal[static_cast<std::size_t>(r)] = normal_row;
+      out.row_scale[static_cast<std::size_t>(r)] = 1.0;
       for (int i = 0; i < nd; ++i) {
         out.jacobian(r, i) = ck.jacobian(axis, d[i]);
         out.force_directions(r, i) = m == ContactMode::Sliding
@@ -86,6 +95,22 @@ void assemble_constrained_system(const std::vector<Contact>& contacts,
       double rhs = bias[axis];
       for (int k : p) rhs += ck.jacobian(axis, k) * qdd_prescribed[k];
       out.rhs[r] = rhs;
+    }
+    if (!contacts[c].resists_rolling()) continue;
+    const VectorN& roll = contacts[c].roll_jacobian;
+    if (modes.roll[c] == 0) {
+      // held: the rotation's acceleration vanishes, its rate drift damped at the Baumgarte rate
+      out.row_axis[static_cast<std::size_t>(r)] = 2;
+      out.row_normal[static_cast<std::size_t>(r)] = normal_row;
+      out.row_scale[static_cast<std::size_t>(r)] =
+          contacts[c].rolling_bound(1.0) * contacts[c].spec.radius;
+      double rhs = 2.0 * a * ck.roll_rate;
+      for (int i = 0; i < nd; ++i) out.jacobian(r, i) = out.force_directions(r, i) = roll[d[i]];
+      for (int k : p) rhs += roll[k] * qdd_prescribed[k];
+      out.rhs[r++] = rhs;
+    } else {
+      const double lever = contacts[c].rolling_bound(1.0) * modes.roll[c];
+      for (int i = 0; i < nd; ++i) out.force_directions(normal_row, i) -= lever * roll[d[i]];
     }
   }
   out.assembled = true;
@@ -113,8 +138,11 @@ SolveStatus constrained_dynamics(const Model& model,
 
   // every contact stuck, small sizes: assembled and solved on compile-time sizes; otherwise
   // the general assembly and schur_solve
+  // (a wheel's rolling resistance is not in the fast path's rows)
   bool all_stuck = true;
-  for (const ContactMode m : modes.mode) all_stuck = all_stuck && m == ContactMode::Stuck;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    all_stuck = all_stuck && modes.mode[c] == ContactMode::Stuck && !contacts[c].resists_rolling();
+  }
   std::optional<SolveStatus> solved;
   if (all_stuck) {
     solved = assemble_and_solve_stuck({&M, &h, &tau, &qdd_prescribed, &modes, baumgarte}, out);
@@ -129,6 +157,7 @@ SolveStatus constrained_dynamics(const Model& model,
   int r = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const ContactMode m = modes.mode[c];
+    out.rolling_moment[c] = 0.0;
     if (m == ContactMode::Stuck) {
       out.contact_force[c] = Vector2(out.lambda[r], out.lambda[r + 1]);
       r += 2;
@@ -137,6 +166,10 @@ SolveStatus constrained_dynamics(const Model& model,
       out.contact_force[c] =
           Vector2(-contacts[c].spec.friction_kinetic * modes.slip[c] * normal, normal);
     }
+    if (m == ContactMode::Separated || !contacts[c].resists_rolling()) continue;
+    out.rolling_moment[c] =
+        modes.roll[c] == 0 ? out.lambda[r++]
+                           : -contacts[c].rolling_bound(out.contact_force[c][1]) * modes.roll[c];
   }
   out.qdd = qdd_prescribed;
   for (int i = 0; i < nd; ++i) out.qdd[d[i]] = out.free_acceleration[i];

@@ -55,6 +55,11 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
                 fc + ".restitution", s.restitution, "must be in [0, 1] (0: plastic)");
     check_input(std::isfinite(s.radius) && s.radius >= 0.0, fc + ".wheel.radius", s.radius,
                 "must be finite and > 0 (m)");
+    check_input(std::isfinite(s.rolling_resistance) && s.rolling_resistance >= 0.0,
+                fc + ".wheel.rolling_resistance", s.rolling_resistance, "must be finite and >= 0");
+    check_input(s.rolling_resistance == 0.0 || !s.compliance, fc + ".wheel.rolling_resistance",
+                s.rolling_resistance,
+                "needs a rigid contact (a compliant one has no mode to hold the wheel with)");
     if (s.compliance) {
       const Compliance& k = *s.compliance;
       check_input(std::isfinite(k.stiffness) && k.stiffness > 0.0, fc + ".compliance.stiffness",
@@ -89,6 +94,8 @@ std::vector<Contact> compile_contacts(const Model& model, const std::vector<Cont
     }
     c.body = p.body;
     c.local = p.local;
+    c.roll_jacobian = model.bodies()[static_cast<std::size_t>(p.body)].angle_jacobian -
+                      model.bodies()[static_cast<std::size_t>(c.surface)].angle_jacobian;
     c.normal = s.normal / norm;
     c.tangent = -perp(c.normal);
     contacts.push_back(c);
@@ -198,7 +205,8 @@ void contact_kinematics_n(const Model& model,
   const BodyKinematics& s = data.bodies[contact.surface];
   out.gap[1] -= R;
   out.gap[0] += R * (w.angle - s.angle);
-  out.gap_rate[0] += R * (w.omega - s.omega);
+  out.roll_rate = w.omega - s.omega;
+  out.gap_rate[0] += R * out.roll_rate;
   for (const auto& [k, coefficient] : wheel.angle_terms) out.jacobian(0, k) += R * coefficient;
   for (const auto& [k, coefficient] : surface.angle_terms) out.jacobian(0, k) -= R * coefficient;
 }

@@ -3,10 +3,14 @@
 #include <cmath>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 namespace sepdyn {
 
 namespace {
+
+// below this reciprocal condition number the impact's rows are taken as redundant
+constexpr double kRedundantImpact = 1e-10;
 
 // one contact's choice in an impact
 struct ImpactChoice {
@@ -48,6 +52,14 @@ SimultaneousImpact solve_simultaneous_impact(const std::vector<Contact>& contact
                                                   : ImpactChoice{mode, current.slip[c]};
     if (!contacts[c].spec.unilateral) {
       options[c] = {proposal[c]};
+      continue;
+    }
+    if (contacts[c].frictionless()) {
+      // it cannot stick (its tangential row would duplicate a joint: a knee's stop), and which
+      // way it slides makes no difference
+      const int slip = current.slip[c] != 0 ? current.slip[c] : 1;
+      if (proposal[c].mode == ContactMode::Stuck) proposal[c] = {ContactMode::Sliding, slip};
+      options[c] = {{ContactMode::Sliding, slip}, {ContactMode::Separated, 0}};
       continue;
     }
     options[c] = {{ContactMode::Stuck, 0},
@@ -113,9 +125,18 @@ SimultaneousImpact solve_simultaneous_impact(const std::vector<Contact>& contact
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nr), dv = Eigen::VectorXd::Zero(nd);
     if (nr > 0) {
       const Eigen::MatrixXd minv_wt = llt.solve(Wm.transpose());
-      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Jm * minv_wt);
-      if (!(std::abs(lu.determinant()) > 1e-300)) continue;
-      lambda = lu.solve(b);
+      const Eigen::MatrixXd schur = Jm * minv_wt;
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(schur);
+      if (lu.rcond() > kRedundantImpact) {
+        lambda = lu.solve(b);
+      } else {
+        // redundant rows (a flat foot landing beside its stuck other corner): the least-norm
+        // impulses that give the one motion, if the rows' targets agree (else no impulse can)
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(schur);
+        cod.setThreshold(kRedundantImpact);
+        lambda = cod.solve(b);
+        if (!((schur * lambda - b).norm() <= 1e-9 * std::max(1.0, b.norm()))) continue;
+      }
       dv = minv_wt * lambda;
     }
     // unpack and check

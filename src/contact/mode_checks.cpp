@@ -37,6 +37,14 @@ const char* to_string(ModeFault fault) {
       return "at zero slip speed it does not accelerate along its slip direction";
     case ModeFault::FallingIntoSurface:
       return "it is separated but falls into the surface";
+    case ModeFault::TurningWhileHeld:
+      return "its rolling resistance holds it but it turns against the surface";
+    case ModeFault::OutsideRollingBound:
+      return "holding it needs more moment than its rolling resistance gives";
+    case ModeFault::TurningAgainstRoll:
+      return "it turns against its roll direction (its rolling resistance would do work)";
+    case ModeFault::RollNotStarting:
+      return "at zero rate it does not turn the way it is said to roll";
   }
   return "?";
 }
@@ -58,9 +66,32 @@ double gap_acceleration(const ConstrainedData& data, std::size_t c, int axis) {
 
 namespace {
 
+// Coulomb's law on a touching wheel's rotation against its surface (rates and accelerations
+// in rad/s, rad/s^2: the tolerances over the radius)
+ModeFault rolling_fault(const Contact& contact,
+                        int roll,
+                        const ConstrainedData& data,
+                        std::size_t c,
+                        const ContactTolerances& tol) {
+  const double R = contact.spec.radius;
+  const double rate = data.contacts[c].roll_rate;
+  const double moment = data.rolling_moment[c];
+  if (roll == 0) {
+    if (std::abs(rate) > tol.active_gap_rate / R) return ModeFault::TurningWhileHeld;
+    if (std::abs(moment) > contact.rolling_bound(data.contact_force[c][1]) + tol.force * R)
+      return ModeFault::OutsideRollingBound;
+  } else if (std::abs(rate) >= tol.velocity / R) {
+    if (roll * rate < 0.0) return ModeFault::TurningAgainstRoll;
+  } else if (roll * contact.roll_jacobian.dot(data.qdd) < -tol.acceleration / R) {
+    return ModeFault::RollNotStarting;
+  }
+  return ModeFault::None;
+}
+
 ModeFault contact_fault(const Contact& contact,
                         ContactMode mode,
                         int slip,
+                        int roll,
                         const ConstrainedData& data,
                         std::size_t c,
                         const ContactTolerances& tol,
@@ -93,6 +124,8 @@ ModeFault contact_fault(const Contact& contact,
         return ModeFault::FallingIntoSurface;
       break;
   }
+  if (mode != ContactMode::Separated && contact.resists_rolling())
+    return rolling_fault(contact, roll, data, c, tol);
   return ModeFault::None;
 }
 
@@ -105,8 +138,8 @@ ModeVerdict check_modes(const std::vector<Contact>& contacts,
                         const double* lateral) {
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (!contacts[c].spec.unilateral) continue;
-    const ModeFault fault = contact_fault(contacts[c], modes.mode[c], modes.slip[c], data, c, tol,
-                                          lateral ? lateral[c] : 0.0);
+    const ModeFault fault = contact_fault(contacts[c], modes.mode[c], modes.slip[c], modes.roll[c],
+                                          data, c, tol, lateral ? lateral[c] : 0.0);
     if (fault != ModeFault::None) return {fault, c};
   }
   return {};
@@ -117,27 +150,37 @@ std::string describe_modes(const std::vector<Contact>& contacts, const ModeSet& 
   for (std::size_t c = 0; c < modes.mode.size(); ++c) {
     out << (c ? ", " : "") << contacts[c].spec.name << " " << to_string(modes.mode[c]);
     if (modes.mode[c] == ContactMode::Sliding) out << (modes.slip[c] > 0 ? "+" : "-");
+    if (modes.mode[c] != ContactMode::Separated && contacts[c].resists_rolling())
+      out << (modes.roll[c] == 0 ? " held" : modes.roll[c] > 0 ? " rolling+" : " rolling-");
   }
   return out.str();
 }
 
-std::vector<std::pair<ContactMode, int>> possible_modes(const Contact& contact,
-                                                        ContactMode current,
-                                                        int current_slip,
-                                                        const ContactKinematics& k,
-                                                        const ContactTolerances& tol) {
-  if (!contact.spec.unilateral) return {{current, current_slip}};
+std::vector<ModeOption> possible_modes(const Contact& contact,
+                                       ContactMode current,
+                                       int current_slip,
+                                       const ContactKinematics& k,
+                                       const ContactTolerances& tol) {
+  if (!contact.spec.unilateral) return {{current, current_slip, 0}};
   if (k.gap[1] > tol.gap || beyond_surface(contact, k, tol)) {
-    return {{ContactMode::Separated, 0}};  // not touching: nothing else is possible
+    return {{ContactMode::Separated, 0, 0}};  // not touching: nothing else is possible
   }
+  std::vector<ModeOption> touching;
   if (contact.frictionless()) {  // cannot stick; which way it slides makes no difference
-    return {{ContactMode::Sliding, current_slip != 0 ? current_slip : 1},
-            {ContactMode::Separated, 0}};
+    touching = {{ContactMode::Sliding, current_slip != 0 ? current_slip : 1, 0}};
+  } else {
+    touching = {
+        {ContactMode::Stuck, 0, 0}, {ContactMode::Sliding, 1, 0}, {ContactMode::Sliding, -1, 0}};
   }
-  return {{ContactMode::Stuck, 0},
-          {ContactMode::Sliding, 1},
-          {ContactMode::Sliding, -1},
-          {ContactMode::Separated, 0}};
+  std::vector<ModeOption> out;
+  for (const ModeOption& o : touching) {
+    out.push_back(o);
+    if (!contact.resists_rolling()) continue;
+    out.push_back({o.mode, o.slip, 1});
+    out.push_back({o.mode, o.slip, -1});
+  }
+  out.push_back({ContactMode::Separated, 0, 0});
+  return out;
 }
 
 }  // namespace sepdyn

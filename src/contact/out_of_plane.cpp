@@ -16,18 +16,24 @@ void out_of_plane_loads(const Model& model,
   out = OutOfPlaneLoads{};
   if (!model.has_spin()) return;
   const double betad = data.qd[model.spin_index()], r = model.spin_radius();
-  // the supports: their radii and the height they stand at
+  // the supports, their radii and the height they stand at: the active contacts of a body held
+  // by its contacts against the base or a body its joint holds (a prescribed deck, a cart on
+  // its rail); contacts between two contact-held bodies pass the load on within the sum
+  const auto& bodies = model.bodies();
   std::array<std::size_t, kMaxConstraints / 2> supports{};
   std::size_t n = 0;
   double height = 0.0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    if (contacts[c].surface != 0 || modes.mode[c] == ContactMode::Separated) continue;
+    const bool supports_a_held_body =
+        bodies[static_cast<std::size_t>(contacts[c].body)].held_by_contacts &&
+        !bodies[static_cast<std::size_t>(contacts[c].surface)].held_by_contacts;
+    if (!supports_a_held_body || modes.mode[c] == ContactMode::Separated) continue;
     supports[n++] = c;
     height += kinematics[c].point_position.y();
   }
   if (n > 0) height /= static_cast<double>(n);
-  const auto& bodies = model.bodies();
   for (std::size_t b = 1; b < bodies.size(); ++b) {
+    if (!bodies[b].held_by_contacts) continue;
     const BodyKinematics& k = data.bodies[b];
     const double rho = r + k.com.x();
     const double f = bodies[b].mass * (rho * betadd + 2.0 * k.com_velocity.x() * betad);

@@ -213,14 +213,16 @@ bool split_shear_by_normals(ConstrainedData& out) {
     if (out.row_axis[static_cast<std::size_t>(r)] == 1)
       normal_scale = std::max(normal_scale, std::abs(out.lambda[r]));
   if (!(normal_scale > 0.0)) return true;
-  // weights: a shear row by 1 / its contact's normal force (clipped), a normal row by 1 / the
-  // largest normal force
+  // weights: a shear row by 1 / its contact's normal force (clipped), a held wheel's moment by
+  // 1 / (c_rr R^2 times it), a normal row by 1 / the largest normal force
   VectorC weight(rows);
   for (int r = 0; r < rows; ++r) {
     const auto row = static_cast<std::size_t>(r);
-    weight[r] = out.row_axis[row] == 0
-                    ? 1.0 / std::max(out.lambda[out.row_normal[row]], 1e-6 * normal_scale)
-                    : 1.0 / normal_scale;
+    const double scale = out.row_scale[row];
+    weight[r] =
+        out.row_axis[row] == 1
+            ? 1.0 / normal_scale
+            : 1.0 / (scale * std::max(out.lambda[out.row_normal[row]], 1e-6 * normal_scale));
   }
   MatrixC normal_equations = null.transpose() * weight.asDiagonal() * null;
   VectorC right = -(null.transpose() * weight.cwiseProduct(out.lambda));
@@ -264,9 +266,15 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
     // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it,
     // unless the singular part is stuck contacts holding each other (a box on a box that slides
     // beneath it): then, as above, the least-norm forces split by the normals
+    // (rcond is an estimate: a redundant pair of stuck corners beside a rolling wheel can pass
+    // it with a pivot at round-off, so a non-finite solve takes the redundant path too)
+    bool solved = false;
     if (out.schur_lu.rcond() > kRedundantPivot) {
       out.lambda = -out.schur_lu.solve(out.rhs);
-    } else {
+      // (a non-finite load is the model's fault, not the rows': reported as it is)
+      solved = out.lambda.allFinite() || !out.rhs.allFinite();
+    }
+    if (!solved) {
       out.schur_cod.setThreshold(kRedundantPivot);
       out.schur_cod.compute(out.schur);
       if (out.schur_cod.rank() == 0) return SolveStatus::ConstraintsSingular;

@@ -13,6 +13,7 @@
 #include "sepdyn/control/ankle.hpp"
 #include "sepdyn/control/sensory.hpp"
 #include "sepdyn/dynamics/dynamics.hpp"
+#include "sepdyn/model/band_noise.hpp"
 #include "sepdyn/model/human.hpp"
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/model/sea_spectrum.hpp"
@@ -48,6 +49,48 @@ struct Context {
 
 // ---- motion profiles -------------------------------------------------------------------------
 
+// a random profile's seed: the same seed, the same signal
+std::uint64_t parse_seed(const Reader& r) {
+  return static_cast<std::uint64_t>(r.number(
+      "seed", 1.0, [](double v) { return v >= 0.0 && v == std::floor(v) && v < 9.0e15; },
+      "must be a whole number >= 0"));
+}
+
+int parse_components(const Reader& r, int fallback) {
+  return static_cast<int>(r.number(
+      "components", fallback, [](double v) { return v == std::floor(v); },
+      "must be a whole number"));
+}
+
+void parse_band(const Reader& r, double& low, double& high) {
+  if (!r.has("band")) return;
+  const std::vector<double> ends = r.numbers("band");
+  if (ends.size() != 2)
+    r.fail("band", std::to_string(ends.size()) + " numbers", "give [low, high]");
+  low = ends[0];
+  high = ends[1];
+}
+
+// an irregular sea (docs/deck.md): JONSWAP, gamma 1 for Pierson-Moskowitz
+SeaState parse_sea(const Reader& r, Context& ctx) {
+  SeaState sea;
+  sea.significant_height = r.number("hs");
+  sea.peak_period = r.number("tp");
+  sea.gamma = r.number("gamma", sea.gamma);
+  sea.components = parse_components(r, sea.components);
+  sea.seed = parse_seed(r);
+  parse_band(r, sea.low, sea.high);
+  located(r, "hs", [&] { check_sea_state(sea, r.path()); });
+  if (!jonswap_valid(sea)) {
+    ctx.warnings.push_back(r.where("tp") + ": " + r.path() +
+                           ".tp = " + std::to_string(sea.peak_period) +
+                           " s: outside JONSWAP's usual range for this hs, 3.6 sqrt(hs) < tp < "
+                           "5 sqrt(hs); DNV-RP-C205 gives gamma = " +
+                           std::to_string(suggested_gamma(sea)) + " for this sea");
+  }
+  return sea;
+}
+
 MotionProfile parse_profile(const Reader& r, Context& ctx) {
   r.expect_keys({"type",
                  "of",
@@ -74,9 +117,17 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
                  "gamma",
                  "components",
                  "seed",
-                 "band"});
-  const std::string type = r.choice("type", {"constant", "constant_rate", "polynomial", "sine",
-                                             "smooth_ramp", "table", "sum", "sea"});
+                 "band",
+                 "rms",
+                 "psd",
+                 "quantity",
+                 "sea",
+                 "wave",
+                 "rao",
+                 "column"});
+  const std::string type =
+      r.choice("type", {"constant", "constant_rate", "polynomial", "sine", "smooth_ramp", "table",
+                        "sum", "sea", "random", "rao"});
   const std::string of = r.choice("of", {"value", "rate"}, "value");
   MotionProfile p;
   if (type == "constant") {
@@ -111,7 +162,8 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
         const double mb = r.number(
             "max_file_mb", static_cast<double>(MotionProfile::kMaxTableBytes) / 1e6,
             [](double v) { return v > 0.0 && v <= 1e6; }, "must be in (0, 1e6] (MB)");
-        p = MotionProfile::table_from_csv(file.string(), static_cast<std::uintmax_t>(mb * 1e6));
+        p = MotionProfile::table_from_csv(file.string(), static_cast<std::uintmax_t>(mb * 1e6),
+                                          r.text("column", ""));
       } else {
         p = MotionProfile::table(r.numbers("time"), r.numbers("values"), r.path());
       }
@@ -119,34 +171,50 @@ MotionProfile parse_profile(const Reader& r, Context& ctx) {
       throw InputError(r.where() + ": " + r.path() + ": " + e.what());
     }
   } else if (type == "sea") {
-    // an irregular sea's elevation (docs/deck.md): JONSWAP, gamma 1 for Pierson-Moskowitz
-    SeaState sea;
-    sea.significant_height = r.number("hs");
-    sea.peak_period = r.number("tp");
-    sea.gamma = r.number("gamma", sea.gamma);
-    sea.components = static_cast<int>(r.number(
-        "components", sea.components, [](double v) { return v == std::floor(v); },
-        "must be a whole number"));
-    const double seed = r.number(
-        "seed", 1.0, [](double v) { return v >= 0.0 && v == std::floor(v) && v < 9.0e15; },
-        "must be a whole number >= 0");
-    sea.seed = static_cast<std::uint64_t>(seed);
-    if (r.has("band")) {
-      const std::vector<double> band = r.numbers("band");
-      if (band.size() != 2)
-        r.fail("band", std::to_string(band.size()) + " numbers", "give [low, high]");
-      sea.low = band[0];
-      sea.high = band[1];
+    p = sea_elevation(parse_sea(r, ctx));
+  } else if (type == "rao") {
+    // a deck point's response to the sea or to one wave through its RAO (docs/deck.md)
+    const Reader table = r.child("rao");
+    table.expect_keys({"frequency", "gain", "phase"});
+    ResponseTable rao{table.numbers("frequency"), table.numbers("gain"), table.numbers("phase")};
+    located(r, "rao", [&] { rao.check(table.path()); });
+    if (r.has("sea") == r.has("wave"))
+      r.fail(r.has("sea") ? "wave" : "rao", r.has("sea") ? "given with sea" : "given",
+             "give the sea (sea: {hs, tp, ...}) or one regular wave (wave: {amplitude, "
+             "frequency, phase}), one of them");
+    if (r.has("sea")) {
+      const Reader sea = r.child("sea");
+      sea.expect_keys({"hs", "tp", "gamma", "components", "seed", "band"});
+      p = sea_response(parse_sea(sea, ctx), rao);
+    } else {
+      const Reader wave = r.child("wave");
+      wave.expect_keys({"amplitude", "frequency", "phase"});
+      const double w = wave.number("frequency", std::nullopt, positive, "must be > 0 (rad/s)");
+      p = wave_response(wave.number("amplitude"), w, wave.number("phase", 0.0), rao);
+      ctx.disturbance_period = std::max(ctx.disturbance_period, 2.0 * std::numbers::pi / w);
     }
-    located(r, "hs", [&] { check_sea_state(sea, r.path()); });
-    if (!jonswap_valid(sea)) {
-      ctx.warnings.push_back(r.where("tp") + ": " + r.path() +
-                             ".tp = " + std::to_string(sea.peak_period) +
-                             " s: outside JONSWAP's usual range for this hs, 3.6 sqrt(hs) < tp < "
-                             "5 sqrt(hs); DNV-RP-C205 gives gamma = " +
-                             std::to_string(suggested_gamma(sea)) + " for this sea");
+  } else if (type == "random") {
+    // band-limited random forcing (model/band_noise.hpp): a flat density over the band (Hz),
+    // given as its rms or as the density itself, of the coordinate, its rate or acceleration
+    BandNoise noise;
+    parse_band(r, noise.low, noise.high);
+    const std::string quantity = r.choice("quantity", {"value", "rate", "acceleration"}, "value");
+    noise.quantity = quantity == "rate"           ? BandNoise::Quantity::Rate
+                     : quantity == "acceleration" ? BandNoise::Quantity::Acceleration
+                                                  : BandNoise::Quantity::Value;
+    if (r.has("rms") == r.has("psd"))
+      r.fail(r.has("rms") ? "psd" : "type", r.has("rms") ? "given with rms" : "random",
+             "give the band's rms or its one-sided density psd (units^2 / Hz), one of them");
+    if (r.has("rms")) {
+      noise.rms = r.number("rms");
+    } else {
+      const double psd = r.number("psd", std::nullopt, positive, "must be > 0 (units^2 / Hz)");
+      noise.rms = std::sqrt(psd * (noise.high - noise.low));
     }
-    p = sea_elevation(sea);
+    noise.components = parse_components(r, noise.components);
+    noise.seed = parse_seed(r);
+    located(r, "band", [&] { check_band_noise(noise, r.path()); });
+    p = band_noise(noise);
   } else {  // sum
     const auto terms = r.list("terms", true);
     if (terms.empty()) r.fail("terms", "[]", "a sum needs at least one term");
@@ -636,8 +704,13 @@ std::vector<ContactSpec> parse_contacts(const Reader& root, const Context& ctx) 
                "'at')");
     }
     if (const auto w = c.optional_child("wheel")) {
-      w->expect_keys({"radius"});
+      w->expect_keys({"radius", "rolling_resistance"});
       s.radius = w->number("radius", std::nullopt, positive, "a wheel's radius must be > 0 (m)");
+      s.rolling_resistance = w->number("rolling_resistance", 0.0, non_negative,
+                                       "must be >= 0 (the moment's bound over R lambda_n)");
+      if (s.rolling_resistance > 0.0 && c.has("compliance"))
+        w->fail("rolling_resistance", "given",
+                "a compliant contact has no mode to hold the wheel with; use a rigid one");
     }
     out.push_back(s);
   }
@@ -727,8 +800,9 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
   }
   if (type == "ankle-pd") {
     r.expect_keys({"type", "actuator", "coordinate", "kp", "kd", "upright", "reference"});
-    const std::string actuator = r.text("actuator", "ankle2"),
-                      coordinate = r.text("coordinate", "th2");
+    const PaperBipedControlNames biped;
+    const std::string actuator = r.text("actuator", biped.stance_ankle),
+                      coordinate = r.text("coordinate", biped.stance_leg);
     const double kp = r.number("kp", std::nullopt, non_negative, "must be >= 0 (N m/rad)");
     const double kd = r.number("kd", 0.0, non_negative, "must be >= 0 (N m s/rad)");
     const double upright = r.number("upright", std::numbers::pi);
@@ -752,10 +826,9 @@ std::unique_ptr<Controller> parse_one_controller(const Reader& r, const Model& m
   if (type == "coactivation") {
     // U = -K E'(Theta - Theta*) - L E' Thetad, E the actuator map on the listed coordinates
     r.expect_keys({"type", "actuators", "coordinates", "K", "L", "reference", "delay"});
-    const auto actuators =
-        r.has("actuators") ? r.texts("actuators") : std::vector<std::string>{"u12", "u13", "u23"};
-    const auto coordinates = r.has("coordinates") ? r.texts("coordinates")
-                                                  : std::vector<std::string>{"th1", "th2", "th3"};
+    const PaperBipedControlNames biped;
+    const auto actuators = r.has("actuators") ? r.texts("actuators") : biped.hip_actuators;
+    const auto coordinates = r.has("coordinates") ? r.texts("coordinates") : biped.link_angles;
     const auto K = r.numbers("K"), L = r.numbers("L");
     if (K.size() != actuators.size())
       r.fail("K", std::to_string(K.size()) + " entries",

@@ -7,6 +7,7 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/common/json_number.hpp"
+#include "sepdyn/io/ergonomics.hpp"
 #include "sepdyn/io/report.hpp"
 #include "sepdyn/io/strategy.hpp"
 
@@ -99,6 +100,11 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     // the slip direction along the surface's tangent (+1 or -1) of a sliding side
     if (e.from == ContactMode::Sliding) row["slip_from"] = e.slip_from;
     if (e.to == ContactMode::Sliding) row["slip_to"] = e.slip_to;
+    // a wheel's roll (0 held, +1 or -1 turning that way) when it changed
+    if (e.roll_from != e.roll_to) {
+      row["roll_from"] = e.roll_from;
+      row["roll_to"] = e.roll_to;
+    }
     if (e.at_start) row["at_start"] = true;
     if (!e.note.empty()) row["note"] = e.note;
     events.push_back(std::move(row));
@@ -226,6 +232,10 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   }
   if (!base.empty()) s["base"] = base;
   if (!drives.empty()) s["drives"] = drives;
+  if (nlohmann::json sickness = motion_sickness_json(system, tr); !sickness.is_null())
+    s["motion_sickness"] = sickness;
+  if (nlohmann::json mii = motion_induced_interruptions_json(system, tr); !mii.is_null())
+    s["motion_induced_interruptions"] = mii;
   // the work-energy account at the end, and the largest residual of the balance on the way
   if (system.account_offset() >= 0) {
     double residual = 0.0;

@@ -138,7 +138,8 @@ std::vector<Reader> Reader::list(const std::string& key, bool required) const {
   }
   if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list");
   for (std::size_t i = 0; i < n.size(); ++i) {
-    out.emplace_back(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_);
+    out.emplace_back(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_,
+                     overrides_);
   }
   return out;
 }

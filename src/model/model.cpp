@@ -515,6 +515,21 @@ Model ModelBuilder::build() const {
     }
     body.dependencies.assign(deps.begin(), deps.end());
   }
+  // a tree whose root moves in x, y and angle by free coordinates of its own is held in the
+  // plane by its contacts alone; any other (a fixed, railed or driven root) by its root joint
+  for (std::size_t b = 1; b < m.bodies_.size(); ++b) {
+    Body& body = m.bodies_[b];
+    if (body.parent > 0) {
+      body.held_by_contacts = m.bodies_[static_cast<std::size_t>(body.parent)].held_by_contacts;
+      continue;
+    }
+    int free = 0;
+    for (const int k : body.dependencies) {
+      const Coordinate& c = m.coordinates_[static_cast<std::size_t>(k)];
+      if (!c.is_base && c.base < 0) ++free;
+    }
+    body.held_by_contacts = free == 3;
+  }
 
   m.constant_mass_ = split_mass_pairs(m.bodies_, m.base_, n);
 

@@ -60,13 +60,15 @@ Derivs eval(const MotionProfile::Table& p, double t) {
   const auto& y = p.value;
   const auto& m = p.second_derivative;
   const std::size_t n = x.size();
-  // integral from 0 (time[0] >= 0 is enforced): the table holds value[0] before time[0]
+  // integral from 0 (time[0] >= 0 is enforced): the table holds value[0] before time[0] and
+  // value[n-1] after time[n-1]; at its ends it is the spline's own (a run that starts where its
+  // table starts starts on the spline's slope, not on the held value's zero one)
   const double head = y[0] * x[0];
-  if (t <= x[0]) return {y[0] * t, y[0], 0.0, 0.0};
-  if (t >= x[n - 1])
+  if (t < x[0]) return {y[0] * t, y[0], 0.0, 0.0};
+  if (t > x[n - 1])
     return {head + p.integral[n - 1] + y[n - 1] * (t - x[n - 1]), y[n - 1], 0.0, 0.0};
-  const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin()) - 1;
+  const std::size_t i = std::min(
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin()) - 1, n - 2);
   const double h = x[i + 1] - x[i];
   const double a = (x[i + 1] - t) / h, b = (t - x[i]) / h;
   const double value =
@@ -167,7 +169,9 @@ MotionProfile MotionProfile::table(std::vector<double> time,
   return p;
 }
 
-MotionProfile MotionProfile::table_from_csv(const std::string& path, std::uintmax_t max_bytes) {
+MotionProfile MotionProfile::table_from_csv(const std::string& path,
+                                            std::uintmax_t max_bytes,
+                                            const std::string& column) {
   // a device (/dev/zero) would be read forever and a huge file into memory: only regular files
   // up to max_bytes
   std::error_code ec;
@@ -184,6 +188,8 @@ MotionProfile MotionProfile::table_from_csv(const std::string& path, std::uintma
   std::ifstream in(path);
   if (!in) throw InputError("table file '" + path + "': cannot be opened");
   std::vector<double> time, value;
+  std::vector<std::string> header;
+  std::size_t index = 1;  // the value's column
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -191,16 +197,36 @@ MotionProfile MotionProfile::table_from_csv(const std::string& path, std::uintma
     if (line.empty() || line[0] == '#') continue;
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream row(line);
-    double t = 0.0, v = 0.0;
-    if (!(row >> t >> v)) {
-      if (time.empty() && line_no == 1) continue;  // header
+    std::vector<double> numbers;
+    for (double v = 0.0; row >> v;) numbers.push_back(v);
+    const bool numeric = row.eof() && numbers.size() >= 2;
+    if (!numeric && time.empty() && header.empty()) {
+      // the header: the columns' names
+      std::istringstream names(line);
+      for (std::string n; names >> n;) header.push_back(n);
+      if (!column.empty()) {
+        const auto at = std::find(header.begin(), header.end(), column);
+        std::string all;
+        for (const std::string& n : header) all += (all.empty() ? "" : ", ") + n;
+        if (at == header.end() || at == header.begin())
+          throw InputError("table file '" + path + "': no value column '" + column +
+                           "' (the header names " + all + ")");
+        index = static_cast<std::size_t>(at - header.begin());
+      }
+      continue;
+    }
+    if (!numeric || numbers.size() <= index) {
       // the line itself is not echoed: the file may be one that should not be shown
       throw InputError("table file '" + path + "', line " + std::to_string(line_no) +
-                       ": expected two numbers 'time,value'");
+                       ": expected " + std::to_string(index + 1) +
+                       " numbers or more (time, then the values)");
     }
-    time.push_back(t);
-    value.push_back(v);
+    time.push_back(numbers[0]);
+    value.push_back(numbers[index]);
   }
+  if (!column.empty() && header.empty())
+    throw InputError("table file '" + path + "': column '" + column +
+                     "' asked for, but the file has no header line naming its columns");
   return table(std::move(time), std::move(value), "table file '" + path + "'");
 }
 

@@ -1,10 +1,11 @@
 #include "sepdyn/model/sea_spectrum.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/model/random_harmonics.hpp"
 
 namespace sepdyn {
 
@@ -45,21 +46,78 @@ void check_sea_state(const SeaState& sea, const std::string& field) {
       "must be 0 < low < high (multiples of the peak frequency)");
 }
 
-MotionProfile sea_elevation(const SeaState& sea) {
+namespace {
+
+// the sea's harmonics: bin centres and amplitudes sqrt(2 S dw)
+void sea_harmonics(const SeaState& sea,
+                   std::vector<double>& frequencies,
+                   std::vector<double>& amplitudes) {
   const double wp = 2.0 * std::numbers::pi / sea.peak_period;
   const double w0 = sea.low * wp, dw = (sea.high - sea.low) * wp / sea.components;
-  std::mt19937_64 random(sea.seed);
-  MotionProfile out = MotionProfile::constant(0.0);
   for (int i = 0; i < sea.components; ++i) {
     const double w = w0 + (i + 0.5) * dw;
-    const double amplitude = std::sqrt(2.0 * jonswap_density(sea, w) * dw);
-    // the top 53 bits as a double in [0, 1): the same phases everywhere (a distribution's
-    // algorithm is the library's own)
-    const double u = static_cast<double>(random() >> 11) * 0x1.0p-53;
-    // a cos(w t + phi) = a sin(w t + phi + pi / 2)
-    out.add(MotionProfile::sine(amplitude, w, 2.0 * std::numbers::pi * u + 0.5 * std::numbers::pi));
+    frequencies.push_back(w);
+    amplitudes.push_back(std::sqrt(2.0 * jonswap_density(sea, w) * dw));
   }
-  return out;
+}
+
+}  // namespace
+
+MotionProfile sea_elevation(const SeaState& sea) {
+  std::vector<double> frequencies, amplitudes;
+  sea_harmonics(sea, frequencies, amplitudes);
+  return random_phase_harmonics(frequencies, amplitudes, sea.seed);
+}
+
+void ResponseTable::check(const std::string& field) const {
+  check_input(!frequency.empty(), field + ".frequency", "[]", "give at least one frequency");
+  check_input(gain.size() == frequency.size(), field + ".gain",
+              std::to_string(gain.size()) + " values",
+              "one per frequency (" + std::to_string(frequency.size()) + ")");
+  check_input(phase.size() == frequency.size(), field + ".phase",
+              std::to_string(phase.size()) + " values",
+              "one per frequency (" + std::to_string(frequency.size()) + ")");
+  for (std::size_t i = 0; i < frequency.size(); ++i) {
+    std::string at = "[";  // (appended: GCC 12 warns falsely on "[" + to_string(i))
+    at.append(std::to_string(i)).append("]");
+    check_input(std::isfinite(frequency[i]) && frequency[i] >= 0.0, field + ".frequency" + at,
+                frequency[i], "must be finite and >= 0 (rad/s)");
+    check_input(i == 0 || frequency[i] > frequency[i - 1], field + ".frequency" + at, frequency[i],
+                "must increase (an RAO table is monotonic in frequency)");
+    check_input(std::isfinite(gain[i]) && gain[i] >= 0.0, field + ".gain" + at, gain[i],
+                "must be finite and >= 0");
+    check_input(std::isfinite(phase[i]), field + ".phase" + at, phase[i], "must be finite (rad)");
+  }
+}
+
+std::pair<double, double> ResponseTable::at(double w) const {
+  if (w <= frequency.front()) return {gain.front(), phase.front()};
+  if (w >= frequency.back()) return {gain.back(), phase.back()};
+  const auto hi = static_cast<std::size_t>(std::upper_bound(frequency.begin(), frequency.end(), w) -
+                                           frequency.begin());
+  const std::size_t lo = hi - 1;
+  const double u = (w - frequency[lo]) / (frequency[hi] - frequency[lo]);
+  return {gain[lo] + u * (gain[hi] - gain[lo]), phase[lo] + u * (phase[hi] - phase[lo])};
+}
+
+MotionProfile sea_response(const SeaState& sea, const ResponseTable& rao) {
+  std::vector<double> frequencies, amplitudes, shifts;
+  sea_harmonics(sea, frequencies, amplitudes);
+  for (std::size_t i = 0; i < frequencies.size(); ++i) {
+    const auto [gain, phase] = rao.at(frequencies[i]);
+    amplitudes[i] *= gain;
+    shifts.push_back(phase);
+  }
+  return random_phase_harmonics(frequencies, amplitudes, sea.seed, shifts);
+}
+
+MotionProfile wave_response(double amplitude,
+                            double frequency,
+                            double phase,
+                            const ResponseTable& rao) {
+  const auto [gain, lead] = rao.at(frequency);
+  // A cos(x) = A sin(x + pi / 2)
+  return MotionProfile::sine(amplitude * gain, frequency, phase + lead + 0.5 * std::numbers::pi);
 }
 
 }  // namespace sepdyn

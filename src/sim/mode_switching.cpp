@@ -46,6 +46,7 @@ std::string describe_trigger(const System& system, const std::vector<EventKind>&
 void set_mode(ModeSet& m, std::size_t c, ContactMode mode, int slip = 0) {
   m.mode[c] = mode;
   m.slip[c] = slip;
+  if (mode == ContactMode::Separated) m.roll[c] = 0;  // a wheel lands held; the search decides
 }
 
 // a contact that lands or stops slipping: stuck, but a frictionless one (a joint's stop) cannot
@@ -106,6 +107,15 @@ void propose_from_events(const System& system,
       case EventKind::Touchdown:
         set_held(system, proposed, c);
         break;
+      case EventKind::RollOnset:
+        // the moment reached +bound (slot 3): it turns back, or -bound (slot 4): forward; on a
+        // vanishing normal force the wheel is unloading, and its lift-off says so
+        if (force_before[c][1] >= tol.unloaded_force)
+          proposed.roll[c] = (i % kEventsPerContact == 3) ? -1 : 1;
+        break;
+      case EventKind::RollStop:
+        proposed.roll[c] = 0;
+        break;
       case EventKind::None:
       case EventKind::SlipReversal:
       case EventKind::Impact:
@@ -134,6 +144,7 @@ void join_simultaneous(const System& system,
   const bool touchdown = triggered(trigger, EventKind::Touchdown);
   const bool lift_off = triggered(trigger, EventKind::LiftOff);
   const bool slip = triggered(trigger, EventKind::SlipOnset);
+  const bool roll = triggered(trigger, EventKind::RollOnset);
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     if (!contacts[c].spec.unilateral || trigger[c] != EventKind::None) continue;
     const ContactKinematics& k = cd.contacts[c];
@@ -154,6 +165,17 @@ void join_simultaneous(const System& system,
       // the box slides as a whole, each corner the way its shear pushes it
       trigger[c] = EventKind::SlipOnset;
       set_mode(proposed, c, ContactMode::Sliding, force_before[c][0] > 0.0 ? -1 : 1);
+    }
+    // the wheels of one board, whose holding moments follow their normal forces, reach their
+    // rolling resistance together: they start to turn together
+    if (roll && contacts[c].resists_rolling() && before.mode[c] != ContactMode::Separated &&
+        before.roll[c] == 0 && trigger[c] == EventKind::None &&
+        force_before[c][1] >= tol.unloaded_force &&
+        std::abs(cd.rolling_moment[c]) > contacts[c].rolling_bound(force_before[c][1]) -
+                                             tol.simultaneous_force * contacts[c].spec.radius *
+                                                 std::max(1.0, force_before[c][1])) {
+      trigger[c] = EventKind::RollOnset;
+      proposed.roll[c] = cd.rolling_moment[c] > 0.0 ? -1 : 1;
     }
   }
 }
@@ -247,16 +269,21 @@ ModeChoice choose_consistent_modes(const System& system,
   const std::size_t nc = contacts.size();
   ModeChoice choice;
   ws.modes = proposed;
-  evaluate(system, ws, t, x);
-  const ModeVerdict proposal =
-      check_modes(contacts, proposed, ws.constrained, system.tolerances(), system.cone_lateral(ws));
+  // a proposal whose Eq. 8 cannot be solved (one wheel of a rigid board turning while the other
+  // is held) is inconsistent: the search below looks further (the kinematics it reads are
+  // computed before the solve)
+  Eigen::VectorXd xdot(x.size());
+  const bool solvable = system.derivative(t, x.data(), xdot.data(), ws);
+  const ModeVerdict proposal = solvable ? check_modes(contacts, proposed, ws.constrained,
+                                                      system.tolerances(), system.cone_lateral(ws))
+                                        : ModeVerdict{ModeFault::Pulling, 0};
   if (proposal) {
     choice.modes = proposed;
     choice.found = true;
     return choice;
   }
   // every combination, fewest changes from the proposal first
-  std::vector<std::vector<std::pair<ContactMode, int>>> options(nc);
+  std::vector<std::vector<ModeOption>> options(nc);
   std::vector<double> tangential_gap(nc);
   for (std::size_t c = 0; c < nc; ++c) {
     options[c] = possible_modes(contacts[c], proposed.mode[c], proposed.slip[c],
@@ -269,11 +296,16 @@ ModeChoice choose_consistent_modes(const System& system,
     ModeSet m = proposed;
     int changes = 0;
     for (std::size_t c = 0; c < nc; ++c) {
-      set_mode(m, c, options[c][pick[c]].first, options[c][pick[c]].second);
+      const ModeOption& o = options[c][pick[c]];
+      set_mode(m, c, o.mode, o.slip);
+      m.roll[c] = o.roll;
       if (m.mode[c] == ContactMode::Stuck && proposed.mode[c] != ContactMode::Stuck) {
         m.anchor[c] = tangential_gap[c];
       }
-      changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c]) ? 1 : 0;
+      changes += (m.mode[c] != proposed.mode[c] || m.slip[c] != proposed.slip[c] ||
+                  m.roll[c] != proposed.roll[c])
+                     ? 1
+                     : 0;
     }
     if (changes > 0) candidates.emplace_back(changes, m);
     std::size_t c = 0;
@@ -360,6 +392,16 @@ std::vector<ContactEvent> resolve_initial_modes(const System& system,
     ws.modes.slip[c] = v > 0.0 ? 1 : -1;
     directed = true;
   }
+  // a wheel with rolling resistance that turns at the start rolls the way it turns
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    if (!system.contacts()[c].resists_rolling() || ws.modes.mode[c] == ContactMode::Separated ||
+        ws.modes.roll[c] != 0)
+      continue;
+    const double w = ws.constrained.contacts[c].roll_rate;
+    if (w == 0.0) continue;
+    ws.modes.roll[c] = w > 0.0 ? 1 : -1;
+    directed = true;
+  }
   if (directed) evaluate(system, ws, t, x);
   const ModeSet before = ws.modes;
   const std::vector<Vector2> force_before = ws.constrained.contact_force;
@@ -439,15 +481,24 @@ std::vector<ContactEvent> make_event_records(const System& system,
   }
   std::vector<ContactEvent> records;
   for (std::size_t c = 0; c < system.contacts().size(); ++c) {
-    const EventKind happened =
+    EventKind happened =
         transition_kind(before.mode[c], before.slip[c], chosen.mode[c], chosen.slip[c]);
+    // a wheel that keeps its mode but starts or stops turning against its surface
+    const bool rolled =
+        chosen.mode[c] != ContactMode::Separated && before.roll[c] != chosen.roll[c];
+    if (happened == EventKind::None && rolled)
+      happened = chosen.roll[c] == 0 ? EventKind::RollStop : EventKind::RollOnset;
     const bool impacted = impulse[c] != Vector2::Zero();
     if (happened == EventKind::None && !impacted) continue;  // an event that changed nothing
     ContactEvent e;
     e.time = t;
     e.contact = system.contacts()[c].spec.name;
-    e.kind = name_event(trigger[c], before.mode[c], before.slip[c], chosen.mode[c], chosen.slip[c],
-                        impacted);
+    e.kind = happened == EventKind::RollStop || happened == EventKind::RollOnset
+                 ? happened
+                 : name_event(trigger[c], before.mode[c], before.slip[c], chosen.mode[c],
+                              chosen.slip[c], impacted);
+    e.roll_from = before.roll[c];
+    e.roll_to = chosen.roll[c];
     e.from = before.mode[c];
     e.to = chosen.mode[c];
     e.slip_from = before.slip[c];

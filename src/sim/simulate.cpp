@@ -132,16 +132,42 @@ void put_balance(const System& system, const Workspace& ws, Put& put) {
                           ? surface->tangent.dot(p + length * down) +
                                 surface->tangent.dot(w) / std::sqrt(m.gravity() / length)
                           : kNaN;
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = INFINITY, hi = -INFINITY, foot_lo = INFINITY, foot_hi = -INFINITY;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
-    if (contacts[c].surface != 0 || ws.modes.mode[c] == ContactMode::Separated) continue;
+    if (contacts[c].surface != 0) continue;
     const double s = along_surface(contacts[c], cd.contacts[c]);
+    foot_lo = std::min(foot_lo, s);
+    foot_hi = std::max(foot_hi, s);
+    if (ws.modes.mode[c] == ContactMode::Separated) continue;
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
-  put(surface->tangent.dot(p));
+  const double along = surface->tangent.dot(p);
+  put(along);
   put(xcom);
   put(lo <= hi ? std::min(xcom - lo, hi - xcom) : kNaN);
+  // Graham's tipping criterion from the deck's motion: the specific force f = g - a of the deck
+  // point under the centre of mass (a = a_O + alpha x r - w^2 r, and the spin's centripetal
+  // part), in the surface's frame. A rigid person's supports carry -m f through the centre of
+  // mass, so they meet the surface at along - height f_t / f_n, and an edge of the stance (every
+  // contact point on the base, touching or not) unloads when that reaches the other edge. The
+  // margin is the nearer of (along - lo) / height and the ratio less (along - hi) / height.
+  const Vector2 a_origin = base.origin_jacobian * cd.qdd + base.origin_bias;
+  const double alpha = m.bodies()[0].angle_jacobian.dot(cd.qdd);
+  const Vector2 r = d;  // from the base's origin, in S
+  Vector2 a = a_origin + alpha * Vector2(-r.y(), r.x()) - base.omega * base.omega * r;
+  if (m.has_spin()) {
+    const double betad = ws.data.qd[m.spin_index()];
+    a.x() -= betad * betad * (m.spin_radius() + base.origin.x() + r.x());  // at the com's radius
+  }
+  const Vector2 f(-a.x(), -m.gravity() - a.y());
+  const Vector2 fb(base.cos * f.x() + base.sin * f.y(), -base.sin * f.x() + base.cos * f.y());
+  const double ft = surface->tangent.dot(fb), fn = surface->normal.dot(fb);
+  const double ratio = fn < 0.0 ? ft / fn : kNaN;
+  put(ratio);
+  put(foot_lo < foot_hi && height > 0.0
+          ? std::min((along - foot_lo) / height - ratio, ratio - (along - foot_hi) / height)
+          : kNaN);
 }
 
 }  // namespace
@@ -173,6 +199,8 @@ Trajectory make_trajectory(const System& system) {
     t.add_column("com_along", "m");
     t.add_column("xcom", "m");
     t.add_column("margin_of_stability", "m");
+    t.add_column("tipping_ratio", "1");
+    t.add_column("tipping_margin", "1");
   }
   t.add_column("energy", "J");
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
@@ -202,6 +230,11 @@ Trajectory make_trajectory(const System& system) {
     t.add_column(c.spec.name + ".mode", "0 stuck, 1 sliding, 2 separated");
     t.add_column(c.spec.name + ".gap", "m");
     t.add_column(c.spec.name + ".slip_velocity", "m/s");
+  }
+  for (const auto& c : system.contacts()) {
+    if (!c.resists_rolling()) continue;
+    t.add_column(c.spec.name + ".rolling_moment", "N m");
+    t.add_column(c.spec.name + ".roll", "0 held, +1 or -1 turning that way against the surface");
   }
   // a model name that is also a recorded quantity's (a coordinate called `time`, an actuator
   // called `energy`, a contact whose `.mode` is a coordinate's name) would make two columns of one
@@ -331,6 +364,11 @@ void append_sample(
     put(static_cast<double>(static_cast<int>(ws.modes.mode[c])));
     put(cd.contacts[c].gap[1]);
     put(cd.contacts[c].gap_rate[0]);
+  }
+  for (std::size_t c = 0; c < system.contacts().size(); ++c) {
+    if (!system.contacts()[c].resists_rolling()) continue;
+    put(cd.rolling_moment[c]);
+    put(static_cast<double>(ws.modes.mode[c] == ContactMode::Separated ? 0 : ws.modes.roll[c]));
   }
   SEPDYN_DEMAND(out == end);
 }

@@ -38,6 +38,10 @@ const char* to_string(EventKind kind) {
       return "slip reversal";
     case EventKind::Impact:
       return "impact";
+    case EventKind::RollOnset:
+      return "roll";
+    case EventKind::RollStop:
+      return "roll stop";
   }
   return "?";
 }
@@ -59,6 +63,12 @@ EventKind System::event_kind(const ModeSet& modes, int i) const {
   const std::size_t c = static_cast<std::size_t>(i / kEventsPerContact);
   const int slot = i % kEventsPerContact;
   if (!contacts_[c].spec.unilateral) return EventKind::None;
+  if (slot >= 3) {
+    if (modes.mode[c] == ContactMode::Separated || !contacts_[c].resists_rolling())
+      return EventKind::None;
+    return modes.roll[c] == 0 ? EventKind::RollOnset
+                              : (slot == 3 ? EventKind::RollStop : EventKind::None);
+  }
   switch (modes.mode[c]) {
     case ContactMode::Stuck:
       return slot == 0 ? EventKind::LiftOff : EventKind::SlipOnset;
@@ -73,11 +83,23 @@ EventKind System::event_kind(const ModeSet& modes, int i) const {
 void System::events(const Workspace& ws, double* g) const {
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     double* gc = g + kEventsPerContact * c;
-    gc[0] = gc[1] = gc[2] = 1.0;  // unused slots never cross zero
+    std::fill(gc, gc + kEventsPerContact, 1.0);  // unused slots never cross zero
     if (!contacts_[c].spec.unilateral) continue;
     const Vector2 f = ws.constrained.contact_force[c];
     const ContactKinematics& k = ws.constrained.contacts[c];
     const double mu = contacts_[c].spec.friction_static;
+    if (contacts_[c].resists_rolling() && ws.modes.mode[c] != ContactMode::Separated) {
+      const int roll = ws.modes.roll[c];
+      if (roll == 0) {
+        // held: the moment reaches +bound (it turns back, roll -1) or -bound (roll +1)
+        const double bound = contacts_[c].rolling_bound(f[1]);
+        gc[3] = bound - ws.constrained.rolling_moment[c];
+        gc[4] = bound + ws.constrained.rolling_moment[c];
+      } else {
+        // rolling: its rate reaches a hair past 0, as a sliding contact's stick
+        gc[3] = roll * k.roll_rate + tolerances_.reversal_speed / contacts_[c].spec.radius;
+      }
+    }
     switch (ws.modes.mode[c]) {
       case ContactMode::Stuck: {
         // the in-plane shear the cone holds: mu_s lambda_n, or with the lateral load its share
@@ -119,9 +141,12 @@ System::System(Model model,
       controller_(controller ? std::move(controller) : std::make_unique<ZeroController>()),
       options_(options) {
   contacts_ = compile_contacts(model_, contacts);
-  check_input(2 * contacts_.size() <= static_cast<std::size_t>(kMaxConstraints), "contacts",
-              contacts_.size(),
-              "at most " + std::to_string(kMaxConstraints / 2) + " contacts are supported");
+  std::size_t rows = 2 * contacts_.size();
+  for (const Contact& c : contacts_) rows += c.resists_rolling() ? 1 : 0;
+  check_input(rows <= static_cast<std::size_t>(kMaxConstraints), "contacts", contacts_.size(),
+              "at most " + std::to_string(kMaxConstraints) +
+                  " constraint rows are supported (2 a contact, 3 a wheel with rolling "
+                  "resistance)");
   std::vector<ContactMode> modes;
   for (const auto& c : contacts_) modes.push_back(c.spec.mode);
   initial_modes_ = ModeSet(modes);
@@ -261,12 +286,14 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
 
 namespace {
 
-// (J' lambda)_k: the contacts' generalised force on coordinate k
-double contact_force_on(const ConstrainedData& cd, std::size_t num_contacts, int k) {
+// (J' lambda)_k: the contacts' generalised force on coordinate k, with the wheels' rolling
+// resistance moments
+double contact_force_on(const ConstrainedData& cd, const std::vector<Contact>& contacts, int k) {
   double f = 0.0;
-  for (std::size_t c = 0; c < num_contacts; ++c) {
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
     f += cd.contacts[c].jacobian(0, k) * cd.contact_force[c][0] +
          cd.contacts[c].jacobian(1, k) * cd.contact_force[c][1];
+    if (contacts[c].resists_rolling()) f += contacts[c].roll_jacobian[k] * cd.rolling_moment[c];
   }
   return f;
 }
@@ -299,7 +326,7 @@ double System::drive_load(const Workspace& ws, int k) const {
   if (b.spec.mode == BaseMode::Dynamic) return ws.servo[k];
   const Data& d = ws.data;
   return d.mass_matrix.row(k).dot(ws.constrained.qdd) + d.bias[k] - ws.tau[k] -
-         contact_force_on(ws.constrained, contacts_.size(), k);
+         contact_force_on(ws.constrained, contacts_, k);
 }
 
 double System::body_reaction(const Workspace& ws, int k) const {
@@ -329,7 +356,8 @@ void System::account_rates(const Workspace& ws, double* rate) const {
   double contact = 0.0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const ContactKinematics& k = ws.constrained.contacts[c];
-    contact += ws.constrained.contact_force[c].dot(k.gap_rate);
+    contact += ws.constrained.contact_force[c].dot(k.gap_rate) +
+               ws.constrained.rolling_moment[c] * k.roll_rate;
     // a compliant contact's spring stores what it takes (its energy is in E): only the rest of
     // its force dissipates
     if (contacts_[c].spec.compliance)

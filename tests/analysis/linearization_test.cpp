@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/lyapunov.hpp"
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/control/ankle.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
 #include "sepdyn/sim/initial_state.hpp"

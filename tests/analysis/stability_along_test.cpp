@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 
 namespace sepdyn {

@@ -83,6 +83,8 @@ TEST(FuzzCorpus, EveryExampleWithoutTablesIsValid) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string text = read(entry.path());
     if (sepdyn::is_study_text(text)) continue;  // a list of scenario runs, not a scenario
+    // a table file is read beside its scenario file, which the fuzzer's bare text has not
+    if (text.find(" file:") != std::string::npos) continue;
     std::string message;
     EXPECT_EQ(check(text, &message), Outcome::kValid) << entry.path() << ": " << message;
     ++examples;

@@ -103,6 +103,10 @@ TEST(ScenarioFile, OverridesChangeFields) {
               ThrowsMessage<InputError>(StartsWith("--set 'simulation={end_time: -1}'")));
   EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"controller.kp=abc"}); },
               ThrowsMessage<InputError>(StartsWith("--set 'controller.kp=abc': controller.kp")));
+  // also inside a list's element (it used to be put at the file's first line)
+  EXPECT_THAT([] { parse_scenario(kCase1, "case.yaml", {"contacts[0].friction_static=-1"}); },
+              ThrowsMessage<InputError>(StartsWith(
+                  "--set 'contacts[0].friction_static=-1': contacts[0].friction_static = -1")));
 }
 
 TEST(ScenarioFileErrors, UnknownKey) {

@@ -94,6 +94,53 @@ TEST(MotionProfile, TableSplineInterpolatesWithNaturalEnds) {
   EXPECT_EQ(p.sample(10.0).rate, 0.0);
 }
 
+// one file, several coordinates: a deck's heave and roll beside the time, each a profile of its
+// own through its header's name; at the table's times each is its column exactly
+TEST(MotionProfile, TableFromCsvTakesTheColumnItsHeaderNames) {
+  const std::string path = ::testing::TempDir() + "/deck.csv";
+  {
+    std::ofstream out(path);
+    out << "time,heave,roll\n0,0,0.01\n0.5,0.2,-0.02\n1,0.1,0.03\n1.5,-0.3,0\n";
+  }
+  const MotionProfile heave =
+      MotionProfile::table_from_csv(path, MotionProfile::kMaxTableBytes, "heave");
+  const MotionProfile roll =
+      MotionProfile::table_from_csv(path, MotionProfile::kMaxTableBytes, "roll");
+  const MotionProfile second = MotionProfile::table_from_csv(path);  // the second column
+  const double t[] = {0, 0.5, 1, 1.5}, h[] = {0, 0.2, 0.1, -0.3}, r[] = {0.01, -0.02, 0.03, 0};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(heave.sample(t[i]).value, h[i], 1e-15);
+    EXPECT_NEAR(roll.sample(t[i]).value, r[i], 1e-15);
+    EXPECT_EQ(second.sample(t[i]).value, heave.sample(t[i]).value);
+  }
+  EXPECT_THAT([&] { MotionProfile::table_from_csv(path, MotionProfile::kMaxTableBytes, "pitch"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "no value column 'pitch' (the header names time, heave, roll)")));
+  {
+    std::ofstream out(path);
+    out << "0,0,0.01\n1,0.1,0.03\n";
+  }
+  EXPECT_THAT([&] { MotionProfile::table_from_csv(path, MotionProfile::kMaxTableBytes, "roll"); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("the file has no header line naming its columns")));
+  std::remove(path.c_str());
+}
+
+// at its first and last times a table is its spline (the slope a run starting there starts on),
+// and only beyond them does it hold its end values at rest
+TEST(MotionProfile, ATableIsItsSplineAtItsOwnEnds) {
+  const MotionProfile p = MotionProfile::table({0.0, 1.0, 2.0}, {0.0, 1.0, 0.0});
+  const double h = 1e-6;
+  for (const double t : {0.0, 2.0}) {
+    const double inside = t == 0.0 ? t + h : t - h;
+    EXPECT_NEAR(p.sample(t).rate, p.sample(inside).rate, 1e-5) << t;
+    EXPECT_GT(std::abs(p.sample(t).rate), 1.0) << t;  // the spline's slope there: 1.5
+  }
+  EXPECT_EQ(p.sample(-0.5).rate, 0.0);
+  EXPECT_EQ(p.sample(2.5).rate, 0.0);
+  EXPECT_EQ(p.sample(2.5).value, 0.0);
+}
+
 TEST(MotionProfile, TableFromCsv) {
   const std::string path = ::testing::TempDir() + "/profile.csv";
   {
@@ -111,7 +158,8 @@ TEST(MotionProfile, TableFromCsv) {
     MotionProfile::table_from_csv(path);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("line 3: expected two numbers 'time,value'"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("line 3: expected 2 numbers or more (time, then the values)"));
     EXPECT_THAT(e.what(), ::testing::Not(::testing::HasSubstr("1 x")));
   }
   // larger than the limit, or not a regular file: refused before reading

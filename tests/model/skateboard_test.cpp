@@ -10,11 +10,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sepdyn/analysis/analysis_json.hpp"
 #include "sepdyn/analysis/equilibrium.hpp"
 #include "sepdyn/analysis/linearization.hpp"
 #include "sepdyn/analysis/stability_along.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 
 namespace sepdyn {

@@ -69,7 +69,10 @@ void expect_physical_contacts(const ScenarioFile& file, const SimulationResult& 
                       (impacted && e.kind == EventKind::Touchdown &&
                        e.from == ContactMode::Separated && e.to != ContactMode::Separated) ||
                       (impacted && e.kind == EventKind::Impact &&
-                       (happened == EventKind::None || e.to == ContactMode::Separated));
+                       (happened == EventKind::None || e.to == ContactMode::Separated)) ||
+                      // a wheel that starts or stops turning against its surface, in one mode
+                      (happened == EventKind::None && e.roll_from != e.roll_to &&
+                       e.kind == (e.roll_to == 0 ? EventKind::RollStop : EventKind::RollOnset));
     EXPECT_TRUE(fits) << file.source << ": " << e.contact << " at " << e.time << " is called "
                       << to_string(e.kind) << " but went " << to_string(e.from) << " -> "
                       << to_string(e.to);

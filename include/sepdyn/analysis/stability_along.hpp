@@ -10,7 +10,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "sepdyn/analysis/parameter_axis.hpp"
 #include "sepdyn/sim/scenario.hpp"
@@ -46,7 +45,5 @@ StabilityAlong stability_along(const ScenarioAt& scenario_at,
                                const ParameterAxis& axis,
                                double time,
                                double relative_tolerance = 1e-7);
-
-nlohmann::json stability_along_json(const StabilityAlong& along);
 
 }  // namespace sepdyn

@@ -10,8 +10,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "sepdyn/analysis/parameter_axis.hpp"
 #include "sepdyn/sim/scenario.hpp"
 
@@ -40,7 +38,5 @@ StabilityChart stability_chart(const ScenarioAtPoint& scenario_at,
                                const ParameterAxis& y,
                                double time,
                                int threads = 0);
-
-nlohmann::json stability_chart_json(const StabilityChart& chart);
 
 }  // namespace sepdyn

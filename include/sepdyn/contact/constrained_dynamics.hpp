@@ -71,14 +71,21 @@ struct ConstrainedData {
   VectorN free_acceleration;  ///< M_dd^-1 f_d
   VectorC lambda;             ///< multipliers of the active rows
   int num_rows = 0;
-  /// Per active row: 0 a stuck contact's shear, 1 a normal force; and the row of its contact's
-  /// normal force (filled by the assembly: what the split of redundant forces weighs).
+  /// Per active row: 0 a stuck contact's shear, 1 a normal force, 2 a held wheel's rolling
+  /// moment; and the row of its contact's normal force (filled by the assembly: what the split
+  /// of redundant forces weighs).
   std::array<signed char, kMaxConstraints> row_axis{};
   std::array<int, kMaxConstraints> row_normal{};
+  /// Per shear or moment row, what its share of a redundant load is weighed against, times its
+  /// contact's normal force: 1 for a shear (shares follow the normal forces), c_rr R^2 for a
+  /// held wheel's moment (moments over R follow the rolling resistances' bounds over R).
+  std::array<double, kMaxConstraints> row_scale{};
 
   /// Results.
   VectorN qdd;                         ///< every coordinate's acceleration (dim n)
   std::vector<Vector2> contact_force;  ///< [shear, normal] of the base on the body, N
+  /// A wheel's rolling resistance: the surface's moment on it (along the roll Jacobian), N m.
+  std::vector<double> rolling_moment;
 };
 
 /// Stores the assembled system of Eq. 8 (mass_dd, free_force, jacobian, force_directions, rhs,

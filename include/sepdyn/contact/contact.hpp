@@ -79,6 +79,12 @@ struct ContactSpec {
   /// A wheel: `point` is its centre and this its radius (m, > 0); stuck means rolling without
   /// slipping, sliding is skidding against the contact point's slip. 0: a point contact.
   double radius = 0.0;
+  /// A wheel's rolling resistance coefficient c_rr (>= 0): the surface's moment on the wheel is
+  /// bounded by c_rr R lambda_n (the force c_rr lambda_n at its axle, for a free wheel). It holds
+  /// a wheel that does not turn against the surface (ModeSet::roll 0) and opposes one that
+  /// does, -c_rr R lambda_n sign(w_wheel - w_surface) (roll +1 or -1): Coulomb's law on the
+  /// rotation. 0: rolls freely.
+  double rolling_resistance = 0.0;
 };
 
 /// The mode of every contact, and the slip direction (+1 or -1 along the tangent, the
@@ -89,11 +95,17 @@ struct ModeSet {
   /// Where along the surface a stuck contact is held: its tangential gap (m) when it stuck or
   /// touched down (0: at the contact's base point).
   std::vector<double> anchor;
+  /// A wheel with rolling resistance, while it touches: 0 held from turning against the
+  /// surface, +1 or -1 the way it turns (w_wheel - w_surface), its resistance against it.
+  std::vector<int> roll;
   ModeSet() = default;
   ModeSet(std::initializer_list<ContactMode> modes)
-      : mode(modes), slip(modes.size(), 0), anchor(modes.size(), 0.0) {}
+      : mode(modes), slip(modes.size(), 0), anchor(modes.size(), 0.0), roll(modes.size(), 0) {}
   explicit ModeSet(std::vector<ContactMode> modes)
-      : mode(std::move(modes)), slip(mode.size(), 0), anchor(mode.size(), 0.0) {}
+      : mode(std::move(modes)),
+        slip(mode.size(), 0),
+        anchor(mode.size(), 0.0),
+        roll(mode.size(), 0) {}
   bool operator==(const ModeSet&) const = default;
 };
 
@@ -107,8 +119,16 @@ struct Contact {
   Vector2 normal = Vector2::UnitY();
   /// Distance along the surface from P's foot to the nearer end (negative beyond an end; +inf
   /// on an infinite surface), from the tangential gap.
+  /// d(theta_wheel - theta_surface) / dq, constant (the angles are linear in q): a wheel with
+  /// rolling resistance's rotation against its surface, which the resistance acts along.
+  VectorN roll_jacobian;
   /// No friction at all (mu_s = mu_k = 0): it never sticks, and slides either way alike.
   bool frictionless() const { return spec.friction_static == 0.0 && spec.friction_kinetic == 0.0; }
+  bool resists_rolling() const { return spec.rolling_resistance > 0.0; }
+  /// The largest moment the rolling resistance gives at normal force `normal`, N m.
+  double rolling_bound(double normal_force) const {
+    return spec.rolling_resistance * spec.radius * normal_force;
+  }
   double edge_distance(double tangential_gap) const {
     return std::min(tangential_gap - spec.extent[0], spec.extent[1] - tangential_gap);
   }
@@ -128,6 +148,8 @@ struct ContactKinematics {
   /// Where P is along the surface: its distance along the tangent from the contact's point, m
   /// (gap[0] for a point; a wheel's gap[0] adds the arc it has rolled). What the extent bounds.
   double along = 0.0;
+  /// A wheel's rotation rate against its surface, w_wheel - w_surface, rad/s (0 for a point).
+  double roll_rate = 0.0;
 };
 
 /// Gap kinematics of `contact`; needs forward_kinematics on `data` first. Allocation-free.

@@ -10,6 +10,9 @@
 ///   direction (strictly: else it would stay or turn back, and its friction would do work);
 /// - separated: a gap that is open, opening, or closed at rest with a non-negative normal
 ///   acceleration (it does not fall into the surface).
+/// - a touching wheel with rolling resistance, as Coulomb on its rotation: held (roll 0), not
+///   turning against the surface and needing at most c_rr R lambda_n; rolling (roll +-1),
+///   turning that way, or at zero rate accelerating that way.
 /// A contact past an end of its finite surface can only be separated.
 
 #include <string>
@@ -52,14 +55,18 @@ struct ContactTolerances {
 /// Why a mode set is inconsistent.
 enum class ModeFault {
   None,
-  Pulling,             ///< an active contact's normal force pulls
-  OutsideCone,         ///< a stuck contact's shear exceeds mu_s times its normal force
-  MovingOnSurface,     ///< a stuck contact moves along the surface
-  MovingOffSurface,    ///< an active contact moves off or into the surface
-  BeyondSurface,       ///< an active contact is past an end of its surface
-  FrictionAlongSlip,   ///< a sliding contact moves against its slip direction
-  SlipNotStarting,     ///< a sliding contact at zero slip speed does not accelerate along it
-  FallingIntoSurface,  ///< a separated contact at zero gap closes or accelerates into it
+  Pulling,              ///< an active contact's normal force pulls
+  OutsideCone,          ///< a stuck contact's shear exceeds mu_s times its normal force
+  MovingOnSurface,      ///< a stuck contact moves along the surface
+  MovingOffSurface,     ///< an active contact moves off or into the surface
+  BeyondSurface,        ///< an active contact is past an end of its surface
+  FrictionAlongSlip,    ///< a sliding contact moves against its slip direction
+  SlipNotStarting,      ///< a sliding contact at zero slip speed does not accelerate along it
+  FallingIntoSurface,   ///< a separated contact at zero gap closes or accelerates into it
+  TurningWhileHeld,     ///< a wheel held by its rolling resistance turns against the surface
+  OutsideRollingBound,  ///< a held wheel needs a moment beyond c_rr R lambda_n
+  TurningAgainstRoll,   ///< a rolling wheel turns against its roll direction
+  RollNotStarting,  ///< a rolling wheel at zero rate does not accelerate along its roll direction
 };
 const char* to_string(ModeFault fault);
 
@@ -94,11 +101,18 @@ std::string describe_modes(const std::vector<Contact>& contacts, const ModeSet& 
 
 /// The modes a contact could take at this evaluation: every one if it touches its surface
 /// (stuck, sliding either way, separated), separated alone if its gap is open or it is past an
-/// end, and its current one if it is bilateral.
-std::vector<std::pair<ContactMode, int>> possible_modes(const Contact& contact,
-                                                        ContactMode current,
-                                                        int current_slip,
-                                                        const ContactKinematics& k,
-                                                        const ContactTolerances& tol);
+/// end, and its current one if it is bilateral. A touching wheel with rolling resistance may be
+/// held or roll either way in each.
+/// One mode a contact could take: its mode, slip direction and roll (ModeSet's).
+struct ModeOption {
+  ContactMode mode = ContactMode::Stuck;
+  int slip = 0, roll = 0;
+};
+
+std::vector<ModeOption> possible_modes(const Contact& contact,
+                                       ContactMode current,
+                                       int current_slip,
+                                       const ContactKinematics& k,
+                                       const ContactTolerances& tol);
 
 }  // namespace sepdyn

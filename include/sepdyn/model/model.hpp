@@ -135,6 +135,10 @@ struct Body {
   /// The pairs i <= j of dependencies whose product J_i' J_j changes with q, as offsets: the
   /// entries of M the body adds to at each q (the constant pairs are in Model::constant_mass).
   std::vector<MassPair> mass_pairs;
+  /// Its tree's root joint leaves x, y and the angle to free coordinates: out of the plane, only
+  /// its contacts carry it (contact/out_of_plane.hpp); a fixed, railed or driven root carries
+  /// its tree itself.
+  bool held_by_contacts = false;
 };
 
 /// A named point fixed on a body.

@@ -66,10 +66,13 @@ class MotionProfile {
   static MotionProfile table(std::vector<double> time,
                              std::vector<double> value,
                              const std::string& field = "table");
-  /// Reads a two-column CSV (time, value; an optional header line) into a table profile. Only a
-  /// regular file of at most `max_bytes` (default 64 MB); errors name the line, never echo it.
+  /// Reads a CSV (time first, then one or more value columns; an optional header line) into a
+  /// table profile of one column: the second, or the header's `column` (one file can hold a
+  /// deck's heave, roll and pitch). Only a regular file of at most `max_bytes` (default 64 MB);
+  /// errors name the line, never echo it.
   static MotionProfile table_from_csv(const std::string& path,
-                                      std::uintmax_t max_bytes = kMaxTableBytes);
+                                      std::uintmax_t max_bytes = kMaxTableBytes,
+                                      const std::string& column = "");
   static constexpr std::uintmax_t kMaxTableBytes = 64u << 20;
 
   /// Sum of two profiles given on the same level.

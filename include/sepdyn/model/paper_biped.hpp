@@ -30,6 +30,16 @@ struct PaperBipedParameters {
   bool ankle_actuators = false;
 };
 
+/// The names the paper's controllers act on: what a scenario's co-activation and ankle PD take
+/// when they name none (the built-in supplies them, so that generic code names nothing of the
+/// biped's).
+struct PaperBipedControlNames {
+  std::vector<std::string> hip_actuators{"u12", "u13", "u23"};
+  std::vector<std::string> link_angles{"th1", "th2", "th3"};
+  std::string stance_ankle = "ankle2";  ///< the right foot's ankle, when ankle_actuators is set
+  std::string stance_leg = "th2";
+};
+
 /// The platform's spin as in case 1: prescribed, betad = 1 rad/s.
 BaseCoordinateSpec paper_spin_constant_rate(double rate = 1.0);
 /// The platform's spin as in case 2: prescribed, betad = sin(pi t), beta(0) = 0.

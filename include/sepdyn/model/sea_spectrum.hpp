@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sepdyn/model/motion_profile.hpp"
@@ -45,5 +46,28 @@ void check_sea_state(const SeaState& sea, const std::string& field);
 /// [0, 2 pi) from a 64-bit Mersenne twister seeded with `seed` (the same on every platform).
 /// It repeats after 2 pi / dw.
 MotionProfile sea_elevation(const SeaState& sea);
+
+/// A response amplitude operator: a vessel's response per metre of wave amplitude at a deck
+/// point (m/m for heave, rad/m for roll or pitch) and its phase lead over the wave (rad),
+/// against the wave's angular frequency (rad/s, increasing). Between the table's frequencies
+/// gain and phase are linear; outside it they hold their end values.
+struct ResponseTable {
+  std::vector<double> frequency, gain, phase;
+  /// Throws InputError naming `field`.<name>: sizes, increasing frequencies, finite values.
+  void check(const std::string& field) const;
+  /// gain and phase at w
+  std::pair<double, double> at(double w) const;
+};
+
+/// The response to the sea through `rao`: sum_i a_i G(w_i) cos(w_i t + phi_i + P(w_i)), with the
+/// sea's own harmonics and phases (sea_elevation), so that responses of one sea from one seed
+/// (heave, roll, pitch) move together.
+MotionProfile sea_response(const SeaState& sea, const ResponseTable& rao);
+
+/// The response to one regular wave A cos(w t + phase): A G(w) cos(w t + phase + P(w)).
+MotionProfile wave_response(double amplitude,
+                            double frequency,
+                            double phase,
+                            const ResponseTable& rao);
 
 }  // namespace sepdyn

@@ -27,6 +27,7 @@ struct ContactEvent {
   EventKind kind = EventKind::None;
   ContactMode from = ContactMode::Stuck, to = ContactMode::Stuck;
   int slip_from = 0, slip_to = 0;     ///< slip directions (sliding only)
+  int roll_from = 0, roll_to = 0;     ///< a wheel's roll (ModeSet::roll) before and after
   Vector2 force = Vector2::Zero();    ///< [shear, normal] just before, N
   Vector2 impulse = Vector2::Zero();  ///< [shear, normal] of a touchdown's impact, N s
   double energy_lost = 0.0;           ///< kinetic energy lost in the impact, J

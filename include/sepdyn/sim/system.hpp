@@ -83,8 +83,13 @@ enum class EventKind {
   /// an impact that held no contact: the contact took an impulse and left at once (or an
   /// active contact took one from another's touchdown and kept its mode)
   Impact,
+  /// a held wheel: the moment that holds it reaches its rolling resistance, c_rr R lambda_n
+  RollOnset,
+  /// a rolling wheel: its rotation against the surface reaches 0 (then held, or turning back)
+  RollStop,
 };
-inline constexpr int kEventsPerContact = 3;
+/// Slots 0-2 the mode's own (lift-off, slip or stick, off-edge), 3-4 a touching wheel's roll.
+inline constexpr int kEventsPerContact = 5;
 const char* to_string(EventKind kind);
 
 class System {

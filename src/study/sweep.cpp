@@ -1,4 +1,4 @@
-#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 #include <muParser.h>
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sepdyn/analysis/reduction.hpp"
+#include "sepdyn/study/reduction.hpp"
 
 namespace sepdyn {
 namespace {

@@ -1,4 +1,4 @@
-#include "sepdyn/analysis/reduction.hpp"
+#include "sepdyn/study/reduction.hpp"
 
 #include <cmath>
 #include <fstream>

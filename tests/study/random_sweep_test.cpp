@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/analysis/random_axis.hpp"
-#include "sepdyn/analysis/sweep.hpp"
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 namespace sepdyn {
 namespace {

@@ -2,7 +2,7 @@
 // rows do not depend on the number of workers, a failing or invalid run is a row, and a resumed
 // sweep ends with the table a whole one gives.
 
-#include "sepdyn/analysis/sweep.hpp"
+#include "sepdyn/study/sweep.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "sepdyn/analysis/analysis_json.hpp"
+#include "sepdyn/io/analysis_json.hpp"
 
 #include "sepdyn/common/json_number.hpp"
 
@@ -138,6 +138,64 @@ nlohmann::json basin_json(const BasinMap& map, const std::vector<std::array<doub
           {"cells", cells},
           {"lyapunov_trace", t},
           {"wall_time_s", map.wall_time}};
+}
+
+nlohmann::json stability_along_json(const StabilityAlong& along) {
+  nlohmann::json j;
+  j["path"] = along.axis.path;
+  j["values"] = along.values;
+  nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array(),
+                 lead = nlohmann::json::array(), failures = nlohmann::json::array();
+  for (std::size_t i = 0; i < along.values.size(); ++i) {
+    nlohmann::json r = nlohmann::json::array(), m = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < along.eigenvalues[i].size(); ++k) {
+      r.push_back(along.eigenvalues[i][k].real());
+      m.push_back(along.eigenvalues[i][k].imag());
+    }
+    re.push_back(r);
+    im.push_back(m);
+    lead.push_back(std::isfinite(along.leading_real_part[i])
+                       ? nlohmann::json(along.leading_real_part[i])
+                       : nlohmann::json());
+    failures.push_back(along.failures[i]);
+  }
+  j["eigenvalues_real"] = re;
+  j["eigenvalues_imag"] = im;
+  j["leading_real_part"] = lead;
+  j["no_equilibrium"] = failures;
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const StabilityCrossing& c : along.crossings) {
+    crossings.push_back({{"value", c.value},
+                         {"kind", c.kind},
+                         {"frequency_rad_s", c.frequency},
+                         {"direction", c.stabilising ? "stabilising" : "destabilising"}});
+  }
+  j["crossings"] = crossings;
+  return j;
+}
+
+nlohmann::json stability_chart_json(const StabilityChart& chart) {
+  auto axis = [](const ParameterAxis& a) {
+    return nlohmann::json{{"label", a.path}, {"min", a.from}, {"max", a.to}, {"count", a.count}};
+  };
+  nlohmann::json cells = nlohmann::json::array();
+  for (const ChartCell& c : chart.cells) {
+    nlohmann::json j{{"x", c.x}, {"y", c.y}};
+    if (c.ok) {
+      j["rightmost_real"] = c.rightmost.real();
+      j["rightmost_imag"] = std::abs(c.rightmost.imag());
+      j["stable"] = c.rightmost.real() < 0.0;
+    } else {
+      j["stable"] = nullptr;
+      j["failure"] = c.failure;
+    }
+    cells.push_back(std::move(j));
+  }
+  return {{"x", axis(chart.x)},
+          {"y", axis(chart.y)},
+          {"counts",
+           {{"stable", chart.stable}, {"unstable", chart.unstable}, {"failed", chart.failed}}},
+          {"cells", cells}};
 }
 
 }  // namespace sepdyn
