@@ -29,6 +29,7 @@ add_library(sepdyn
   model/paper_biped.cpp
   model/human.cpp
   model/skateboard.cpp
+  model/floating_board.cpp
   model/sea_spectrum.cpp
   model/random_harmonics.cpp
   model/band_noise.cpp
@@ -60,6 +61,9 @@ add_library(sepdyn
   sim/mode_switching.cpp
   io/csv.cpp
   io/yaml_reader.cpp
+  io/profile_reader.cpp
+  io/scenario_reader.cpp
+  io/scenario_build.cpp
   io/scenario_file.cpp
   io/summary.cpp
   io/strategy.cpp

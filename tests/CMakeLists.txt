@@ -33,6 +33,7 @@ set(SEPDYN_TESTS
   reference/energy_account_test.cpp
   reference/out_of_plane_test.cpp
   io/scenario_file_test.cpp
+  io/scenario_spec_test.cpp
   io/csv_test.cpp
   io/overlay_report_test.cpp
   io/study_file_test.cpp
@@ -42,6 +43,7 @@ set(SEPDYN_TESTS
   separation/impact_law_test.cpp
   separation/redundant_landing_test.cpp
   bodies/subsystems_test.cpp
+  bodies/surf_test.cpp
   bodies/springboard_test.cpp
   bodies/stack_test.cpp
   bodies/platform_subsystem_test.cpp

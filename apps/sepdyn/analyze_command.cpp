@@ -138,14 +138,17 @@ void design(const std::string& file,
   }
   const sepdyn::DesignedFeedback d =
       sepdyn::design_lqr(s.scenario, eq, lin, options.q, options.r, actuators);
+  // the closed loop: the scenario's spec with the feedback added
+  const sepdyn::ScenarioFile closed = sepdyn::build_scenario(
+      sepdyn::with_linear_feedback(load_spec(file, sets), model, d.kp, d.kd, d.reference));
+  const sepdyn::Stability cl = sepdyn::assess(
+      sepdyn::linearize(closed.scenario, sepdyn::find_equilibrium(closed.scenario, t), t)
+          .eigenvalues);
+  // the same feedback as a scenario file, which must load as it was designed
   const std::string designed = out_dir + "/designed.yaml";
   std::ofstream(designed) << sepdyn::scenario_with_linear_feedback(scenario_text(file), sets, model,
                                                                    d.kp, d.kd, d.reference);
-  // the closed loop, from the designed file itself
-  const sepdyn::ScenarioFile check = sepdyn::load_scenario(designed);
-  const sepdyn::Stability cl = sepdyn::assess(
-      sepdyn::linearize(check.scenario, sepdyn::find_equilibrium(check.scenario, t), t)
-          .eigenvalues);
+  sepdyn::load_scenario(designed);
   std::printf("LQR (Q = %g I, R = %g I): closed loop %s, largest real part %+.4f 1/s; wrote %s\n",
               options.q, options.r, cl.stable ? "stable" : "UNSTABLE", cl.largest_real_part,
               designed.c_str());

@@ -33,14 +33,16 @@ int interrupting_signal() {
   return static_cast<int>(signal_received);
 }
 
-sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides) {
-  sepdyn::ScenarioFile s;
+sepdyn::ScenarioSpec load_spec(const std::string& file, const std::vector<std::string>& overrides) {
   if (file.empty()) {
     const auto& d = sepdyn::builtin::scenarios().front();
-    s = sepdyn::parse_scenario(d.text, d.path, overrides);
-  } else {
-    s = sepdyn::load_scenario(file, overrides);
+    return sepdyn::read_scenario_spec(d.text, d.path, overrides);
   }
+  return sepdyn::load_scenario_spec(file, overrides);
+}
+
+sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides) {
+  sepdyn::ScenarioFile s = sepdyn::build_scenario(load_spec(file, overrides));
   // once per file and process: a sweep or a scan reloads it for every value, on any thread
   static std::mutex lock;
   static std::vector<std::string> said;

@@ -16,6 +16,9 @@ constexpr int kInputError = 2;
 constexpr int kSimulationFailed = 3;
 constexpr int kInternalError = 4;
 
+/// The spec of the scenario file (or of the default scenario when `file` is empty), --set applied.
+sepdyn::ScenarioSpec load_spec(const std::string& file, const std::vector<std::string>& overrides);
+
 // the scenario file (empty: the built-in default) with --set overrides
 sepdyn::ScenarioFile load(const std::string& file, const std::vector<std::string>& overrides);
 

@@ -261,11 +261,18 @@ void check_drive(const BaseCoordinateSpec& c, const std::string& f) {
               "must be finite and >= 0");
   check_input(std::isfinite(c.servo.gain) && c.servo.gain >= 0.0, f + ".servo.gain", c.servo.gain,
               "must be finite and >= 0");
+  check_input(std::isfinite(c.load), f + ".load", c.load, "must be finite (N or N m)");
   for (auto [name, v] : {std::pair{"kp", c.servo.kp}, {"ki", c.servo.ki}, {"kd", c.servo.kd}}) {
     check_input(std::isfinite(v) && v >= 0.0, f + ".servo." + name, v, "must be finite and >= 0");
   }
 }
 }  // namespace
+
+double ModelBuilder::total_mass() const {
+  double m = 0.0;
+  for (const BodySpec& b : bodies_) m += b.mass;
+  return m;
+}
 
 Model ModelBuilder::build() const {
   Model m;

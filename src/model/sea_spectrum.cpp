@@ -120,4 +120,54 @@ MotionProfile wave_response(double amplitude,
   return MotionProfile::sine(amplitude * gain, frequency, phase + lead + 0.5 * std::numbers::pi);
 }
 
+MotionProfile sea_slope(const SeaState& sea, double gravity) {
+  std::vector<double> frequencies, amplitudes;
+  sea_harmonics(sea, frequencies, amplitudes);
+  // eta(x, t) = a cos(w t - k x + phi): d eta / dx at x = 0 is a k cos(w t + phi - pi / 2)
+  for (std::size_t i = 0; i < frequencies.size(); ++i)
+    amplitudes[i] *= frequencies[i] * frequencies[i] / gravity;
+  const std::vector<double> shifts(frequencies.size(), -0.5 * std::numbers::pi);
+  return random_phase_harmonics(frequencies, amplitudes, sea.seed, shifts);
+}
+
+MotionProfile wave_slope(double amplitude, double frequency, double phase, double gravity) {
+  // A k cos(w t + phase - pi / 2) = A k sin(w t + phase)
+  return MotionProfile::sine(amplitude * frequency * frequency / gravity, frequency, phase);
+}
+
+namespace {
+
+// a harmonic's heave and pitch factors over a plate of length L, u = k L / 2 (series below 1e-3,
+// where the closed forms cancel)
+double heave_factor(double u) {
+  return u < 1e-3 ? 1.0 - u * u / 6.0 : std::sin(u) / u;
+}
+double pitch_factor(double u) {
+  return u < 1e-3 ? 1.0 - u * u / 10.0 : 3.0 * (std::sin(u) - u * std::cos(u)) / (u * u * u);
+}
+
+}  // namespace
+
+SeaUnderPlate sea_under_plate(const SeaState& sea, double length, double gravity) {
+  std::vector<double> frequencies, amplitudes;
+  sea_harmonics(sea, frequencies, amplitudes);
+  std::vector<double> heave = amplitudes, pitch = amplitudes;
+  for (std::size_t i = 0; i < frequencies.size(); ++i) {
+    const double k = frequencies[i] * frequencies[i] / gravity, u = 0.5 * k * length;
+    heave[i] *= heave_factor(u);
+    pitch[i] *= k * pitch_factor(u);
+  }
+  const std::vector<double> shifts(frequencies.size(), -0.5 * std::numbers::pi);
+  return {random_phase_harmonics(frequencies, heave, sea.seed),
+          random_phase_harmonics(frequencies, pitch, sea.seed, shifts)};
+}
+
+SeaUnderPlate wave_under_plate(
+    double amplitude, double frequency, double phase, double length, double gravity) {
+  const double k = frequency * frequency / gravity, u = 0.5 * k * length;
+  return {
+      MotionProfile::sine(amplitude * heave_factor(u), frequency, phase + 0.5 * std::numbers::pi),
+      MotionProfile::sine(amplitude * k * pitch_factor(u), frequency, phase)};
+}
+
 }  // namespace sepdyn

@@ -236,6 +236,7 @@ Trajectory make_trajectory(const System& system) {
     t.add_column(c.spec.name + ".rolling_moment", "N m");
     t.add_column(c.spec.name + ".roll", "0 held, +1 or -1 turning that way against the surface");
   }
+  for (const SystemOptions::Signal& s : system.options().recorded) t.add_column(s.name, s.unit);
   // a model name that is also a recorded quantity's (a coordinate called `time`, an actuator
   // called `energy`, a contact whose `.mode` is a coordinate's name) would make two columns of one
   // name: refuse it, naming both
@@ -370,6 +371,7 @@ void append_sample(
     put(cd.rolling_moment[c]);
     put(static_cast<double>(ws.modes.mode[c] == ContactMode::Separated ? 0 : ws.modes.roll[c]));
   }
+  for (const SystemOptions::Signal& s : system.options().recorded) put(s.profile.sample(t).value);
   SEPDYN_DEMAND(out == end);
 }
 

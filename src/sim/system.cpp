@@ -202,6 +202,8 @@ System::System(Model model,
     const BaseCoordinate& b = model_.base_coordinates()[c.base];
     if (b.spec.servo.gain > 0.0) {
       servos_.push_back({k, 2 * nd + static_cast<int>(servos_.size()), &b});
+    } else if (b.spec.load != 0.0) {
+      loaded_.push_back(k);
     }
   }
 }
@@ -252,9 +254,14 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     const ServoSpec& g = s.base->spec.servo;
     const double e = target.value - ws.data.q[s.coordinate];
     const double ed = target.rate - ws.data.qd[s.coordinate];
-    ws.servo[s.coordinate] = g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed);
+    ws.servo[s.coordinate] =
+        g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed) + s.base->spec.load;
     ws.tau[s.coordinate] += ws.servo[s.coordinate];
     xdot[s.state] = e;
+  }
+  for (const int k : loaded_) {
+    ws.servo[k] = model_.base_coordinates()[model_.coordinates()[k].base].spec.load;
+    ws.tau[k] += ws.servo[k];
   }
   if (has_compliant_) add_compliant_forces(ws);
   ws.status = constrained_dynamics(model_, ws.data, contacts_, ws.modes, applied_forces(ws),

@@ -7,16 +7,6 @@
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
-
-}  // namespace
 
 ReductionStudy compare_reduction(const std::string& path,
                                  const std::vector<std::string>& overrides,
@@ -27,15 +17,14 @@ ReductionStudy compare_reduction(const std::string& path,
   for (double g : grid.gains) check_input(std::isfinite(g) && g > 0.0, "--gains", g, "must be > 0");
   ReductionStudy study;
   study.source = path;
-  const ScenarioFile reference = load_scenario(path, overrides);
+  const ScenarioSpec spec = load_scenario_spec(path, overrides);
+  const ScenarioFile reference = build_scenario(spec);
   const Model& model = reference.scenario.system->model();
-  std::vector<std::string> axes;
   for (const BaseCoordinate& b : model.base_coordinates()) {
     if (b.spec.mode != BaseMode::Prescribed || !model.coordinates()[b.index].is_base) continue;
-    axes.push_back(to_string(b.spec.axis));
     study.base_coordinates.push_back(b.name);
   }
-  check_input(!axes.empty(), "base", "no prescribed coordinate",
+  check_input(!study.base_coordinates.empty(), "base", "no prescribed coordinate",
               "the reduction study needs a base coordinate with mode: prescribed");
   const SimulationResult prescribed = run(reference.scenario);
   if (!prescribed.completed) {
@@ -56,17 +45,16 @@ ReductionStudy compare_reduction(const std::string& path,
   std::size_t done = 0;
   for (double gain : grid.gains) {
     for (double inertia : grid.inertias) {
-      std::vector<std::string> sets = overrides;
-      const double kd = 2.0 * std::sqrt(inertia / gain);
-      for (const auto& a : axes) {
-        sets.push_back("base." + a + ".mode=dynamic");
-        sets.push_back("base." + a + ".inertia=" + number(inertia));
-        sets.push_back("base." + a + ".servo={gain: " + number(gain) +
-                       ", kp: 1, kd: " + number(kd) + "}");
+      ScenarioSpec with_servo = spec;
+      for (BaseCoordinateSpec& b : with_servo.base) {
+        if (b.mode != BaseMode::Prescribed) continue;
+        b.mode = BaseMode::Dynamic;
+        b.inertia = inertia;
+        b.servo = {.gain = gain, .kp = 1.0, .ki = 0.0, .kd = 2.0 * std::sqrt(inertia / gain)};
       }
       // the dynamic platform is stiff: BDF
-      sets.push_back("simulation.integrator=cvode-bdf");
-      ScenarioFile dynamic = load_scenario(path, sets);
+      with_servo.simulation.integrator.kind = IntegratorKind::CvodeBdf;
+      const ScenarioFile dynamic = build_scenario(std::move(with_servo));
       const SimulationResult r = run(dynamic.scenario);
       ReductionRow row;
       row.inertia = inertia;

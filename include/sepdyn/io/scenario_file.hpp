@@ -2,22 +2,17 @@
 /// \file
 /// Scenario files (YAML): the model, the base, the contacts, the controller, the initial state,
 /// the simulation and the outputs of one run. Documented field by field in docs/scenarios.md.
+/// A file is read into a ScenarioSpec (scenario_spec.hpp), then built.
 
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "sepdyn/io/scenario_spec.hpp"
 #include "sepdyn/sim/scenario.hpp"
 
 namespace sepdyn {
-
-/// Which files a run writes into its folder.
-struct OutputOptions {
-  bool csv = true;      ///< timeseries.csv
-  bool summary = true;  ///< summary.json
-  bool report = true;   ///< report.html
-};
 
 /// A parsed scenario file.
 struct ScenarioFile {
@@ -32,8 +27,15 @@ struct ScenarioFile {
   std::vector<std::string> warnings;
 };
 
-/// Parses scenario text. `source` names it in messages; `overrides` are "key.path=value" pairs
-/// applied before parsing (--set). Throws InputError "file:line: field = value: rule".
+/// Builds a scenario from its spec (scenario_spec.hpp): the model, the controllers, the system
+/// and the initial state. Throws InputError "file:line: field = value: rule" for what only the
+/// built model can reject: a name it does not have, a start that violates the contacts or has
+/// no consistent contact modes.
+ScenarioFile build_scenario(ScenarioSpec spec);
+
+/// Parses scenario text: read_scenario_spec, then build_scenario. `source` names it in messages;
+/// `overrides` are "key.path=value" pairs applied before parsing (--set). Throws InputError
+/// "file:line: field = value: rule".
 ScenarioFile parse_scenario(const std::string& text,
                             const std::string& source,
                             const std::vector<std::string>& overrides = {});

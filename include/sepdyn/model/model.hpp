@@ -87,6 +87,9 @@ struct BaseCoordinateSpec {
   double damping = 0.0;    ///< dynamic only: N s/m or N m s/rad, >= 0
   double stiffness = 0.0;  ///< dynamic only: N/m or N m/rad, >= 0, about 0
   ServoSpec servo;         ///< dynamic only
+  /// Dynamic only: a constant generalised force on the coordinate (N or N m), added to the
+  /// servo's in the drive's load: a float's buoyancy at rest (docs/surf.md).
+  double load = 0.0;
 };
 
 /// Key of a base axis in scenario files: x, y, tilt, spin.
@@ -289,6 +292,9 @@ class ModelBuilder {
   ModelBuilder& set_spin_radius(double radius);
   /// Gravitational acceleration, m/s^2, >= 0, along -y.
   ModelBuilder& set_gravity(double g);
+  double gravity() const { return gravity_; }
+  /// The bodies' masses summed (kg), as added so far.
+  double total_mass() const;
   /// The plane moves forwards at `speed` and turns at speed * curvature_gain * `coordinate`
   /// (TurningFrame): a skateboard's lean steering.
   ModelBuilder& set_turning_frame(const std::string& coordinate,

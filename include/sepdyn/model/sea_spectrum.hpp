@@ -70,4 +70,28 @@ MotionProfile wave_response(double amplitude,
                             double phase,
                             const ResponseTable& rao);
 
+/// The surface's slope d eta / dx (rad, small) at the point of sea_elevation, with the sea's own
+/// harmonics and phases, for deep-water waves travelling in +x (wave number k = w^2 / g):
+/// eta(x, t) = sum_i a_i cos(w_i t - k_i x + phi_i), so d eta / dx = sum_i a_i k_i sin(w_i t +
+/// phi_i) at x = 0.
+MotionProfile sea_slope(const SeaState& sea, double gravity);
+
+/// The slope under one regular wave A cos(w t + phase): A (w^2 / g) sin(w t + phase).
+MotionProfile wave_slope(double amplitude, double frequency, double phase, double gravity);
+
+/// The sea as a thin rectangular plate of length L centred on the point feels it (the
+/// Froude-Krylov loads): `elevation` is the heave force over rho g L B, the surface averaged
+/// along the plate, each harmonic of sea_elevation times sin(u) / u with u = k L / 2; `slope` is
+/// the pitch moment over rho g B L^3 / 12, each harmonic of sea_slope times
+/// 3 (sin u - u cos u) / u^3. Both are the point's as L -> 0; a wave as long as the plate
+/// (u = pi) lifts it not at all.
+struct SeaUnderPlate {
+  MotionProfile elevation, slope;
+};
+SeaUnderPlate sea_under_plate(const SeaState& sea, double length, double gravity);
+
+/// The same under one regular wave A cos(w t + phase).
+SeaUnderPlate wave_under_plate(
+    double amplitude, double frequency, double phase, double length, double gravity);
+
 }  // namespace sepdyn

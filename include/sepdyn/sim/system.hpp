@@ -9,12 +9,14 @@
 /// come from their profiles at time t.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sepdyn/contact/constrained_dynamics.hpp"
 #include "sepdyn/contact/mode_checks.hpp"
 #include "sepdyn/contact/out_of_plane.hpp"
 #include "sepdyn/control/controller.hpp"
+#include "sepdyn/model/motion_profile.hpp"
 
 namespace sepdyn {
 
@@ -33,6 +35,13 @@ struct SystemOptions {
   /// in-plane shear meets sqrt((mu_s N)^2 - lateral^2); a contact that would slip with a lateral
   /// share stops the run (a planar model cannot slide out of its plane).
   enum class FrictionCheck { InPlane, Total } friction_check = FrictionCheck::InPlane;
+  /// Signals of time recorded as columns of their own, after every other: the sea's elevation
+  /// and slope under a float (`wave.elevation`, `wave.slope`). They feed nothing back.
+  struct Signal {
+    std::string name, unit;
+    MotionProfile profile;
+  };
+  std::vector<Signal> recorded;
 };
 
 /// The work-energy account's entries in the state, after the servo integrals (with
@@ -189,6 +198,7 @@ class System {
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
+  std::vector<int> loaded_;  // dynamic coordinates with a constant load and no servo
   struct MapEntry {
     int coordinate, actuator;
     double gain;
