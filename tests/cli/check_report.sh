@@ -4,7 +4,8 @@
 # PNG and SVG exports that make images; an animation that advances and moves the plots' time
 # cursor; a world view that turns with the platform; no console errors; screenshots of each page
 # kind that are not blank; a sweep's heat map and scatter. For the report of `sepdyn analyze`, the
-# eigenvalue map and the basin map with the Lyapunov estimate drawn; for `sepdyn report` over
+# eigenvalue map and the basin map with the Lyapunov estimate drawn, and a root locus along a
+# parameter; for `sepdyn report` over
 # two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
 set -euo pipefail
@@ -64,15 +65,25 @@ expect '"fromAbove":true,"turns":true'
 printf '%s' "$selftest" | grep -o '"world":{"inked":[0-9.]*' | awk -F: '{ exit !($3 >= 0.005) }' \
   || { echo "FAIL: the world view is blank"; exit 1; }
 expect '"errors":\[\]'
-expect '"analysis":{"eigenvalues":0,"cells":0,"trace":0}'
+expect '"analysis":{"eigenvalues":0,"cells":0,"trace":0,"locus":0}'
 # the analysis report: two eigenvalues (case 1 has one minimal coordinate), 7 x 5 basin cells
 "$sepdyn" analyze -q -o "$work/analyze" --basin-x q.th1=-0.3:0.3:7 --basin-y qd.th1=-3:3:5 > /dev/null
 selftest=$(selftest_of "$work/analyze/report.html")
 echo "analysis self-test: $selftest"
 expect '"errors":\[\]'
-expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*}'
+expect '"analysis":{"eigenvalues":2,"cells":35,"trace":[1-9][0-9]*,"locus":0}'
 expect '"verdict":true'
 screenshot_check "$work/analyze/report.html" 0.03
+# the root locus along a parameter: a dot per eigenvalue per value (the skateboard's speed)
+"$sepdyn" analyze -q -o "$work/along" "$(dirname "$0")/../../examples/skateboard/critical-speed.yaml" \
+  --along model.parameters.speed=0:4:9 > /dev/null
+roots=$(/usr/bin/python3 -c 'import json, sys; print(sum(map(len, json.load(open(sys.argv[1]))["along"]["eigenvalues_real"])))' "$work/along/analysis.json")
+selftest=$(selftest_of "$work/along/report.html")
+echo "root locus self-test: $selftest"
+expect '"errors":\[\]'
+expect "\"locus\":$roots}"
+[ "$roots" -gt 0 ] || { echo "FAIL: the locus has no roots"; exit 1; }
+screenshot_check "$work/along/report.html" 0.03
 # a run with contact events lists them, one row each (and a header)
 "$sepdyn" run -q -o "$work/drop" "$(dirname "$0")/../../examples/separation/drop.yaml" > /dev/null
 events=$(/usr/bin/python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["events"]))' "$work/drop/summary.json")
