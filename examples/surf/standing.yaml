@@ -1,12 +1,13 @@
-# A surfer standing still on a floating board in an irregular sea (docs/surf.md): JONSWAP with
-# significant height 1 m and peak period 8 s (gamma 3.3). The board, 2.1 m long and 0.55 m wide,
+# A surfer standing still on a floating board in an irregular sea (docs/surf.md): significant
+# height 1 m and peak period 8 s, a swell: Pierson-Moskowitz (gamma 1, as DNV-RP-C205 gives for
+# Tp / sqrt(Hs) = 8). The board, 2.1 m long and 0.55 m wide,
 # floats on its waterplane: buoyancy restores its heave and pitch towards the surface under it,
 # with strip theory's added mass and a fifth of critical damping. The surfer is a rigid person
 # whose feet stand on the deck through friction: they hold while the deck's gravito-inertial
 # load leans less than atan(0.3 / 0.8) = 0.36 rad from its normal. The recorded `wave.elevation`
 # and `wave.slope` are the sea under the board.
 name: surf-standing
-description: "A rigid surfer on a floating board in a JONSWAP sea, Hs 1 m, Tp 8 s"
+description: "A rigid surfer on a floating board in a Pierson-Moskowitz sea, Hs 1 m, Tp 8 s"
 subsystems:
   - name: board
     # its frame at the centre of floatation, on the static waterline; the deck 5 cm above
@@ -16,7 +17,7 @@ subsystems:
         child: board
         coordinates: [xs, ys, ths]
         floats:
-          sea: {hs: 1, tp: 8, gamma: 3.3, components: 200, seed: 3}
+          sea: {hs: 1, tp: 8, gamma: 1, components: 200, seed: 3}
           length: 2.1
           beam: 0.55
   - name: surfer

@@ -1,7 +1,7 @@
 # The surfer of standing.yaml in a steeper sea (docs/surf.md): JONSWAP with significant height
 # 3 m and peak period 7 s, within JONSWAP's range (3.6 sqrt(Hs) < Tp < 5 sqrt(Hs)). The board
 # pitches and heaves hard enough to tip the surfer's gravito-inertial load past the front foot:
-# the back foot leaves the deck at 0.917 s, a real separation, and the surfer pivots on the front
+# the back foot leaves the deck at 0.920 s, a real separation, and the surfer pivots on the front
 # foot.
 name: surf-steep-sea
 description: "A steep sea, Hs 3 m, Tp 7 s, lifts the surfer's back foot off the board"

@@ -107,8 +107,13 @@ MotionSickness motion_sickness(const std::vector<double>& time,
   // the frequency from the zero up-crossings: whole periods between the first and the last
   double sum_w = 0.0, sum_abs = 0.0, first_up = 0.0, last_up = 0.0;
   int upcrossings = 0;
+  const std::size_t stride = (count + 499) / 500;
   for (std::size_t k = 0; k < count; ++k) {
     sum_w += aw[k] * aw[k];
+    if (k % stride == 0 || k + 1 == count) {
+      out.dose_time.push_back(time[0] + static_cast<double>(k) * h);
+      out.dose.push_back(std::sqrt(sum_w * h));
+    }
     sum_abs += std::abs(a[k]);
     if (k > 0 && a[k - 1] < 0.0 && a[k] >= 0.0) {
       const double t = (static_cast<double>(k) - a[k] / (a[k] - a[k - 1])) * h;

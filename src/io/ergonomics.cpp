@@ -6,20 +6,29 @@
 
 namespace sepdyn {
 
-nlohmann::json motion_sickness_json(const System& system, const Trajectory& trajectory) {
-  const Model& model = system.model();
+namespace {
+
+// the base's heave, or null
+const BaseCoordinate* base_heave(const Model& model) {
   const BaseCoordinate* heave = nullptr;
   for (const BaseCoordinate& b : model.base_coordinates()) {
     if (model.coordinates()[b.index].is_base && b.spec.axis == BaseAxis::Y) heave = &b;
   }
-  if (heave == nullptr || trajectory.num_rows() < 3) return nullptr;
+  return heave;
+}
+
+// the base's vertical acceleration at the samples: exact from a prescribed profile, by central
+// differences of the sampled rate for a dynamic one
+MotionSickness heave_motion_sickness(const Model& model,
+                                     const BaseCoordinate& heave,
+                                     const Trajectory& trajectory) {
   const std::vector<double> time = trajectory.series("time");
   std::vector<double> acceleration(time.size());
-  if (heave->spec.mode == BaseMode::Prescribed) {
+  if (heave.spec.mode == BaseMode::Prescribed) {
     for (std::size_t i = 0; i < time.size(); ++i)
-      acceleration[i] = heave->spec.profile.sample(time[i]).acceleration;
+      acceleration[i] = heave.spec.profile.sample(time[i]).acceleration;
   } else {
-    const std::vector<double> rate = trajectory.series(heave->name + "d");
+    const std::vector<double> rate = trajectory.series(heave.name + "d");
     const std::size_t n = time.size();
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 == n ? i : i + 1;
@@ -27,7 +36,16 @@ nlohmann::json motion_sickness_json(const System& system, const Trajectory& traj
       acceleration[i] = span > 0.0 ? (rate[hi] - rate[lo]) / span : 0.0;
     }
   }
-  const MotionSickness m = motion_sickness(time, acceleration, model.gravity());
+  return motion_sickness(time, acceleration, model.gravity());
+}
+
+}  // namespace
+
+nlohmann::json motion_sickness_json(const System& system, const Trajectory& trajectory) {
+  const Model& model = system.model();
+  const BaseCoordinate* heave = base_heave(model);
+  if (heave == nullptr || trajectory.num_rows() < 3) return nullptr;
+  const MotionSickness m = heave_motion_sickness(model, *heave, trajectory);
   return {{"coordinate", heave->name},
           {"exposure_s", m.exposure},
           {"weighted_rms_m_s2", m.weighted_rms},
@@ -71,6 +89,14 @@ nlohmann::json motion_induced_interruptions_json(const System& system,
            "(com_along - edge) / height for an edge of the stance (every base contact); an "
            "interruption is tipping_margin, the nearer of the two less the ratio, falling "
            "through zero"}};
+}
+
+nlohmann::json motion_sickness_dose_json(const System& system, const Trajectory& trajectory) {
+  const Model& model = system.model();
+  const BaseCoordinate* heave = base_heave(model);
+  if (heave == nullptr || trajectory.num_rows() < 3) return nullptr;
+  const MotionSickness m = heave_motion_sickness(model, *heave, trajectory);
+  return {{"time", m.dose_time}, {"msdv", m.dose}};
 }
 
 }  // namespace sepdyn

@@ -15,6 +15,7 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/contact/contact.hpp"
+#include "sepdyn/io/ergonomics.hpp"
 #include "sepdyn/io/report_animation.hpp"
 
 namespace sepdyn {
@@ -200,6 +201,11 @@ nlohmann::json make_report_data(const ScenarioFile& file,
                       {"energy_lost_J", e.energy_lost}});
   }
   d["event_table"] = detail;
+  // a deck's motion sickness dose as it builds, and its interruptions (docs/deck.md)
+  if (summary.contains("motion_sickness"))
+    d["motion_sickness_dose"] = motion_sickness_dose_json(*file.scenario.system, result.trajectory);
+  if (summary.contains("motion_induced_interruptions"))
+    d["interruption_times"] = summary["motion_induced_interruptions"]["times_s"];
 
   return d;
 }

@@ -56,6 +56,7 @@ void add_float(ModelBuilder& b, const FloatSpec& s) {
   heave.inertia = c.added_mass;
   heave.servo = {.gain = 1.0, .kp = c.heave_stiffness, .ki = 0.0, .kd = c.heave_damping};
   heave.load = c.buoyancy;
+  heave.push_only = true;  // the water lets a board that leaves it go
   b.drive_coordinate(s.heave, heave);
   BaseCoordinateSpec pitch;
   pitch.mode = BaseMode::Dynamic;

@@ -256,6 +256,7 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     const double ed = target.rate - ws.data.qd[s.coordinate];
     ws.servo[s.coordinate] =
         g.gain * (g.kp * e + g.ki * x[s.state] + g.kd * ed) + s.base->spec.load;
+    if (s.base->spec.push_only) ws.servo[s.coordinate] = std::max(ws.servo[s.coordinate], 0.0);
     ws.tau[s.coordinate] += ws.servo[s.coordinate];
     xdot[s.state] = e;
   }

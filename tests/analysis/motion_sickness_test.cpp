@@ -66,6 +66,21 @@ TEST(MotionSickness, APureSinusoidsDoseAndIncidenceAreTheirClosedForms) {
   EXPECT_NEAR(ohanlon_mccauley_incidence(2 * amplitude / kPi, 2 * kPi * f, g), 29.50, 0.05);
   EXPECT_NEAR(m.incidence_2h, ohanlon_mccauley_incidence(2 * amplitude / kPi, 2 * kPi * f, g),
               0.05);
+  // the dose as it builds: the closed form's sqrt(t) growth once the filter has settled (after
+  // 200 s, to 1 %), ending at the whole record's dose
+  ASSERT_LE(m.dose.size(), 501u);
+  ASSERT_EQ(m.dose.size(), m.dose_time.size());
+  EXPECT_EQ(m.dose.back(), m.msdv);
+  EXPECT_NEAR(m.dose_time.back(), duration, 1e-6);  // the resampled step h, summed
+  for (std::size_t k = 0; k < m.dose.size(); ++k) {
+    if (k > 0) {
+      EXPECT_GE(m.dose[k], m.dose[k - 1]);
+    }
+    if (m.dose_time[k] >= 200.0) {
+      EXPECT_NEAR(m.dose[k], gain * amplitude * std::sqrt(m.dose_time[k] / 2), 1e-2 * m.dose[k])
+          << m.dose_time[k];
+    }
+  }
 }
 
 TEST(MotionSickness, TheSummaryOfAHeavingDeckGivesTheSinusoidsDose) {

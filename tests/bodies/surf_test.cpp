@@ -63,9 +63,11 @@ std::complex<double> complex_amplitude(const Trajectory& tr,
 }
 
 TEST(Surf, UnderOneWaveTheBoardHeavesAndPitchesAsItsTransferFunctions) {
-  const double A = 0.2, w = 2.5, cz = 900.0, ct = 150.0;
+  // a wave small enough that the board never leaves the water (the linear range: the relative
+  // heave stays below the draft at rest, m g / k_z = 5 mm)
+  const double A = 0.002, w = 2.5, cz = 900.0, ct = 150.0;
   const ScenarioFile f =
-      parse_scenario(board_alone("wave: {amplitude: 0.2, frequency: 2.5}, heave_damping: 900, "
+      parse_scenario(board_alone("wave: {amplitude: 0.002, frequency: 2.5}, heave_damping: 900, "
                                  "pitch_damping: 150",
                                  40.0),
                      "board.yaml");
@@ -98,10 +100,27 @@ TEST(Surf, UnderOneWaveTheBoardHeavesAndPitchesAsItsTransferFunctions) {
   EXPECT_LT(std::abs(y - heave), 1e-6 * std::abs(heave)) << y << " vs " << heave;
   EXPECT_LT(std::abs(th - pitch), 1e-6 * std::abs(pitch)) << th << " vs " << pitch;
   // the recorded surface is the wave, and its slope
-  EXPECT_LT(std::abs(complex_amplitude(r.trajectory, "wave.elevation", w, from) - A), 1e-9);
-  EXPECT_LT(std::abs(complex_amplitude(r.trajectory, "wave.slope", w, from) - slope), 1e-9);
+  EXPECT_LT(std::abs(complex_amplitude(r.trajectory, "wave.elevation", w, from) - A), 1e-11);
+  EXPECT_LT(std::abs(complex_amplitude(r.trajectory, "wave.slope", w, from) - slope), 1e-11);
+  // and the water always held it: the linear range
+  for (double water : r.trajectory.series("ys.drive")) ASSERT_GT(water, 0.0);
   // nothing pushes the board along
   EXPECT_EQ(r.trajectory.series("xs").back(), 0.0);
+}
+
+TEST(Surf, TheWaterPushesTheBoardButNeverPullsItDown) {
+  // a 0.2 m wave lifts the lone 6 kg board (5 mm of draft) clear of the surface in each period:
+  // the linear buoyancy would pull it back; the water only lets it go
+  const SimulationResult r =
+      run(parse_scenario(board_alone("wave: {amplitude: 0.2, frequency: 2.5}", 10.0), "board.yaml")
+              .scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  int released = 0;
+  for (double water : r.trajectory.series("ys.drive")) {
+    ASSERT_GE(water, 0.0);
+    released += water == 0.0;
+  }
+  EXPECT_GT(released, 0);
 }
 
 TEST(Surf, TheWaterCarriesTheBoardAndItsRider) {
@@ -192,7 +211,11 @@ TEST(Surf, InTheSteepSeaTheBackFootLeavesAndTheRiderObeysNewtonThroughout) {
   const ContactEvent& first = r.events.front();
   EXPECT_EQ(first.contact, "back_foot");
   EXPECT_EQ(first.kind, EventKind::LiftOff);
-  EXPECT_NEAR(first.time, 0.9174, 1e-4);
+  // it leaves where its support has fallen to nothing, from a stance that held both feet
+  EXPECT_LT(std::abs(first.force[1]), 1e-6 * 75.0 * kG);
+  const std::vector<double> t = r.trajectory.series("time"),
+                            back = r.trajectory.series("back_foot.normal");
+  for (std::size_t k = 0; k < t.size() && t[k] < first.time - 0.05; ++k) EXPECT_GT(back[k], 0.0);
   EXPECT_LT(rider_balance_residual(r.trajectory), 1e-3);
   // and the standing surfer, both feet down for the whole record
   const SimulationResult s =

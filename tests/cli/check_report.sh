@@ -5,7 +5,7 @@
 # cursor; a world view that turns with the platform; no console errors; screenshots of each page
 # kind that are not blank; a sweep's heat map and scatter. For the report of `sepdyn analyze`, the
 # eigenvalue map and the basin map with the Lyapunov estimate drawn, and a root locus along a
-# parameter; for `sepdyn report` over
+# parameter; for a deck, the motion sickness dose and the interruptions; for `sepdyn report` over
 # two runs, every plot with both runs' series.
 #   check_report.sh SEPDYN CHROMIUM WORKDIR
 set -euo pipefail
@@ -84,6 +84,16 @@ expect '"errors":\[\]'
 expect "\"locus\":$roots}"
 [ "$roots" -gt 0 ] || { echo "FAIL: the locus has no roots"; exit 1; }
 screenshot_check "$work/along/report.html" 0.03
+# a deck's ergonomics: the motion sickness dose as it builds, and the tipping margin with every
+# interruption marked (sea state 5 tips the crew member once in the first minute)
+"$sepdyn" run -q -o "$work/ship" "$(dirname "$0")/../../examples/deck/ship-sea-state-5.yaml" \
+  --set simulation.end_time=60 > /dev/null
+interruptions=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["motion_induced_interruptions"]["count"])' "$work/ship/summary.json")
+selftest=$(selftest_of "$work/ship/report.html")
+echo "deck self-test: $selftest"
+expect '"errors":\[\]'
+expect "\"ergonomics\":{\"dose\":[1-9][0-9]*,\"interruptions\":$interruptions}"
+[ "$interruptions" -gt 0 ] || { echo "FAIL: the deck was meant to interrupt the crew member"; exit 1; }
 # a run with contact events lists them, one row each (and a header)
 "$sepdyn" run -q -o "$work/drop" "$(dirname "$0")/../../examples/separation/drop.yaml" > /dev/null
 events=$(/usr/bin/python3 -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["events"]))' "$work/drop/summary.json")

@@ -32,6 +32,9 @@ struct MotionSickness {
   double mean_abs_acceleration = 0.0;  ///< m/s^2, of the unweighted record
   double mean_frequency = 0.0;  ///< rad/s: 2 pi over the mean period between zero up-crossings
   double incidence_2h = 0.0;    ///< %, O'Hanlon and McCauley at those two
+  /// The dose as it builds, sqrt(integral from the start to t of a_w^2 dt), at `dose_time` (s):
+  /// at most about 500 evenly spaced times of the record, its end last (where it is `msdv`).
+  std::vector<double> dose_time, dose;
 };
 
 /// The record `acceleration` at `time` (s, increasing; resampled linearly onto its smallest

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The ergonomic outputs of a run on a moving deck, for summary.json (docs/deck.md).
+/// The ergonomic outputs of a run on a moving deck, for summary.json and the report
+/// (docs/deck.md).
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,10 @@ namespace sepdyn {
 /// when the base has no `y` coordinate. A prescribed `y` gives its acceleration from its profile
 /// exactly; a dynamic one from its sampled rate by central differences.
 nlohmann::json motion_sickness_json(const System& system, const Trajectory& trajectory);
+
+/// The dose as it builds over the run (MotionSickness::dose), for the report's figure:
+/// {"time": [...], "msdv": [...]}, or null as motion_sickness_json.
+nlohmann::json motion_sickness_dose_json(const System& system, const Trajectory& trajectory);
 
 /// Motion-induced interruptions by Graham's tipping criterion (the `tipping_margin` column,
 /// docs/deck.md): every time the margin falls through zero, by linear interpolation between

@@ -90,6 +90,9 @@ struct BaseCoordinateSpec {
   /// Dynamic only: a constant generalised force on the coordinate (N or N m), added to the
   /// servo's in the drive's load: a float's buoyancy at rest (docs/surf.md).
   double load = 0.0;
+  /// Dynamic only: the drive's load (servo and `load`) never pulls below zero: water pushes a
+  /// float up but cannot hold it down as it leaves the surface.
+  bool push_only = false;
 };
 
 /// Key of a base axis in scenario files: x, y, tilt, spin.
