@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/summary.hpp"
 #include "sepdyn/sim/simulate.hpp"
 #include "sepdyn/study/sweep.hpp"
 
@@ -43,6 +44,28 @@ void BM_RunAlone(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run(file.scenario).trajectory.num_rows());
 }
 BENCHMARK(BM_RunAlone)->Name("Sweep/case1_simulation_alone")->Unit(benchmark::kMillisecond);
+
+// the per-run overhead, part by part: the file read, parsed and built with one --set (what a
+// run did before the spec stage), the spec read from text once and built (the build alone), and
+// the summary of a finished run
+void BM_LoadAndBuild(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(load_scenario(kCase1, {"controller.kp=500"}).scenario.q0[0]);
+}
+BENCHMARK(BM_LoadAndBuild)->Name("Sweep/case1_read_parse_build")->Unit(benchmark::kMicrosecond);
+
+void BM_BuildFromSpec(benchmark::State& state) {
+  const ScenarioSpec spec = load_scenario_spec(kCase1, {"controller.kp=500"});
+  for (auto _ : state) benchmark::DoNotOptimize(build_scenario(spec).scenario.q0[0]);
+}
+BENCHMARK(BM_BuildFromSpec)->Name("Sweep/case1_build_from_spec")->Unit(benchmark::kMicrosecond);
+
+void BM_Summary(benchmark::State& state) {
+  const ScenarioFile file = load_scenario(kCase1);
+  const SimulationResult r = run(file.scenario);
+  for (auto _ : state) benchmark::DoNotOptimize(make_summary(file, r).size());
+}
+BENCHMARK(BM_Summary)->Name("Sweep/case1_summary")->Unit(benchmark::kMicrosecond);
 
 #ifdef SEPDYN_MPIRUN
 void BM_SweepOverMpi(benchmark::State& state) {

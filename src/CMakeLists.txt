@@ -65,6 +65,7 @@ add_library(sepdyn
   io/scenario_reader.cpp
   io/scenario_build.cpp
   io/scenario_file.cpp
+  io/run_metrics.cpp
   io/summary.cpp
   io/strategy.cpp
   io/report.cpp

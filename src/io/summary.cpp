@@ -9,6 +9,7 @@
 #include "sepdyn/common/json_number.hpp"
 #include "sepdyn/io/ergonomics.hpp"
 #include "sepdyn/io/report.hpp"
+#include "sepdyn/io/run_metrics.hpp"
 #include "sepdyn/io/strategy.hpp"
 
 namespace sepdyn {
@@ -159,29 +160,22 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   // contact loading
   nlohmann::json contacts;
   for (const Contact& c : system.contacts()) {
-    const auto shear = tr.series(c.spec.name + ".shear");
-    const auto normal = tr.series(c.spec.name + ".normal");
-    const auto mode = tr.series(c.spec.name + ".mode");
-    // the friction demand: |shear| / normal while stuck (sliding, the ratio is mu_k by law)
-    double min_normal = INFINITY, mu = 0.0;
-    bool stuck = false;
-    for (std::size_t r = 0; r < normal.size(); ++r) {
-      min_normal = std::min(min_normal, normal[r]);
-      if (normal[r] > 0.0 && mode[r] == static_cast<double>(ContactMode::Stuck)) {
-        mu = std::max(mu, std::abs(shear[r]) / normal[r]);
-        stuck = true;
-      }
-    }
-    contacts[c.spec.name] = {{"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
-                             {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
-                             {"support", c.surface == 0},
-                             {"min_normal_N", number_or_null(min_normal)},
-                             {"friction_needed", stuck ? nlohmann::json(mu) : nlohmann::json()},
-                             {"friction_available", c.spec.friction_static},
-                             {"loses_contact", min_normal <= 0.0}};
+    const ContactLoading loading = contact_loading(tr, c.spec.name);
+    const double min_normal = loading.min_normal;
+    contacts[c.spec.name] = {
+        {"body", model.bodies()[static_cast<std::size_t>(c.body)].name},
+        {"surface", model.bodies()[static_cast<std::size_t>(c.surface)].name},
+        {"support", c.surface == 0},
+        {"min_normal_N", number_or_null(min_normal)},
+        {"friction_needed",
+         loading.stuck ? nlohmann::json(loading.friction_needed) : nlohmann::json()},
+        {"friction_available", c.spec.friction_static},
+        {"loses_contact", min_normal <= 0.0}};
     if (model.has_spin()) {
       // the friction the resultant of the in-plane shear and the lateral load needs
       const auto lateral = tr.series(c.spec.name + ".lateral");
+      const auto shear = tr.series(c.spec.name + ".shear");
+      const auto normal = tr.series(c.spec.name + ".normal");
       double mu_total = 0.0, peak_lateral = 0.0;
       for (std::size_t r = 0; r < normal.size(); ++r) {
         peak_lateral = std::max(peak_lateral, std::abs(lateral[r]));
@@ -238,8 +232,7 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     s["motion_induced_interruptions"] = mii;
   // the work-energy account at the end, and the largest residual of the balance on the way
   if (system.account_offset() >= 0) {
-    double residual = 0.0;
-    for (const double r : tr.series("energy_residual")) residual = std::max(residual, std::abs(r));
+    const double residual = largest_energy_residual(tr);
     s["energy"] = {{"work_actuators_J", tr.at(last, "work_actuators")},
                    {"work_drive_J", tr.at(last, "work_drive")},
                    {"friction_dissipation_J", tr.at(last, "friction_dissipation")},

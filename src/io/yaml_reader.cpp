@@ -33,10 +33,15 @@ double evaluate_expression(const std::string& text, const std::string& field) {
   const double value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() && *end == '\0') return value;
   try {
-    mu::Parser p;
-    p.DefineConst("pi", M_PI);
-    p.DefineConst("e", M_E);
-    p.DefineFun("atan2", static_cast<double (*)(double, double)>(std::atan2));
+    // one parser a thread, its constants and functions defined once (a parser costs more to
+    // set up than to evaluate a short expression)
+    thread_local mu::Parser p = [] {
+      mu::Parser made;
+      made.DefineConst("pi", M_PI);
+      made.DefineConst("e", M_E);
+      made.DefineFun("atan2", static_cast<double (*)(double, double)>(std::atan2));
+      return made;
+    }();
     p.SetExpr(text);
     return p.Eval();
   } catch (const mu::Parser::exception_type& e) {
@@ -342,6 +347,17 @@ class DocumentCounter final : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// A line that starts with "---" or "...": the only way to a second document.
+bool has_document_marker(const std::string& text) {
+  for (std::size_t at = 0; at < text.size();) {
+    if (text.compare(at, 3, "---") == 0 || text.compare(at, 3, "...") == 0) return true;
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
 
 YAML::Node load_one_document(const std::string& text, const std::string& file) {
@@ -350,6 +366,9 @@ YAML::Node load_one_document(const std::string& text, const std::string& file) {
     // stray ',' (yaml-cpp issue #1040; found by fuzz/scenario_fuzzer). The parser is asked for
     // two documents at most.
     YAML::Node root = YAML::Load(text);
+    // a second document needs a marker line ("---" or "...") at the start of a line: without
+    // one the second parse, which costs as much as the first, is skipped
+    if (!has_document_marker(text)) return root;
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentCounter counter;

@@ -16,6 +16,7 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/csv.hpp"
+#include "sepdyn/io/run_metrics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
 
@@ -142,8 +143,11 @@ SweepRow sweep_run(const SweepSpec& spec,
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
   try {
-    ScenarioFile file = spec.file.empty() ? parse_scenario(spec.text, "<string>", sets)
-                                          : load_scenario(spec.file, sets);
+    // a file's text comes read once for the whole sweep (run_sweep_runs)
+    ScenarioFile file =
+        spec.file.empty() || !spec.text.empty()
+            ? parse_scenario(spec.text, spec.file.empty() ? "<string>" : spec.file, sets)
+            : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
     const SimulationResult r = run(file.scenario);
     row.wall_time = r.wall_time;
@@ -156,22 +160,20 @@ SweepRow sweep_run(const SweepSpec& spec,
       row.first_event_time = r.events.front().time;
       row.first_event = r.events.front().contact + " " + to_string(r.events.front().kind);
     }
-    const nlohmann::json summary = make_summary(file, r);
-    if (summary.contains("contacts")) {
-      for (const auto& [name, c] : summary["contacts"].items()) {
-        if (c.contains("min_normal_N") && c["min_normal_N"].is_number()) {
-          const double v = c["min_normal_N"].get<double>();
-          row.min_normal = std::isnan(row.min_normal) ? v : std::min(row.min_normal, v);
-        }
-        if (c.contains("friction_needed") && c["friction_needed"].is_number()) {
-          const double v = c["friction_needed"].get<double>();
-          row.friction_needed =
-              std::isnan(row.friction_needed) ? v : std::max(row.friction_needed, v);
-        }
-      }
+    // the row's figures straight from the trajectory: the whole summary only for a kept run
+    for (const Contact& c : file.scenario.system->contacts()) {
+      if (tr.num_rows() == 0) break;
+      const ContactLoading loading = contact_loading(tr, c.spec.name);
+      if (std::isfinite(loading.min_normal))
+        row.min_normal = std::isnan(row.min_normal) ? loading.min_normal
+                                                    : std::min(row.min_normal, loading.min_normal);
+      if (loading.stuck)
+        row.friction_needed = std::isnan(row.friction_needed)
+                                  ? loading.friction_needed
+                                  : std::max(row.friction_needed, loading.friction_needed);
     }
-    if (summary.contains("energy") && summary["energy"].contains("max_abs_residual_J"))
-      row.energy_residual = summary["energy"]["max_abs_residual_J"].get<double>();
+    if (file.scenario.system->account_offset() >= 0 && tr.num_rows() > 0)
+      row.energy_residual = largest_energy_residual(tr);
     for (std::size_t m = 0; m < spec.metrics.size() && tr.num_rows() > 0; ++m) {
       const std::vector<double> series = tr.series(spec.metrics[m].column);
       const std::string& stat = spec.metrics[m].statistic;
@@ -189,7 +191,7 @@ SweepRow sweep_run(const SweepSpec& spec,
           std::filesystem::path(spec.keep_folder) / ("run-" + std::to_string(index));
       std::filesystem::create_directories(dir);
       write_csv(tr, (dir / "timeseries.csv").string());
-      nlohmann::json kept = summary;
+      nlohmann::json kept = make_summary(file, r);
       kept["sweep_run"] = {{"run", index}, {"set", row.set}};
       write_summary(kept, (dir / "summary.json").string());
     }
@@ -230,9 +232,18 @@ std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
   return out;
 }
 
-std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
+std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
                                      const std::vector<std::size_t>& todo,
                                      const std::function<void(std::size_t)>& finished_one) {
+  // the file read once, not once a run (one that cannot be read: each run's row says so)
+  SweepSpec spec = given;
+  if (!spec.file.empty()) {
+    if (std::ifstream in(spec.file); in) {
+      std::stringstream text;
+      text << in.rdbuf();
+      spec.text = text.str();
+    }
+  }
   const std::vector<std::string> seed_paths = sweep_seed_paths(spec);
   std::vector<std::vector<std::size_t>> strata;
   if (spec.latin_hypercube) {

@@ -27,7 +27,8 @@ SweepMetric parse_sweep_metric(const std::string& field, const std::string& text
 
 struct SweepSpec {
   std::string file;                 ///< the scenario file
-  std::string text;                 ///< or, when `file` is empty, the scenario's YAML text
+  std::string text;                 ///< or, when `file` is empty, the scenario's YAML text (with a
+                                    ///< file: its text, read once for every run)
   std::vector<std::string> sets;    ///< --set overrides applied to every run
   std::vector<ParameterAxis> grid;  ///< the full grid of their values, first axis slowest
   /// Random axes, `samples` draws of each at every grid point (random_axis.hpp), from `seed`;
