@@ -104,3 +104,31 @@ TEST(Pump, TheBoardsTwoWheelsRollTogetherAndTheEnergyAccountCloses) {
 
 }  // namespace
 }  // namespace sepdyn
+
+namespace sepdyn {
+namespace {
+
+TEST(BipedRider, ThePaperBipedRightsItsTorsoAndTheBoardRollsAsMomentumSays) {
+  const ScenarioFile file =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/skateboard/biped-rider.yaml");
+  const SimulationResult r = run(file.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.events.empty()) << "both feet and both wheels stay down";
+  const Trajectory& tr = r.trajectory;
+  // every mass (deck 2, wheels 0.2 each, the biped 50 + 12 + 12) and the wheels' I / R^2
+  const double mass = 2.0 + 0.4 + 74.0, spin = 2 * 0.2 / 2;
+  double travel = 0.0;
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    const double board = tr.at(i, "xd") - tr.at(0, "xd");
+    EXPECT_NEAR(mass * (tr.at(i, "com_x") - tr.at(0, "com_x")) + spin * board, 0.0, 1e-7)
+        << tr.at(i, 0);
+    travel = std::max(travel, std::abs(board));
+    EXPECT_NEAR(tr.at(i, "energy_residual"), 0.0, 1e-6);
+  }
+  EXPECT_GT(travel, 0.005) << "the torso's swing drives the board through the feet";
+  // the hip PD has righted the torso
+  EXPECT_NEAR(tr.at(tr.num_rows() - 1, "rider/th1"), 0.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace sepdyn
