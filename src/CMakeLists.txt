@@ -30,6 +30,7 @@ add_library(sepdyn
   model/human.cpp
   model/skateboard.cpp
   model/floating_board.cpp
+  model/springboard.cpp
   model/sea_spectrum.cpp
   model/random_harmonics.cpp
   model/band_noise.cpp

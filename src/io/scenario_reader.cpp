@@ -15,6 +15,7 @@
 #include "sepdyn/model/human.hpp"
 #include "sepdyn/model/paper_biped.hpp"
 #include "sepdyn/model/skateboard.hpp"
+#include "sepdyn/model/springboard.hpp"
 
 namespace sepdyn {
 namespace {
@@ -166,6 +167,49 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
   return p;
 }
 
+// `springboard: {length, modulus, second_moment, mass | width, thickness, density,
+// damping_ratio}` on a root joint with y alone: the tip of a cantilever (docs/diving.md), its y
+// a dynamic drive with the first mode's stiffness, mass and damping, its angle turning with it
+BaseCoordinateSpec read_springboard(const Reader& j,
+                                    const std::string& x,
+                                    const std::string& y,
+                                    const std::string& angle,
+                                    AngleOptions& turning) {
+  if (y.empty() || !x.empty() || !angle.empty()) {
+    j.fail("springboard", "given",
+           "a springboard's tip moves along y alone: its joint names y and nothing else "
+           "(coordinates: {y: ...})");
+  }
+  if (const auto d = j.optional_child("drive"); d && d->has(y))
+    d->fail(y, "given", "the springboard drives it (give one of drive and springboard)");
+  const Reader r = j.child("springboard");
+  r.expect_keys({"length", "modulus", "second_moment", "mass", "width", "thickness", "density",
+                 "damping_ratio", "start"});
+  SpringboardSpec s;
+  s.length = r.number("length", s.length);
+  s.modulus = r.number("modulus");
+  const auto optional = [&r](const char* key) {
+    return r.has(key) ? std::optional<double>(r.number(key)) : std::nullopt;
+  };
+  s.second_moment = optional("second_moment");
+  s.mass = optional("mass");
+  s.width = optional("width");
+  s.thickness = optional("thickness");
+  s.density = optional("density");
+  s.damping_ratio = r.number("damping_ratio", 0.0);
+  const SpringboardEquivalent e =
+      located(r, "length", [&] { return springboard_equivalent(s, r.path()); });
+  turning.per_y = e.tip_slope;
+  BaseCoordinateSpec drive;
+  drive.mode = BaseMode::Dynamic;
+  drive.inertia = e.mass;
+  drive.stiffness = e.stiffness;
+  drive.damping = e.damping;
+  // the tip's start (m from the unloaded board, negative down): where it is pressed to
+  drive.profile = MotionProfile::constant(r.number("start", 0.0));
+  return drive;
+}
+
 // `floats: {sea | wave, length, beam, ...}` on a root joint: its y and angle float on the sea
 // (docs/surf.md); the drives are added when the whole model is known (the water carries it all).
 void read_float(const Reader& j, const std::string& y, const std::string& angle, ReadContext& ctx) {
@@ -238,7 +282,8 @@ void read_float(const Reader& j, const std::string& y, const std::string& angle,
 // none (`type: fixed`).
 void parse_joint(ModelBuilder& b, const Reader& j, ReadContext& ctx) {
   j.expect_keys({"type", "parent", "child", "parent_point", "child_point", "coordinate",
-                 "coordinates", "reference", "sense", "offset", "at", "drive", "floats"});
+                 "coordinates", "reference", "sense", "offset", "at", "drive", "floats",
+                 "springboard"});
   // `drive: {coordinate: {mode, ...}}`, for the coordinates this joint adds
   const auto add_drives = [&](const std::vector<std::string>& own) {
     const auto d = j.optional_child("drive");
@@ -295,7 +340,11 @@ void parse_joint(ModelBuilder& b, const Reader& j, ReadContext& ctx) {
   }
   const bool every = !x.empty() && !y.empty() && !a.empty();
   if (every && j.has("at")) j.fail("at", "given", "only a joint with fixed coordinates takes one");
-  b.add_planar(j.text("child"), x, y, a, child_point, angle, j.vector2("at", Vector2::Zero()));
+  AngleOptions turning = angle;
+  std::optional<BaseCoordinateSpec> spring;
+  if (j.has("springboard")) spring = read_springboard(j, x, y, a, turning);
+  b.add_planar(j.text("child"), x, y, a, child_point, turning, j.vector2("at", Vector2::Zero()));
+  if (spring) b.drive_coordinate(y, *spring);
   std::vector<std::string> own;
   for (const std::string* name : {&x, &y, &a})
     if (!name->empty()) own.push_back(*name);

@@ -362,6 +362,7 @@ Model ModelBuilder::build() const {
     body.com = spec.com;
     body.parent = index_of[j.parent];
     const int self = static_cast<int>(m.bodies_.size());
+    int ky = -1;  // the joint's own y coordinate, if it has one
     if (j.floating) {
       check_input(finite(j.fixed), f + ".at", str(j.fixed), "must be finite");
       // a fixed translation is a constant term where the coordinate's would be
@@ -371,8 +372,9 @@ Model ModelBuilder::build() const {
         if (j.planar && name->empty()) {
           body.origin_terms.push_back({0, direction * j.fixed[axis], -1, Vector2::Zero()});
         } else {
-          body.origin_terms.push_back(
-              {0, Vector2::Zero(), add_coordinate(*name, false, f + field), direction});
+          const int k = add_coordinate(*name, false, f + field);
+          if (axis == 1) ky = k;
+          body.origin_terms.push_back({0, Vector2::Zero(), k, direction});
         }
       }
     } else {
@@ -391,6 +393,14 @@ Model ModelBuilder::build() const {
       offset += angle_offsets[body.parent];
     }
     if (ka >= 0) terms[ka] += static_cast<double>(static_cast<int>(j.angle.sense));
+    if (j.angle.per_y != 0.0) {
+      check_input(std::isfinite(j.angle.per_y), f + ".angle_per_y", j.angle.per_y,
+                  "must be finite (rad/m)");
+      check_input(fixed_angle && ky >= 0, f + ".angle_per_y", j.angle.per_y,
+                  "only a root joint with a y coordinate and no angle of its own turns with "
+                  "its y");
+      terms[ky] += j.angle.per_y;
+    }
     angle_terms.push_back(terms);
     angle_offsets.push_back(offset);
     index_of[spec.name] = self;
@@ -403,6 +413,7 @@ Model ModelBuilder::build() const {
   m.num_body_coordinates_ = static_cast<int>(m.coordinates_.size());
   // the driven body coordinates, validated now, compiled after the base's
   std::vector<int> driven(m.coordinates_.size(), 0);  // 1 prescribed, 2 dynamic
+  std::vector<double> drive_inertia(m.coordinates_.size(), 0.0);
   for (const auto& [name, drive] : drives_) {
     const std::string f = "model.drive." + name;
     const int k = m.coordinate_index(name, f);
@@ -414,6 +425,7 @@ Model ModelBuilder::build() const {
       check_drive(drive, f);
     }
     driven[static_cast<std::size_t>(k)] = drive.mode == BaseMode::Prescribed ? 1 : 2;
+    if (drive.mode == BaseMode::Dynamic) drive_inertia[static_cast<std::size_t>(k)] = drive.inertia;
   }
   const auto integrated = [&driven](int k) {
     return k >= 0 && driven[static_cast<std::size_t>(k)] != 1;
@@ -430,14 +442,21 @@ Model ModelBuilder::build() const {
     }
     for (std::size_t b = 1; b < m.bodies_.size(); ++b) {
       if (root[b] != static_cast<int>(b)) continue;
-      bool moves = false;
+      // a massless tree whose every integrated coordinate carries a drive's inertia (a
+      // springboard's tip, its mass the bending mode's) has dynamics all the same
+      bool moves = false, carried = true;
+      const auto note = [&](int k) {
+        if (!integrated(k)) return;
+        moves = true;
+        carried = carried && drive_inertia[static_cast<std::size_t>(k)] > 0.0;
+      };
       for (std::size_t d = b; d < m.bodies_.size(); ++d) {
         if (root[d] != static_cast<int>(b)) continue;
-        for (const TranslationTerm& t : m.bodies_[d].origin_terms)
-          moves |= integrated(t.coordinate);
-        for (const auto& term : angle_terms[d]) moves |= integrated(term.first);
+        for (const TranslationTerm& t : m.bodies_[d].origin_terms) note(t.coordinate);
+        for (const auto& term : angle_terms[d]) note(term.first);
       }
-      check_input(!moves || weight[b] > 0.0, "model.bodies." + m.bodies_[b].name, "mass 0",
+      check_input(!moves || weight[b] > 0.0 || carried, "model.bodies." + m.bodies_[b].name,
+                  "mass 0",
                   "the subsystem rooted at " + m.bodies_[b].name +
                       " moves but has no mass or inertia (its mass matrix would be singular)");
     }

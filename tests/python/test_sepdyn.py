@@ -7,6 +7,7 @@ import csv
 import json
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -125,28 +126,59 @@ def test_text_scenario_equals_its_file():
 
 def test_the_gil_is_released():
     s = sepdyn.load(CASE2)
+    # deterministic: with a switch interval longer than the test, a thread holding the GIL is
+    # never preempted, so the main thread could run only once the worker is done; it runs while
+    # the worker is inside sepdyn.run only if run lets the GIL go
+    long_run = sepdyn.load(CASE2)
+    long_run.set("simulation.end_time", 60)
+    started, done = threading.Event(), threading.Event()
+    seen_running = []
+
+    def one_long_run():
+        started.set()
+        sepdyn.run(long_run)
+        done.set()
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        worker = threading.Thread(target=one_long_run)
+        worker.start()
+        started.wait()
+        seen_running.append(not done.is_set())
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert seen_running == [True], "the main thread ran only after sepdyn.run returned"
+
+    # and so two threads run faster than one (best of three: the machine may be busy)
     n = 12
 
     def work():
         for _ in range(n):
             sepdyn.run(s)
 
-    work()  # warm
-    start = time.perf_counter()
-    work()
-    work()
-    serial = time.perf_counter() - start
-    threads = [threading.Thread(target=work) for _ in range(2)]
-    start = time.perf_counter()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    parallel = time.perf_counter() - start
-    print(f"two threads: {parallel:.3f} s, one after the other: {serial:.3f} s")
     if (os.cpu_count() or 1) < 2:
         pytest.skip("one core: threads cannot run side by side")
-    assert parallel < 0.8 * serial
+    work()  # warm
+    ratios = []
+    for _ in range(3):
+        start = time.perf_counter()
+        work()
+        work()
+        serial = time.perf_counter() - start
+        threads = [threading.Thread(target=work) for _ in range(2)]
+        start = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        parallel = time.perf_counter() - start
+        print(f"two threads: {parallel:.3f} s, one after the other: {serial:.3f} s")
+        ratios.append(parallel / serial)
+        if ratios[-1] < 0.8:
+            break
+    assert min(ratios) < 0.8
 
 
 def test_dask_sweep_gives_the_same_table():

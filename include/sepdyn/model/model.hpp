@@ -52,6 +52,10 @@ struct AngleOptions {
   AngleSense sense = AngleSense::CounterClockwise;
   /// The body's angle (counter-clockwise, in its reference) when the coordinate is 0, rad.
   double offset = 0.0;
+  /// A root joint whose angle is not a coordinate of its own: the body turns by `per_y` rad per
+  /// metre of the joint's y coordinate (a springboard's tip, whose slope follows its deflection,
+  /// 3 / (2 l)). 0: the angle stays at `offset`.
+  double per_y = 0.0;
 };
 
 /// Which motion of the base a base coordinate describes.
