@@ -3,18 +3,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "sepdyn/common/check_positive.hpp"
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
 
 void check_float(const FloatSpec& s, const std::string& field) {
-  const auto positive = [&field](const char* name, double v, const char* unit) {
-    check_input(std::isfinite(v) && v > 0.0, field + "." + name, v,
-                std::string("must be finite and > 0 (") + unit + ")");
-  };
-  positive("length", s.length, "m");
-  positive("beam", s.beam, "m");
-  positive("density", s.density, "kg/m^3");
+  check_positive(field + ".length", s.length, "m");
+  check_positive(field + ".beam", s.beam, "m");
+  check_positive(field + ".density", s.density, "kg/m^3");
   const auto non_negative = [&field](const char* name, const std::optional<double>& v,
                                      const char* unit) {
     if (v)

@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "sepdyn/common/check_positive.hpp"
 #include "sepdyn/common/error.hpp"
 
 namespace sepdyn {
 
 SpringboardEquivalent springboard_equivalent(const SpringboardSpec& s, const std::string& field) {
-  const auto positive = [&field](const char* name, double v, const char* unit) {
-    check_input(std::isfinite(v) && v > 0.0, field + "." + name, v,
-                std::string("must be finite and > 0 (") + unit + ")");
-  };
-  positive("length", s.length, "m");
-  positive("modulus", s.modulus, "Pa");
+  check_positive(field + ".length", s.length, "m");
+  check_positive(field + ".modulus", s.modulus, "Pa");
   check_input(std::isfinite(s.damping_ratio) && s.damping_ratio >= 0.0, field + ".damping_ratio",
               s.damping_ratio, "must be finite and >= 0 (a fraction of critical)");
   const bool given = s.second_moment || s.mass;
@@ -25,8 +22,8 @@ SpringboardEquivalent springboard_equivalent(const SpringboardSpec& s, const std
   if (given) {
     check_input(s.second_moment && s.mass, field + (s.second_moment ? ".mass" : ".second_moment"),
                 "missing", "give both second_moment (m^4) and mass (kg)");
-    positive("second_moment", *s.second_moment, "m^4");
-    positive("mass", *s.mass, "kg");
+    check_positive(field + ".second_moment", *s.second_moment, "m^4");
+    check_positive(field + ".mass", *s.mass, "kg");
     e.second_moment = *s.second_moment;
     e.board_mass = *s.mass;
   } else {
@@ -34,8 +31,7 @@ SpringboardEquivalent springboard_equivalent(const SpringboardSpec& s, const std
                                   const char* unit) {
       check_input(v.has_value(), field + "." + name, "missing",
                   "a solid section needs width, thickness and density");
-      check_input(std::isfinite(*v) && *v > 0.0, field + "." + name, *v,
-                  std::string("must be finite and > 0 (") + unit + ")");
+      check_positive(field + "." + name, *v, unit);
     };
     present("width", s.width, "m");
     present("thickness", s.thickness, "m");

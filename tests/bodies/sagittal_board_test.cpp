@@ -6,7 +6,9 @@
 // - pump.yaml: the rider sways; with no rolling resistance nothing pushes the system along the
 //   ground but the wheels' spin inertia, so M dx_com + 2 (I_w / R^2) dx_board = 0 from rest;
 //   with it, the two wheels of the rigid board are held or roll together, and the work-energy
-//   account closes.
+//   account closes;
+// - biped-rider.yaml: the paper biped on the board rights its torso; the same momentum balance
+//   holds, and the energy account closes.
 
 #include <cmath>
 #include <string>
@@ -59,6 +61,19 @@ TEST(KickTurn, TheFrontWheelLiftsWhenTheCentreOfMassPassesOverTheRearContact) {
   EXPECT_LT(std::abs(slower.offset), std::abs(slow.offset) / 3.0);
 }
 
+// Nothing outside pushes along the ground but the wheels' spin inertia: M dx_com + 2 (I_w / R^2)
+// dx_board = 0 from rest at every sample (to 1e-7 kg m). Returns the board's largest travel.
+double board_travel_with_momentum_balanced(const Trajectory& tr, double mass, double spin) {
+  double travel = 0.0;
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    const double board = tr.at(i, "xd") - tr.at(0, "xd");
+    EXPECT_NEAR(mass * (tr.at(i, "com_x") - tr.at(0, "com_x")) + spin * board, 0.0, 1e-7)
+        << tr.at(i, 0);
+    travel = std::max(travel, std::abs(board));
+  }
+  return travel;
+}
+
 ScenarioFile pump(std::vector<std::string> sets = {}) {
   return load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/skateboard/pump.yaml", sets);
 }
@@ -71,14 +86,8 @@ TEST(Pump, WithoutRollingResistanceTheCentreOfMassStaysButForTheWheelsSpin) {
   const Trajectory& tr = r.trajectory;
   // every mass (deck 2, wheels 0.2 each, rider 75) and the wheels' I / R^2 = m_w / 2 each
   const double mass = 2.0 + 0.4 + 75.0, spin = 2 * 0.2 / 2;
-  double travel = 0.0;
-  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
-    const double board = tr.at(i, "xd") - tr.at(0, "xd");
-    EXPECT_NEAR(mass * (tr.at(i, "com_x") - tr.at(0, "com_x")) + spin * board, 0.0, 1e-7)
-        << tr.at(i, 0);
-    travel = std::max(travel, std::abs(board));
-  }
-  EXPECT_GT(travel, 0.01) << "the feet's shear drives the board";
+  EXPECT_GT(board_travel_with_momentum_balanced(tr, mass, spin), 0.01)
+      << "the feet's shear drives the board";
 }
 
 TEST(Pump, TheBoardsTwoWheelsRollTogetherAndTheEnergyAccountCloses) {
@@ -102,12 +111,6 @@ TEST(Pump, TheBoardsTwoWheelsRollTogetherAndTheEnergyAccountCloses) {
   EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-6);
 }
 
-}  // namespace
-}  // namespace sepdyn
-
-namespace sepdyn {
-namespace {
-
 TEST(BipedRider, ThePaperBipedRightsItsTorsoAndTheBoardRollsAsMomentumSays) {
   const ScenarioFile file =
       load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/skateboard/biped-rider.yaml");
@@ -117,15 +120,10 @@ TEST(BipedRider, ThePaperBipedRightsItsTorsoAndTheBoardRollsAsMomentumSays) {
   const Trajectory& tr = r.trajectory;
   // every mass (deck 2, wheels 0.2 each, the biped 50 + 12 + 12) and the wheels' I / R^2
   const double mass = 2.0 + 0.4 + 74.0, spin = 2 * 0.2 / 2;
-  double travel = 0.0;
-  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
-    const double board = tr.at(i, "xd") - tr.at(0, "xd");
-    EXPECT_NEAR(mass * (tr.at(i, "com_x") - tr.at(0, "com_x")) + spin * board, 0.0, 1e-7)
-        << tr.at(i, 0);
-    travel = std::max(travel, std::abs(board));
+  EXPECT_GT(board_travel_with_momentum_balanced(tr, mass, spin), 0.005)
+      << "the torso's swing drives the board through the feet";
+  for (std::size_t i = 0; i < tr.num_rows(); ++i)
     EXPECT_NEAR(tr.at(i, "energy_residual"), 0.0, 1e-6);
-  }
-  EXPECT_GT(travel, 0.005) << "the torso's swing drives the board through the feet";
   // the hip PD has righted the torso
   EXPECT_NEAR(tr.at(tr.num_rows() - 1, "rider/th1"), 0.0, 1e-3);
 }
