@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,14 @@ void BM_BuildFromSpec(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(build_scenario(spec).scenario.q0[0]);
 }
 BENCHMARK(BM_BuildFromSpec)->Name("Sweep/case1_build_from_spec")->Unit(benchmark::kMicrosecond);
+
+// what a sweep's worker does for each run: a copy of the document parsed once, read and built
+void BM_BuildFromParsed(benchmark::State& state) {
+  std::ifstream in(kCase1);
+  const ParsedScenario parsed(std::string(std::istreambuf_iterator<char>(in), {}), kCase1);
+  for (auto _ : state) benchmark::DoNotOptimize(parsed.build({"controller.kp=500"}).scenario.q0[0]);
+}
+BENCHMARK(BM_BuildFromParsed)->Name("Sweep/case1_build_from_parsed")->Unit(benchmark::kMicrosecond);
 
 void BM_Summary(benchmark::State& state) {
   const ScenarioFile file = load_scenario(kCase1);

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scenario_reading.hpp"
 #include "yaml_reader.hpp"
 
 #include "sepdyn/common/error.hpp"
@@ -58,6 +59,37 @@ std::string scenario_with_linear_feedback(const std::string& text,
              "# written by sepdyn analyze --design lqr: the scenario's controller plus an LQR\n"
              "# feedback designed on its linearisation about the equilibrium, starting there\n") +
          out.c_str() + "\n";
+}
+
+struct ParsedScenario::Document {
+  YAML::Node root;
+};
+
+ParsedScenario::ParsedScenario(std::string text, std::string source)
+    : text_(std::move(text)), source_(std::move(source)) {
+  try {
+    document_ = std::make_unique<Document>(Document{io::load_one_document(text_, source_)});
+  } catch (const InputError&) {
+    // each build reports it, from the text
+  }
+}
+
+ParsedScenario::ParsedScenario(const ParsedScenario& other)
+    : ParsedScenario(other.text_, other.source_) {}
+
+ParsedScenario::~ParsedScenario() = default;
+
+ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides) const {
+  if (document_) {
+    try {
+      ScenarioSpec spec =
+          io::read_scenario_document(YAML::Clone(document_->root), source_, overrides);
+      // the copy has no line numbers: a message or a warning comes from the text below
+      if (spec.warnings.empty()) return build_scenario(std::move(spec));
+    } catch (const InputError&) {
+    }
+  }
+  return parse_scenario(text_, source_, overrides);
 }
 
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides) {

@@ -892,7 +892,14 @@ void FieldSource::fail(const std::string& value, const std::string& rule) const 
 ScenarioSpec read_scenario_spec(const std::string& text,
                                 const std::string& source,
                                 const std::vector<std::string>& overrides) {
-  YAML::Node root_node = io::load_one_document(text, source);
+  return io::read_scenario_document(io::load_one_document(text, source), source, overrides);
+}
+
+namespace io {
+
+ScenarioSpec read_scenario_document(YAML::Node root_node,
+                                    const std::string& source,
+                                    const std::vector<std::string>& overrides) {
   if (!root_node.IsMap())
     throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
   auto origins = std::make_shared<io::OverrideOrigins>();
@@ -934,6 +941,8 @@ ScenarioSpec read_scenario_spec(const std::string& text,
   spec.warnings = ctx.warnings;
   return spec;
 }
+
+}  // namespace io
 
 ScenarioSpec load_scenario_spec(const std::string& path,
                                 const std::vector<std::string>& overrides) {

@@ -11,11 +11,17 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/contact/contact.hpp"
+#include "sepdyn/io/scenario_spec.hpp"
 #include "sepdyn/model/floating_board.hpp"
 #include "sepdyn/model/motion_profile.hpp"
 #include "sepdyn/model/sea_spectrum.hpp"
 
 namespace sepdyn::io {
+
+// read_scenario_spec of a parsed document (the overrides are applied to it)
+ScenarioSpec read_scenario_document(YAML::Node root,
+                                    const std::string& source,
+                                    const std::vector<std::string>& overrides);
 
 // What reading a scenario collects beside its fields.
 struct ReadContext {

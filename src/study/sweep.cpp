@@ -11,6 +11,7 @@
 #include <limits>
 #include <sstream>
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -122,6 +123,7 @@ void collect_seed_paths(const nlohmann::json& j,
 }
 
 SweepRow sweep_run(const SweepSpec& spec,
+                   const ParsedScenario* parsed,
                    std::size_t index,
                    const std::vector<std::vector<std::size_t>>& strata,
                    const std::vector<std::string>& seed_paths) {
@@ -143,11 +145,9 @@ SweepRow sweep_run(const SweepSpec& spec,
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
   try {
-    // a file's text comes read once for the whole sweep (run_sweep_runs)
-    ScenarioFile file =
-        spec.file.empty() || !spec.text.empty()
-            ? parse_scenario(spec.text, spec.file.empty() ? "<string>" : spec.file, sets)
-            : load_scenario(spec.file, sets);
+    // the text read and parsed once a worker (run_sweep_runs); a file that cannot be read
+    // says so in every row
+    ScenarioFile file = parsed ? parsed->build(sets) : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
     const SimulationResult r = run(file.scenario);
     row.wall_time = r.wall_time;
@@ -250,6 +250,10 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
     for (std::size_t r = 0; r < spec.random.size(); ++r)
       strata.push_back(latin_strata(r, spec.samples, spec.seed));
   }
+  // each worker parses the text once, then reads a copy of the document for each of its runs
+  const bool readable = spec.file.empty() || !spec.text.empty();
+  oneapi::tbb::enumerable_thread_specific<ParsedScenario> parsed(
+      spec.text, spec.file.empty() ? "<string>" : spec.file);
   std::vector<SweepRow> rows(todo.size());
   std::vector<char> finished(todo.size(), 0);
   const int threads = spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency();
@@ -261,7 +265,8 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, todo[k], strata, seed_paths);
+            rows[k] =
+                sweep_run(spec, readable ? &parsed.local() : nullptr, todo[k], strata, seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             if (finished_one) finished_one(todo[k]);

@@ -124,5 +124,35 @@ TEST(ScenarioSpec, ANameOnlyTheModelKnowsIsRejectedAtItsLineWhenBuilt) {
                             "coordinate starts on its profile")));
 }
 
+TEST(ScenarioSpec, AParsedTextBuildsAsParsingItAgainWould) {
+  // a sweep's worker parses once and builds each run from a copy of the document
+  std::ifstream in(example("paper/case1.yaml"));
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  const ParsedScenario parsed(text, example("paper/case1.yaml"));
+  for (const char* kp : {"controller.kp=300", "controller.kp=700"}) {
+    const std::vector<std::string> sets = {kp, "simulation.end_time=1"};
+    const ScenarioFile copy = parsed.build(sets),
+                       fresh = parse_scenario(text, example("paper/case1.yaml"), sets);
+    EXPECT_EQ(copy.resolved, fresh.resolved);
+    EXPECT_EQ(largest_difference(run(copy.scenario).trajectory, run(fresh.scenario).trajectory),
+              0.0);
+  }
+  // the overrides of one build do not stay in the document for the next
+  EXPECT_EQ(parsed.build({}).resolved["controller"]["kp"], 400);
+  // a rejected value is located at its line, or at the argument, as parse_scenario does
+  const std::string bad =
+      "model: {builtin: paper-biped}\n"
+      "simulation:\n"
+      "  rtol: -1\n";
+  EXPECT_THAT([&] { ParsedScenario(bad, "s.yaml").build({}); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("s.yaml:3: simulation.rtol")));
+  EXPECT_THAT([&] { parsed.build({"simulation.atol=0"}); },
+              ::testing::ThrowsMessage<InputError>(
+                  HasSubstr("--set 'simulation.atol=0': simulation.atol = 0")));
+  // text that is not YAML: every build says so
+  EXPECT_THAT([&] { ParsedScenario("a: [1,", "t.yaml").build({}); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("t.yaml")));
+}
+
 }  // namespace
 }  // namespace sepdyn

@@ -4,6 +4,7 @@
 /// the simulation and the outputs of one run. Documented field by field in docs/scenarios.md.
 /// A file is read into a ScenarioSpec (scenario_spec.hpp), then built.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,25 @@ std::string scenario_with_linear_feedback(const std::string& text,
                                           const Eigen::MatrixXd& kp,
                                           const Eigen::MatrixXd& kd,
                                           const Eigen::VectorXd& reference);
+
+/// A scenario's text parsed once, for many runs that differ only in their overrides (a
+/// sweep's rows): build(overrides) reads a copy of the parsed document instead of parsing the
+/// text again, and gives what parse_scenario(text, source, overrides) gives. A copy carries no
+/// line numbers (yaml-cpp's Clone drops them), so a run whose input is rejected is read again
+/// from the text, and its message names the file and line as parse_scenario's does. One per
+/// thread: reading a yaml-cpp document is not thread-safe.
+class ParsedScenario {
+ public:
+  ParsedScenario(std::string text, std::string source);
+  ParsedScenario(const ParsedScenario& other);
+  ~ParsedScenario();
+  ScenarioFile build(const std::vector<std::string>& overrides) const;
+
+ private:
+  struct Document;
+  std::string text_, source_;
+  std::unique_ptr<Document> document_;  // null when the text does not parse
+};
 
 /// Reads and parses a scenario file; relative table paths are resolved against its folder.
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
