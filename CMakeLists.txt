@@ -8,6 +8,7 @@ option(SEPDYN_BUILD_TESTS "Build the test suite" ON)
 option(SEPDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(SEPDYN_PYTHON "Build the Python package (pybind11, Debian's /usr/bin/python3) when found" ON)
 option(SEPDYN_MPI "Build sweeps over MPI ranks (OpenMPI) when found" ON)
+option(SEPDYN_STATIC_DEPS "Link the executable with the static archives of its C and Fortran libraries" ON)
 option(SEPDYN_FUZZ "Build the libFuzzer target fuzz/scenario_fuzzer (clang; implies SEPDYN_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

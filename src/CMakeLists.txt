@@ -22,7 +22,7 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
   COMMENT "Embedding the report template and uPlot")
 
-add_library(sepdyn
+add_library(sepdyn_objects OBJECT
   common/error.cpp
   model/motion_profile.cpp
   model/model.cpp
@@ -96,9 +96,53 @@ add_library(sepdyn
   study/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
-target_include_directories(sepdyn PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
-target_link_libraries(sepdyn
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE sepdyn_options SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp PkgConfig::MUPARSER ${SLICOT_LIBRARY} TBB::tbb)
+set(SEPDYN_SHARED_DEPS SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared yaml-cpp
+    PkgConfig::MUPARSER ${SLICOT_LIBRARY} TBB::tbb)
+target_include_directories(sepdyn_objects PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(sepdyn_objects PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                     PRIVATE sepdyn_options ${SEPDYN_SHARED_DEPS})
+
+# The library, twice from the same objects: `sepdyn` with the shared libraries (the tests, the
+# benchmarks, the Python module) and `sepdyn_standalone` for the executable, with the C and
+# Fortran libraries that have Debian static archives (SUNDIALS, yaml-cpp, SLICOT, LAPACK, BLAS,
+# gfortran) linked in: fewer objects for the loader to map and bind, and direct calls into the
+# solvers (bench/RESULTS.md has the times). The C++ libraries (oneTBB, muparser) stay shared, and
+# so does libstdc++, which they need anyway.
+function(sepdyn_library name)
+  add_library(${name} STATIC $<TARGET_OBJECTS:sepdyn_objects>)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                PRIVATE sepdyn_options ${ARGN})
+endfunction()
+sepdyn_library(sepdyn ${SEPDYN_SHARED_DEPS})
+
+set(SEPDYN_STANDALONE_DEPS ${SEPDYN_SHARED_DEPS})
+if(SEPDYN_STATIC_DEPS AND NOT SEPDYN_SANITIZE)
+  find_library(YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+  find_library(SLICOT_ARCHIVE NAMES libslicot.a)
+  find_library(LAPACK_ARCHIVE NAMES liblapack.a)
+  find_library(BLAS_ARCHIVE NAMES libblas.a)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libgfortran.a
+                  OUTPUT_VARIABLE GFORTRAN_ARCHIVE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libquadmath.a
+                  OUTPUT_VARIABLE QUADMATH_ARCHIVE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(TARGET SUNDIALS::cvode_static AND YAML_CPP_ARCHIVE AND SLICOT_ARCHIVE AND LAPACK_ARCHIVE
+     AND BLAS_ARCHIVE)
+    # gfortran's archive comes with gfortran (not a dependency of ours): else its shared library
+    set(fortran gfortran quadmath)
+    if(IS_ABSOLUTE "${GFORTRAN_ARCHIVE}" AND IS_ABSOLUTE "${QUADMATH_ARCHIVE}")
+      set(fortran ${GFORTRAN_ARCHIVE} ${QUADMATH_ARCHIVE})
+    endif()
+    set(SEPDYN_STANDALONE_DEPS
+        SUNDIALS::cvode_static SUNDIALS::arkode_static SUNDIALS::nvecserial_static
+        SUNDIALS::sunmatrixdense_static SUNDIALS::sunnonlinsolfixedpoint_static ${YAML_CPP_ARCHIVE}
+        PkgConfig::MUPARSER ${SLICOT_ARCHIVE} ${LAPACK_ARCHIVE} ${BLAS_ARCHIVE} ${fortran} m
+        TBB::tbb)
+  else()
+    message(STATUS "static archives of SUNDIALS, yaml-cpp, SLICOT, LAPACK or BLAS not found: "
+                   "the executable links their shared libraries")
+  endif()
+endif()
+sepdyn_library(sepdyn_standalone ${SEPDYN_STANDALONE_DEPS})

@@ -9,7 +9,7 @@ add_executable(sepdyn_cli main.cpp command_support.cpp run_command.cpp compare_c
   analyze_command.cpp sweep_command.cpp report_command.cpp study_command.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 set_target_properties(sepdyn_cli PROPERTIES OUTPUT_NAME sepdyn)
 target_include_directories(sepdyn_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sepdyn_cli PRIVATE sepdyn sepdyn_options CLI11::CLI11)
+target_link_libraries(sepdyn_cli PRIVATE sepdyn_standalone sepdyn_options CLI11::CLI11)
 target_compile_definitions(sepdyn_cli PRIVATE SEPDYN_VERSION_TEXT="${PROJECT_VERSION}")
 # sweeps over MPI ranks (OpenMPI), when found; on by default (SEPDYN_MPI). The MPI calls are a
 # plugin beside the executable, loaded only by a sweep started as ranks (mpi_transport.hpp)

@@ -185,11 +185,10 @@ void write_overlay_report(const std::vector<RunFolder>& runs, const std::string&
     columns += columns_text(runs[i].trajectory);
   }
   columns += ']';
-  const std::string page = render_report(
-      make_overlay_data(runs), "overlay of " + std::to_string(runs.size()) + " runs", columns);
+  const nlohmann::json data = make_overlay_data(runs);
   std::ofstream out(path);
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  out << page;
+  write_report_page(out, data, "overlay of " + std::to_string(runs.size()) + " runs", columns);
   if (!out.flush()) throw InputError("output file '" + path + "': write failed");
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <future>
 #include <limits>
+#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -42,21 +43,24 @@ std::vector<std::size_t> plotted_rows(std::size_t rows) {
 
 namespace {
 
-// RFC 4648 base64 of bytes
+// RFC 4648 base64 of bytes, appended to out (sized once: a character at a time would check the
+// capacity of out four times for every three bytes)
 void append_base64(const std::vector<unsigned char>& bytes, std::string& out) {
   static constexpr char kDigits[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::size_t at = out.size();
+  out.resize(at + (bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 3 <= bytes.size(); i += 3) {
     const std::uint32_t v = (bytes[i] << 16) | (bytes[i + 1] << 8) | bytes[i + 2];
-    for (const int shift : {18, 12, 6, 0}) out += kDigits[(v >> shift) & 63];
+    for (const int shift : {18, 12, 6, 0}) out[at++] = kDigits[(v >> shift) & 63];
   }
   if (const std::size_t rest = bytes.size() - i; rest > 0) {
     const std::uint32_t v = (bytes[i] << 16) | (rest > 1 ? bytes[i + 1] << 8 : 0);
-    out += kDigits[(v >> 18) & 63];
-    out += kDigits[(v >> 12) & 63];
-    out += rest > 1 ? kDigits[(v >> 6) & 63] : '=';
-    out += '=';
+    out[at++] = kDigits[(v >> 18) & 63];
+    out[at++] = kDigits[(v >> 12) & 63];
+    out[at++] = rest > 1 ? kDigits[(v >> 6) & 63] : '=';
+    out[at++] = '=';
   }
 }
 
@@ -73,6 +77,7 @@ float plotted(double v) {
 std::string columns_text(const Trajectory& trajectory) {
   const std::vector<std::size_t> rows = plotted_rows(trajectory.num_rows());
   std::string out = "{";
+  out.reserve(trajectory.num_columns() * (rows.size() * 8 / 3 + 80));
   std::vector<unsigned char> bytes;
   std::vector<float> column(rows.size());
   char number[32];
@@ -103,15 +108,16 @@ std::string columns_text(const Trajectory& trajectory) {
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
-    bytes.clear();
-    for (const float v : column) {
+    bytes.resize(2 * column.size());
+    const double scale = hi > lo ? kLevels / (static_cast<double>(hi) - lo) : 0.0;
+    for (std::size_t i = 0; i < column.size(); ++i) {
+      const float v = column[i];
+      // the level rounded half up (v - lo >= 0)
       const std::uint16_t k =
           std::isnan(v) ? kNotFinite
-          : hi > lo     ? static_cast<std::uint16_t>(std::lround(
-                              static_cast<double>(v - lo) / static_cast<double>(hi - lo) * kLevels))
-                        : 0;
-      bytes.push_back(static_cast<unsigned char>(k & 0xff));
-      bytes.push_back(static_cast<unsigned char>(k >> 8));
+                        : static_cast<std::uint16_t>((static_cast<double>(v) - lo) * scale + 0.5);
+      bytes[2 * i] = static_cast<unsigned char>(k & 0xff);
+      bytes[2 * i + 1] = static_cast<unsigned char>(k >> 8);
     }
     out += "{\"min\":";
     out.append(number,
@@ -242,45 +248,72 @@ std::string escape_html(const std::string& text) {
 
 }  // namespace
 
-std::string render_report(const nlohmann::json& data,
-                          const std::string& title,
-                          const std::string& columns,
-                          const std::string& animation) {
-  // keep "</script>" inside strings from closing the script element
-  const auto script_safe = [](std::string json) {
-    for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
-      json.replace(at, 2, "<\\/");
-    return json;
+namespace {
+
+// text inside a script element: "</" (as in "</script>") written as "<\/", which a script reads
+// the same
+void write_script_safe(std::ostream& out, std::string_view text) {
+  for (std::size_t from = 0;;) {
+    const std::size_t at = text.find("</", from);
+    if (at == std::string_view::npos) {
+      out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
+      return;
+    }
+    out.write(text.data() + from, static_cast<std::streamsize>(at - from));
+    out.write("<\\/", 3);
+    from = at + 2;
+  }
+}
+
+}  // namespace
+
+void write_report_page(std::ostream& out,
+                       const nlohmann::json& data,
+                       const std::string& title,
+                       const std::string& columns,
+                       const std::string& animation) {
+  const std::string heading = escape_html(title), json = data.dump();
+  // the template's markers in the order they appear, each replaced once, the page written
+  // piece by piece: the template, uPlot and the data are not copied into one string first
+  struct Marker {
+    std::string_view name, text;
+    bool script;  // inside a script element
   };
-  const std::string css = report_assets::kUplotCss, js = report_assets::kUplotJs;
-  const std::string heading = escape_html(title), json = script_safe(data.dump()),
-                    table = script_safe(columns), frames = script_safe(animation);
-  // the template's markers in the order they appear, each replaced once: the page is appended
-  // piece by piece (replacing in place would move the rest of it once per marker)
-  std::vector<std::pair<std::string_view, const std::string*>> markers = {
-      {"@TITLE@", &heading},          {"/*UPLOT_CSS*/", &css},
-      {"/*UPLOT_JS*/", &js},          {"/*SEPDYN_DATA*/", &json},
-      {"/*SEPDYN_COLUMNS*/", &table}, {"/*SEPDYN_ANIMATION*/", &frames}};
+  const Marker markers[] = {{"@TITLE@", heading, false},
+                            {"/*UPLOT_CSS*/", report_assets::kUplotCss, false},
+                            {"/*UPLOT_JS*/", report_assets::kUplotJs, false},
+                            {"/*SEPDYN_DATA*/", json, true},
+                            {"/*SEPDYN_COLUMNS*/", columns, true},
+                            {"/*SEPDYN_ANIMATION*/", animation, true}};
   const std::string_view page_template = report_assets::kTemplate;
   std::vector<std::pair<std::size_t, std::size_t>> at;  // (position in the template, marker)
-  for (std::size_t m = 0; m < markers.size(); ++m) {
-    const std::size_t position = page_template.find(markers[m].first);
+  for (std::size_t m = 0; m < std::size(markers); ++m) {
+    const std::size_t position = page_template.find(markers[m].name);
     SEPDYN_DEMAND(position != std::string_view::npos);
     at.emplace_back(position, m);
   }
   std::sort(at.begin(), at.end());
-  std::string page;
-  std::size_t size = page_template.size();
-  for (const auto& [marker, text] : markers) size += text->size();
-  page.reserve(size);
   std::size_t from = 0;
   for (const auto& [position, m] : at) {
-    page.append(page_template.substr(from, position - from));
-    page.append(*markers[m].second);
-    from = position + markers[m].first.size();
+    out.write(page_template.data() + from, static_cast<std::streamsize>(position - from));
+    const Marker& marker = markers[m];
+    if (marker.script) {
+      write_script_safe(out, marker.text);
+    } else {
+      out.write(marker.text.data(), static_cast<std::streamsize>(marker.text.size()));
+    }
+    from = position + marker.name.size();
   }
-  page.append(page_template.substr(from));
-  return page;
+  out.write(page_template.data() + from, static_cast<std::streamsize>(page_template.size() - from));
+}
+
+std::string render_report(const nlohmann::json& data,
+                          const std::string& title,
+                          const std::string& columns,
+                          const std::string& animation) {
+  std::ostringstream page;
+  write_report_page(page, data, title, columns, animation);
+  return page.str();
 }
 
 void write_report(const ScenarioFile& file,
@@ -296,7 +329,8 @@ void write_report(const ScenarioFile& file,
   nlohmann::json data = make_report_data(file, result, summary);
   data.update(extra);
   const std::string animation = animation_text(*file.scenario.system, result.trajectory);
-  out << render_report(data, file.scenario.name, columns.get(), animation);
+  write_report_page(out, data, file.scenario.name, columns.get(), animation);
+  if (!out.flush()) throw InputError("output file '" + path + "': write failed");
 }
 
 }  // namespace sepdyn

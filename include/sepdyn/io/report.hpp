@@ -5,6 +5,7 @@
 /// time; an animation of the body on the platform with force arrows at the contacts and a time
 /// slider; and a summary table.
 
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -35,8 +36,16 @@ constexpr std::size_t kMaxPlottedRows = 20000;
 /// null, "rows": count}. The page decodes them; timeseries.csv keeps every value exactly.
 std::string columns_text(const Trajectory& trajectory);
 
-/// The whole page as text; `columns` is columns_text's (or "{}"), `animation` animation_text's
-/// (report_animation.hpp), or "null" for a page without one (an overlay of runs).
+/// Writes the whole page to `out`; `columns` is columns_text's (or "{}"), `animation`
+/// animation_text's (report_animation.hpp), or "null" for a page without one (an overlay of
+/// runs).
+void write_report_page(std::ostream& out,
+                       const nlohmann::json& data,
+                       const std::string& title,
+                       const std::string& columns = "{}",
+                       const std::string& animation = "null");
+
+/// The whole page as text (write_report_page's).
 std::string render_report(const nlohmann::json& data,
                           const std::string& title,
                           const std::string& columns = "{}",
