@@ -16,6 +16,10 @@ namespace sepdyn {
 namespace {
 
 constexpr std::size_t kBlockBytes = 1 << 16;
+constexpr std::size_t kMaxRowColumns = 256;  // formatted in one piece on the stack
+// rows the run hands the writer at a time: a lock and a copy per sample cost the run more
+// than the table's formatting on the writer's core (which writes whole blocks anyway)
+constexpr std::size_t kRowsPerHandOver = 32;
 
 void append_header(const Trajectory& trajectory, std::string& out) {
   const auto& names = trajectory.names();
@@ -26,16 +30,38 @@ void append_header(const Trajectory& trajectory, std::string& out) {
   out += '\n';
 }
 
-// the shortest text that reads back to the same double (at most 24 characters)
-void append_row(const Trajectory& trajectory, std::size_t row, std::string& out) {
-  char text[32];
-  for (std::size_t c = 0; c < trajectory.num_columns(); ++c) {
-    if (c) out += ',';
-    const auto r = std::to_chars(text, text + sizeof text, trajectory.at(row, c));
+// a row's characters at most: each value's shortest text (at most 24) and its separator
+constexpr std::size_t max_row_chars(std::size_t columns) {
+  return 25 * columns + 1;
+}
+
+// A row of values as text, written at `out` (max_row_chars(columns) free), each the shortest
+// that reads back to the same double; returns the end. Formatted straight into the buffer: an
+// append per value was most of the table's time.
+char* format_row(const double* values, std::size_t columns, char* out) {
+  for (std::size_t c = 0; c < columns; ++c) {
+    if (c) *out++ = ',';
+    const auto r = std::to_chars(out, out + 24, values[c]);
     SEPDYN_DEMAND(r.ec == std::errc());
-    out.append(text, r.ptr);
+    out = r.ptr;
   }
-  out += '\n';
+  *out++ = '\n';
+  return out;
+}
+
+void append_row(const Trajectory& trajectory, std::size_t row, std::string& out) {
+  char text[max_row_chars(kMaxRowColumns)];
+  const std::size_t columns = trajectory.num_columns();
+  if (columns > kMaxRowColumns) {
+    for (std::size_t c = 0; c < columns; c += kMaxRowColumns) {  // a very wide table
+      const std::size_t n = std::min(kMaxRowColumns, columns - c);
+      char* end = format_row(trajectory.row_data(row) + c, n, text);
+      end[-1] = c + n < columns ? ',' : '\n';
+      out.append(text, end);
+    }
+    return;
+  }
+  out.append(text, format_row(trajectory.row_data(row), columns, text));
 }
 
 }  // namespace
@@ -65,6 +91,10 @@ CsvStream::~CsvStream() {
 }
 
 void CsvStream::append_new_rows(const Trajectory& trajectory) {
+  if (trajectory.num_rows() >= rows_queued_ + kRowsPerHandOver) append_remaining_rows(trajectory);
+}
+
+void CsvStream::append_remaining_rows(const Trajectory& trajectory) {
   const std::size_t rows = trajectory.num_rows();
   if (rows <= rows_queued_) return;
   {
@@ -83,9 +113,10 @@ void CsvStream::append_new_rows(const Trajectory& trajectory) {
 
 void CsvStream::write_rows() {
   std::vector<double> values;
-  std::string block;
-  block.reserve(2 * kBlockBytes);
-  char text[32];
+  // a block and one more row: whole rows only reach the disk, so a run killed outright leaves
+  // no half row
+  std::vector<char> block(kBlockBytes + max_row_chars(columns_));
+  std::size_t used = 0;
   for (bool last = false; !last;) {
     {
       std::unique_lock lock(mutex_);
@@ -93,20 +124,18 @@ void CsvStream::write_rows() {
       values.swap(queue_);
       last = closing_;  // nothing is queued after close(): this batch is the last
     }
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const auto r = std::to_chars(text, text + sizeof text, values[i]);
-      block.append(text, r.ptr);
-      block += (i + 1) % columns_ == 0 ? '\n' : ',';
-      // whole rows only reach the disk: a run killed outright leaves no half row
-      if ((i + 1) % columns_ == 0 && block.size() >= kBlockBytes) {
-        out_.write(block.data(), static_cast<std::streamsize>(block.size()));
+    for (std::size_t i = 0; i + columns_ <= values.size(); i += columns_) {
+      used = static_cast<std::size_t>(format_row(values.data() + i, columns_, block.data() + used) -
+                                      block.data());
+      if (used >= kBlockBytes) {
+        out_.write(block.data(), static_cast<std::streamsize>(used));
         out_.flush();
-        block.clear();
+        used = 0;
       }
     }
     values.clear();
   }
-  out_.write(block.data(), static_cast<std::streamsize>(block.size()));
+  out_.write(block.data(), static_cast<std::streamsize>(used));
   out_.flush();
   failed_ = !out_;
 }

@@ -110,7 +110,7 @@ std::vector<std::string> write_outputs(const ScenarioFile& file,
     }
     if (csv) {
       SEPDYN_DEMAND(csv->path() == csv_path);
-      csv->append_new_rows(result.trajectory);
+      csv->append_remaining_rows(result.trajectory);
     }
     const nlohmann::json summary = make_summary(file, result);
     if (file.outputs.report) write_report(file, result, summary, report_path, report_extra);

@@ -83,6 +83,10 @@ TEST(Csv, AStreamWritesWholeRowsToDiskBeforeItIsClosed) {
     if (i % 100 == 0) csv.append_new_rows(tr);
   }
   csv.append_new_rows(tr);
+  // a row too few to be handed over at a sample is handed over before the close
+  tr.add_row({10.0, 0.5});
+  csv.append_new_rows(tr);
+  csv.append_remaining_rows(tr);
   // the rows are written on the stream's own thread: on disk soon, before the stream is closed
   for (int wait = 0; wait < 500 && std::filesystem::file_size(path) <= 65536u; ++wait)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -97,8 +101,10 @@ TEST(Csv, AStreamWritesWholeRowsToDiskBeforeItIsClosed) {
   std::ifstream in(path);
   std::string line;
   int rows = -1;
-  while (std::getline(in, line)) ++rows;
-  EXPECT_EQ(rows, 10000);
+  std::string last;
+  for (; std::getline(in, line); ++rows) last = line;
+  EXPECT_EQ(rows, 10001);
+  EXPECT_EQ(last, "10,0.5");
   std::filesystem::remove(path);
 }
 

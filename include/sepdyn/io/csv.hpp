@@ -29,8 +29,11 @@ class CsvStream {
   ~CsvStream();
   CsvStream(const CsvStream&) = delete;
   CsvStream& operator=(const CsvStream&) = delete;
-  /// Queues the rows of `trajectory` not queued yet (the trajectory only grows).
+  /// Queues the rows of `trajectory` not queued yet (the trajectory only grows), once there are
+  /// a few of them: a run calls this at every sample.
   void append_new_rows(const Trajectory& trajectory);
+  /// Queues every row not queued yet (before close()).
+  void append_remaining_rows(const Trajectory& trajectory);
   /// Writes every queued row and closes the file; throws InputError if a write failed.
   void close();
   const std::string& path() const { return path_; }
