@@ -5,7 +5,7 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   DEPENDS ${SEPDYN_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   COMMENT "Embedding the example scenarios")
-add_executable(sepdyn_cli main.cpp command_support.cpp run_command.cpp compare_command.cpp
+add_executable(sepdyn_cli main.cpp heap_pages.cpp command_support.cpp run_command.cpp compare_command.cpp
   analyze_command.cpp sweep_command.cpp report_command.cpp study_command.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 set_target_properties(sepdyn_cli PROPERTIES OUTPUT_NAME sepdyn)
 target_include_directories(sepdyn_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,11 +6,13 @@
 #include "builtin_scenarios.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "heap_pages.hpp"
 #include <CLI/CLI.hpp>
 
 #include "sepdyn/common/error.hpp"
 
 int main(int argc, char** argv) {
+  cli::prefer_huge_heap_pages();
   CLI::App app{"sepdyn: dynamics of separable coupled rigid-body systems"};
   app.require_subcommand(1);
   std::string file;
