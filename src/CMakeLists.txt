@@ -72,6 +72,7 @@ add_library(sepdyn_objects OBJECT
   io/report.cpp
   io/report_animation.cpp
   io/sweep_report.cpp
+  io/page_template.cpp
   io/overlay_report.cpp
   io/study_file.cpp
   io/run_outputs.cpp

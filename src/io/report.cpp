@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "page_template.hpp"
 #include "report_assets.hpp"
 
 #include "sepdyn/common/error.hpp"
@@ -248,63 +249,19 @@ std::string escape_html(const std::string& text) {
 
 }  // namespace
 
-namespace {
-
-// text inside a script element: "</" (as in "</script>") written as "<\/", which a script reads
-// the same
-void write_script_safe(std::ostream& out, std::string_view text) {
-  for (std::size_t from = 0;;) {
-    const std::size_t at = text.find("</", from);
-    if (at == std::string_view::npos) {
-      out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
-      return;
-    }
-    out.write(text.data() + from, static_cast<std::streamsize>(at - from));
-    out.write("<\\/", 3);
-    from = at + 2;
-  }
-}
-
-}  // namespace
-
 void write_report_page(std::ostream& out,
                        const nlohmann::json& data,
                        const std::string& title,
                        const std::string& columns,
                        const std::string& animation) {
   const std::string heading = escape_html(title), json = data.dump();
-  // the template's markers in the order they appear, each replaced once, the page written
-  // piece by piece: the template, uPlot and the data are not copied into one string first
-  struct Marker {
-    std::string_view name, text;
-    bool script;  // inside a script element
-  };
-  const Marker markers[] = {{"@TITLE@", heading, false},
-                            {"/*UPLOT_CSS*/", report_assets::kUplotCss, false},
-                            {"/*UPLOT_JS*/", report_assets::kUplotJs, false},
-                            {"/*SEPDYN_DATA*/", json, true},
-                            {"/*SEPDYN_COLUMNS*/", columns, true},
-                            {"/*SEPDYN_ANIMATION*/", animation, true}};
-  const std::string_view page_template = report_assets::kTemplate;
-  std::vector<std::pair<std::size_t, std::size_t>> at;  // (position in the template, marker)
-  for (std::size_t m = 0; m < std::size(markers); ++m) {
-    const std::size_t position = page_template.find(markers[m].name);
-    SEPDYN_DEMAND(position != std::string_view::npos);
-    at.emplace_back(position, m);
-  }
-  std::sort(at.begin(), at.end());
-  std::size_t from = 0;
-  for (const auto& [position, m] : at) {
-    out.write(page_template.data() + from, static_cast<std::streamsize>(position - from));
-    const Marker& marker = markers[m];
-    if (marker.script) {
-      write_script_safe(out, marker.text);
-    } else {
-      out.write(marker.text.data(), static_cast<std::streamsize>(marker.text.size()));
-    }
-    from = position + marker.name.size();
-  }
-  out.write(page_template.data() + from, static_cast<std::streamsize>(page_template.size() - from));
+  io::write_page(out, report_assets::kTemplate,
+                 {{"@TITLE@", heading, false},
+                  {"/*UPLOT_CSS*/", report_assets::kUplotCss, false},
+                  {"/*UPLOT_JS*/", report_assets::kUplotJs, false},
+                  {"/*SEPDYN_DATA*/", json, true},
+                  {"/*SEPDYN_COLUMNS*/", columns, true},
+                  {"/*SEPDYN_ANIMATION*/", animation, true}});
 }
 
 std::string render_report(const nlohmann::json& data,

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "page_template.hpp"
 #include "report_assets.hpp"
 #include <nlohmann/json.hpp>
 
@@ -25,12 +26,6 @@ double number(const std::string& text) {
   double v = NAN;
   const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
   return r.ec == std::errc() && r.ptr == text.data() + text.size() ? v : NAN;
-}
-
-std::string replace_once(std::string page, const std::string& marker, const std::string& text) {
-  const std::size_t at = page.find(marker);
-  SEPDYN_DEMAND(at != std::string::npos);
-  return page.replace(at, marker.size(), text);
 }
 
 }  // namespace
@@ -74,17 +69,14 @@ void write_sweep_report(const std::string& folder) {
                          {"metrics", metrics},
                          {"columns", columns},
                          {"heat_map", heat_map}};
-  std::string text = data.dump();
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");  // "</script>" in a message must not close the page's script
-  std::string page = report_assets::kSweepTemplate;
-  page = replace_once(page, "/*UPLOT_CSS*/", report_assets::kUplotCss);
-  page = replace_once(page, "/*UPLOT_JS*/", report_assets::kUplotJs);
-  page = replace_once(page, "/*SWEEP_DATA*/", text);
+  const std::string text = data.dump();
   const std::string path = (dir / "report.html").string();
   std::ofstream out(path);
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  out << page;
+  io::write_page(out, report_assets::kSweepTemplate,
+                 {{"/*UPLOT_CSS*/", report_assets::kUplotCss, false},
+                  {"/*UPLOT_JS*/", report_assets::kUplotJs, false},
+                  {"/*SWEEP_DATA*/", text, true}});
   if (!out.flush()) throw InputError("output file '" + path + "': write failed");
 }
 

@@ -278,6 +278,10 @@ simulation: {end_time: 0.1}
   const std::string page = render_report(nlohmann::json::object(), "</title><script>x</script>");
   EXPECT_NE(page.find("&lt;/title&gt;&lt;script&gt;x&lt;/script&gt;"), std::string::npos);
   EXPECT_EQ(page.find("<script>x</script>"), std::string::npos);
+  // and text in its data cannot close the page's script
+  const std::string data_page = render_report({{"note", "</script><b>"}}, "t");
+  EXPECT_NE(data_page.find(R"("note":"<\/script><b>")"), std::string::npos);
+  EXPECT_EQ(data_page.find("</script><b>"), std::string::npos);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -14,6 +15,7 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/io/sweep_report.hpp"
 
 namespace sepdyn {
 namespace {
@@ -200,6 +202,27 @@ TEST(Sweep, FixedSeedsKeepTheScenariosOwnSea) {
   spec.fixed_seeds = false;
   spec.sets.push_back("base.y.profile.seed=3");
   EXPECT_TRUE(sweep_seed_paths(spec).empty());
+}
+
+// the page carries the table's values, and a message's markup stays text inside its script
+TEST(SweepReport, TheTablesValuesAreOnThePageAndAMessagesMarkupIsInert) {
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_sweep_report_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "sweep.csv") << "run,controller.kp,status,message,min_normal_N\n"
+                                   << "0,300,ok,,12.5\n"
+                                   << "1,700,failed,</script><b>x</b>,\n";
+  std::ofstream(dir / "sweep.json")
+      << R"({"file": "case.yaml", "grid": [{"path": "controller.kp"}]})";
+  write_sweep_report(dir.string());
+  std::ifstream in(dir / "report.html");
+  const std::string page(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(page.find(R"("controller.kp":[300.0,700.0])"), std::string::npos);
+  EXPECT_NE(page.find(R"("min_normal_N":[12.5,null])"), std::string::npos);
+  EXPECT_NE(page.find(R"(<\/script><b>x<\/b>)"), std::string::npos);
+  EXPECT_EQ(page.find("</script><b>"), std::string::npos);
+  for (const char* marker : {"/*UPLOT_CSS*/", "/*UPLOT_JS*/", "/*SWEEP_DATA*/"})
+    EXPECT_EQ(page.find(marker), std::string::npos) << marker;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
