@@ -15,24 +15,52 @@ namespace {
 
 constexpr std::size_t kMaxFrames = 250;
 
-// JSON text appended piece by piece; numbers rounded to 1 / `scale` print short (+ 0.0: no "-0")
+// JSON text appended piece by piece. A number is rounded to `decimals` places and printed from
+// its integer count of those places: the value to_chars would print for the rounded double (its
+// nearest), at a fraction of the cost; no "-0".
 class Text {
  public:
   explicit Text(std::string& out) : out_(out) {}
-  void number(double v, double scale) {
+  void number(double v, int decimals) {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3,  1e4,  1e5, 1e6,
+                                        1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
+    static constexpr long long kIntPow10[] = {
+        1,        10,        100,        1000,        10000,        100000,       1000000,
+        10000000, 100000000, 1000000000, 10000000000, 100000000000, 1000000000000};
     if (!std::isfinite(v)) {
       out_ += "null";
       return;
     }
-    const double rounded = std::round(v * scale) / scale + 0.0;
-    char text[32];
-    out_.append(text, std::to_chars(text, text + sizeof text, rounded).ptr);
+    const auto d = static_cast<std::size_t>(decimals);
+    const double count = std::round(v * kPow10[d]);
+    char text[40];
+    if (!(std::abs(count) < 1e15)) {  // beyond the exact integers' digits: the shortest form
+      out_.append(text, std::to_chars(text, text + sizeof text, count / kPow10[d] + 0.0).ptr);
+      return;
+    }
+    long long k = static_cast<long long>(count);
+    if (k < 0) {
+      out_ += '-';
+      k = -k;
+    }
+    out_.append(text, std::to_chars(text, text + sizeof text, k / kIntPow10[d]).ptr);
+    long long fraction = k % kIntPow10[d];
+    if (fraction == 0) return;
+    std::size_t places = d;
+    while (fraction % 10 == 0) {  // trailing zeros dropped
+      fraction /= 10;
+      --places;
+    }
+    char* const end = text + places;
+    for (char* c = end; c != text; fraction /= 10) *--c = static_cast<char>('0' + fraction % 10);
+    out_ += '.';
+    out_.append(text, end);
   }
-  void point(const Vector2& p, double scale = 1e3) {
+  void point(const Vector2& p, int decimals = 3) {
     out_ += '[';
-    number(p.x(), scale);
+    number(p.x(), decimals);
     out_ += ',';
-    number(p.y(), scale);
+    number(p.y(), decimals);
     out_ += ']';
   }
   void raw(std::string_view s) { out_ += s; }
@@ -88,7 +116,7 @@ std::string animation_text(const System& system, const Trajectory& tr) {
         s.raw(",");
         s.point(end);
         s.raw(",");
-        s.number(static_cast<double>(body), 1.0);
+        s.number(static_cast<double>(body), 0);
         s.raw("]");
         xmin = std::min({xmin, origin.x(), end.x()});
         xmax = std::max({xmax, origin.x(), end.x()});
@@ -118,29 +146,29 @@ std::string animation_text(const System& system, const Trajectory& tr) {
       f.raw("[");
       f.point(at);
       f.raw(",");
-      f.point(force, 1e1);
+      f.point(force, 1);
       f.raw("]");
     }
     f.raw("]");
     t.separator(first);
-    t.number(tr.at(r, 0), 1e9);
+    t.number(tr.at(r, 0), 9);
     if (first) t0 = tr.at(r, 0);
     t1 = tr.at(r, 0);
     // the whole centre of mass, and the centre of pressure on the surface (null: separated)
     m.separator(first);
     m.point(in_base(Vector2(tr.at(r, com_x), tr.at(r, com_y))));
     p.separator(first);
-    p.number(has_cop ? tr.at(r, cop_x) : NAN, 1e4);
+    p.number(has_cop ? tr.at(r, cop_x) : NAN, 4);
     // the base's pose in the plane of motion, and the plane's spin about the vertical axis
     b.separator(first);
     b.raw("[");
-    b.number(o.x(), 1e3);
+    b.number(o.x(), 3);
     b.raw(",");
-    b.number(o.y(), 1e3);
+    b.number(o.y(), 3);
     b.raw(",");
-    b.number(std::atan2(R(1, 0), R(0, 0)), 1e5);
+    b.number(std::atan2(R(1, 0), R(0, 0)), 5);
     b.raw(",");
-    b.number(model.has_spin() ? q[model.spin_index()] : NAN, 1e5);
+    b.number(model.has_spin() ? q[model.spin_index()] : NAN, 5);
     b.raw("]");
   }
   const double width = std::max(1.0, xmax - xmin), height = std::max(1.0, ymax);
@@ -166,15 +194,15 @@ std::string animation_text(const System& system, const Trajectory& tr) {
     o.raw(nlohmann::json(model.bodies()[k].name).dump());
   }
   o.raw("],\"centre\":[");
-  o.number(std::isfinite(xmin) ? 0.5 * (xmin + xmax) : 0.0, 1e6);
+  o.number(std::isfinite(xmin) ? 0.5 * (xmin + xmax) : 0.0, 6);
   o.raw(",0],\"scale\":");
-  o.number(std::min(500.0 / (width + 1.0), 300.0 / (height + 0.3)), 1e6);
+  o.number(std::min(500.0 / (width + 1.0), 300.0 / (height + 0.3)), 6);
   o.raw(",\"force_scale\":");  // the largest force: half the height
-  o.number(fmax > 0.0 ? 0.5 * height / fmax : 0.0, 1e12);
+  o.number(fmax > 0.0 ? 0.5 * height / fmax : 0.0, 12);
   o.raw(",\"frame_interval\":");
-  o.number(frames > 1 ? (t1 - t0) / static_cast<double>(frames - 1) : 0.05, 1e9);
+  o.number(frames > 1 ? (t1 - t0) / static_cast<double>(frames - 1) : 0.05, 9);
   o.raw(",\"spin_radius\":");
-  o.number(model.spin_radius(), 1e6);
+  o.number(model.spin_radius(), 6);
   o.raw("}");
   return out;
 }

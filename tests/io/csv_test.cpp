@@ -20,6 +20,8 @@
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/report.hpp"
+#include "sepdyn/io/report_animation.hpp"
+#include "sepdyn/sim/paper_cases.hpp"
 
 namespace sepdyn {
 namespace {
@@ -198,6 +200,29 @@ TEST(ReportColumns, SixteenBitLevelsConstantsAndABoundedRowCount) {
   EXPECT_LE(cut.size(), kMaxPlottedRows + 1);
   EXPECT_GE(cut.size(), kMaxPlottedRows / 2);
   EXPECT_EQ(cut.back(), static_cast<double>(rows - 1)) << "the last row";
+}
+
+// the animation's numbers are the recorded values rounded to their stated places (time to 1e-9
+// s, angles to 1e-5 rad, forces to 0.1 N), exactly as the page reads them, and never "-0"
+TEST(ReportAnimation, ItsNumbersAreTheRecordedValuesRounded) {
+  Scenario s = paper_double_support_case(2);
+  s.simulation.end_time = 1.0;
+  const SimulationResult r = run(s);
+  const std::string text = animation_text(*s.system, r.trajectory);
+  EXPECT_EQ(text.find("-0,"), std::string::npos);
+  EXPECT_EQ(text.find("-0]"), std::string::npos);
+  const nlohmann::json a = nlohmann::json::parse(text);
+  const Trajectory& tr = r.trajectory;
+  ASSERT_EQ(a["time"].size(), tr.num_rows()) << "101 samples: every one a frame";
+  const auto rounded = [](double v, double scale) { return std::round(v * scale) / scale + 0.0; };
+  const std::size_t beta = tr.column("beta"), normal = tr.column("foot2.normal");
+  for (std::size_t k = 0; k < tr.num_rows(); ++k) {
+    EXPECT_EQ(a["time"][k].get<double>(), rounded(tr.at(k, 0), 1e9)) << k;
+    EXPECT_EQ(a["base"][k][3].get<double>(), rounded(tr.at(k, beta), 1e5)) << k;
+    // foot2's surface is level: its force's vertical component is the normal force
+    EXPECT_EQ(a["forces"][k][0][1][1].get<double>(), rounded(tr.at(k, normal), 1e1)) << k;
+  }
+  EXPECT_GT(a["base"][50][3].get<double>(), 0.0) << "the platform has turned";
 }
 
 }  // namespace
