@@ -3,6 +3,7 @@
 
 #include "sepdyn/io/csv.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -50,7 +51,13 @@ TEST(Csv, EveryNumberReadsBackToTheSameDouble) {
                            std::numeric_limits<double>::max(),
                            -0.0,
                            314.80000000000024,
-                           123456789.123456789};
+                           123456789.123456789,
+                           0.0,
+                           3.0,
+                           99999.0,
+                           100000.0,
+                           1e6,
+                           2.5};
   Trajectory tr = two_columns();
   for (const double v : values) tr.add_row({v, -v});
   std::ostringstream out;
@@ -69,6 +76,10 @@ TEST(Csv, EveryNumberReadsBackToTheSameDouble) {
     const double minus = -v;
     EXPECT_EQ(std::memcmp(&b, &minus, sizeof b), 0) << fields[1];
     EXPECT_LE(fields[0].size(), 24u) << "the shortest form, not 17 digits of noise";
+    // to_chars's text, whole numbers too (written from their integer): 1e+05, not 100000
+    char text[32];
+    EXPECT_EQ(fields[0], std::string(text, std::to_chars(text, text + sizeof text, v).ptr));
+    EXPECT_EQ(fields[1], std::string(text, std::to_chars(text, text + sizeof text, -v).ptr));
   }
 }
 
