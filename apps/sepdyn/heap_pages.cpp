@@ -21,14 +21,14 @@
 
 namespace cli {
 
-void prefer_huge_heap_pages() {
+void prefer_huge_heap_pages([[maybe_unused]] bool one_heap) {
 #ifdef SEPDYN_HUGE_HEAP_PAGES
   constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
   constexpr std::uintptr_t kSmallPage = 4096;
   constexpr int kHeapReserve = 8 << 20;  // the brk heap grows by this much at a time
-  // one heap for every thread, grown and never given back, and large blocks taken from it
-  // rather than mapped one by one: so every block lands in the pages advised below
-  mallopt(M_ARENA_MAX, 1);
+  // the heap grown and never given back, and large blocks taken from it rather than mapped one
+  // by one: so every block lands in the pages advised below
+  if (one_heap) mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, kHeapReserve);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 
 #include "builtin_scenarios.hpp"
 #include "command_support.hpp"
@@ -12,7 +13,9 @@
 #include "sepdyn/common/error.hpp"
 
 int main(int argc, char** argv) {
-  cli::prefer_huge_heap_pages();
+  // a sweep's and a chart's workers allocate as they go: each keeps a heap of its own
+  const std::string_view subcommand = argc > 1 ? argv[1] : "";
+  cli::prefer_huge_heap_pages(/*one_heap=*/subcommand != "sweep" && subcommand != "analyze");
   CLI::App app{"sepdyn: dynamics of separable coupled rigid-body systems"};
   app.require_subcommand(1);
   std::string file;
