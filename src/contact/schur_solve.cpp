@@ -189,21 +189,30 @@ SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out
 // corner, T / N, and a box on a tilting plane slips as a whole, at tan(phi) = mu, not corner by
 // corner. Returns false when a null direction would move the system (not internal forces: the
 // motion itself is not unique).
-bool split_shear_by_normals(ConstrainedData& out, bool decomposed = false) {
-  const int rows = out.num_rows;
-  // the null space: of S itself when symmetric (decomposed already by the least-norm solve),
-  // else of S'S (the same right null space)
-  if (out.symmetric) {
-    if (!decomposed) out.schur_eigen.compute(out.schur);
-  } else {
-    out.schur_eigen.compute(out.schur.transpose() * out.schur);
-  }
-  if (out.schur_eigen.info() != Eigen::Success) return false;
+// The dimension k of S's null space, from schur_eigen holding S (symmetric) or S'S: its
+// eigenvalues ascend, and the first k eigenvectors span it. (S'S's null eigenvalues come out at
+// its round-off, as S's do: one threshold for both.)
+int null_dimension(const ConstrainedData& out) {
   const auto& values = out.schur_eigen.eigenvalues();
   const double largest = values.cwiseAbs().maxCoeff();
-  // (S'S's null eigenvalues come out at its round-off, as S's do: one threshold for both)
-  int k = 0;  // the eigenvalues ascend: the first k span the null space
-  while (k < rows && std::abs(values[k]) <= kRedundantPivot * largest) ++k;
+  int k = 0;
+  while (k < out.num_rows && std::abs(values[k]) <= kRedundantPivot * largest) ++k;
+  return k;
+}
+
+bool split_shear_by_normals(ConstrainedData& out, bool decomposed = false) {
+  const int rows = out.num_rows;
+  // the null space: of S itself when symmetric, else of S'S (the same right null space); when
+  // `decomposed`, the least-norm solve has decomposed it already
+  if (!decomposed) {
+    if (out.symmetric) {
+      out.schur_eigen.compute(out.schur);
+    } else {
+      out.schur_eigen.compute(out.schur.transpose() * out.schur);
+    }
+  }
+  if (out.schur_eigen.info() != Eigen::Success) return false;
+  const int k = null_dimension(out);
   if (k == 0) return true;
   const auto null = out.schur_eigen.eigenvectors().leftCols(k);
   // internal forces only: W' z = 0, so M^-1 W' z = 0 (to round-off against the forces' effect)
@@ -246,6 +255,19 @@ bool least_norm_symmetric(ConstrainedData& out) {
         std::abs(values[i]) > kRedundantPivot * largest ? coefficients[i] / values[i] : 0.0;
   out.lambda.noalias() = -(out.schur_eigen.eigenvectors() * coefficients);
   return true;
+}
+
+// lambda = -S^+ rhs for a singular S that is not symmetric (a sliding contact's rows beside
+// redundant stuck ones): the fully pivoted LU's particular solution (schur_full_lu, computed),
+// less its part in S's null space, which S'S's eigenvectors span (left in schur_eigen for the
+// split). The same as Eigen's complete orthogonal decomposition's, which allocates in its solve.
+bool least_norm_general(ConstrainedData& out) {
+  out.lambda = -out.schur_full_lu.solve(out.rhs);
+  out.schur_eigen.compute(out.schur.transpose() * out.schur);
+  if (out.schur_eigen.info() != Eigen::Success) return false;
+  const auto null = out.schur_eigen.eigenvectors().leftCols(null_dimension(out));
+  out.lambda -= null * (null.transpose() * out.lambda);
+  return out.lambda.allFinite();
 }
 
 SolveStatus solve_dynamic(ConstrainedData& out) {
@@ -292,17 +314,17 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
       solved = out.lambda.allFinite() || !out.rhs.allFinite();
     }
     if (!solved) {
-      out.schur_cod.setThreshold(kRedundantPivot);
-      out.schur_cod.compute(out.schur);
-      if (out.schur_cod.rank() == 0) return SolveStatus::ConstraintsSingular;
-      if (out.schur_cod.rank() == out.num_rows) {  // ill-conditioned, not redundant
+      out.schur_full_lu.setThreshold(kRedundantPivot);
+      out.schur_full_lu.compute(out.schur);
+      if (out.schur_full_lu.rank() == 0) return SolveStatus::ConstraintsSingular;
+      if (out.schur_full_lu.rank() == out.num_rows) {  // ill-conditioned, not redundant
         if (!(std::abs(out.schur_lu.determinant()) > 1e-300))
           return SolveStatus::ConstraintsSingular;
         out.lambda = -out.schur_lu.solve(out.rhs);
       } else {
-        out.lambda = -out.schur_cod.solve(out.rhs);
+        if (!least_norm_general(out)) return SolveStatus::ConstraintsSingular;
         out.redundant = true;
-        if (!split_shear_by_normals(out)) return SolveStatus::ConstraintsSingular;
+        if (!split_shear_by_normals(out, true)) return SolveStatus::ConstraintsSingular;
       }
     }
   }

@@ -1,5 +1,6 @@
 // The hot paths allocate nothing: kinematics, M, h, the constrained solve and the whole
-// right-hand side, in double and single support.
+// right-hand side, in double and single support, and with redundant stuck rows beside a sliding
+// contact (the least-norm solve of a singular, unsymmetric Schur complement).
 
 #include "support/alloc_counter.hpp"
 #include "support/test_models.hpp"
@@ -7,6 +8,7 @@
 
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/dynamics/kinematics.hpp"
+#include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/sim/paper_cases.hpp"
 
 namespace sepdyn {
@@ -58,6 +60,27 @@ TEST(Allocation, DynamicsOfTheFeatureModel) {
   forward_kinematics(model, data, q, qd);
   mass_matrix(model, data);
   bias_forces(model, data);
+  EXPECT_EQ(counter.count(), 0);
+}
+
+// three stacked boxes: the lower two held on two corners each (four rows where three would fix
+// each box: redundant), the top one sliding on one corner
+TEST(Allocation, RedundantRowsBesideASlidingContact) {
+  const ScenarioFile file =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/stack.yaml");
+  const System& system = *file.scenario.system;
+  Workspace ws = system.make_workspace();
+  ws.modes = ModeSet{ContactMode::Stuck, ContactMode::Stuck,   ContactMode::Stuck,
+                     ContactMode::Stuck, ContactMode::Sliding, ContactMode::Separated};
+  ws.modes.slip[4] = 1;
+  const Eigen::VectorXd x =
+      system.make_state(file.scenario.q0, Eigen::VectorXd::Zero(file.scenario.q0.size()));
+  Eigen::VectorXd xdot(x.size());
+  ASSERT_TRUE(system.derivative(0.0, x.data(), xdot.data(), ws));
+  ASSERT_TRUE(ws.constrained.redundant);
+  ASSERT_FALSE(ws.constrained.symmetric);
+  test::AllocationCounter counter;
+  for (int i = 0; i < 10; ++i) system.derivative(0.01 * i, x.data(), xdot.data(), ws);
   EXPECT_EQ(counter.count(), 0);
 }
 

@@ -23,7 +23,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/QR>
 
 #include "sepdyn/contact/contact.hpp"
 
@@ -61,8 +60,9 @@ struct ConstrainedData {
   MatrixC schur;     ///< J_d M_dd^-1 J_d^T
   Eigen::LLT<MatrixC> schur_llt;
   Eigen::PartialPivLU<MatrixC> schur_lu;  ///< used when a contact slides
-  /// Used when the stuck rows are redundant (statically indeterminate): least-norm forces.
-  Eigen::CompleteOrthogonalDecomposition<MatrixC> schur_cod;
+  /// Used when a sliding contact's rows are redundant with others: a particular solution, and
+  /// the rank.
+  Eigen::FullPivLU<MatrixC> schur_full_lu;
   /// The forces that leave the motion unchanged (the schur's null space), for the split that
   /// follows the normal forces (schur_solve.cpp).
   Eigen::SelfAdjointEigenSolver<MatrixC> schur_eigen;
