@@ -181,14 +181,6 @@ SolveStatus assemble_and_solve_fixed(const StuckSystem& in, ConstrainedData& out
   return solve_small<N, R>([&](int i, int j) { return M(i, j); }, force, jacobian, rhs, out);
 }
 
-// Of the forces that give the motion (lambda + N z, N the null space of J M^-1 W^T: internal
-// forces, such as two stuck corners pulling against each other), the one whose shears follow the
-// normal forces: min sum over stuck contacts of t_c^2 / n_c, plus the normals' change squared
-// over the largest normal (the least-norm normals stay where the null space allows, and z is
-// unique). With the total shear T fixed by the motion, t_c / n_c is then the same at every
-// corner, T / N, and a box on a tilting plane slips as a whole, at tan(phi) = mu, not corner by
-// corner. Returns false when a null direction would move the system (not internal forces: the
-// motion itself is not unique).
 // The dimension k of S's null space, from schur_eigen holding S (symmetric) or S'S: its
 // eigenvalues ascend, and the first k eigenvectors span it. (S'S's null eigenvalues come out at
 // its round-off, as S's do: one threshold for both.)
@@ -200,18 +192,17 @@ int null_dimension(const ConstrainedData& out) {
   return k;
 }
 
-bool split_shear_by_normals(ConstrainedData& out, bool decomposed = false) {
+// Of the forces that give the motion (lambda + N z, N the null space of J M^-1 W^T: internal
+// forces, such as two stuck corners pulling against each other), the one whose shears follow the
+// normal forces: min sum over stuck contacts of t_c^2 / n_c, plus the normals' change squared
+// over the largest normal (the least-norm normals stay where the null space allows, and z is
+// unique). With the total shear T fixed by the motion, t_c / n_c is then the same at every
+// corner, T / N, and a box on a tilting plane slips as a whole, at tan(phi) = mu, not corner by
+// corner. Returns false when a null direction would move the system (not internal forces: the
+// motion itself is not unique). The null space is the one the least-norm solve left in
+// schur_eigen (of S when symmetric, else of S'S, the same right null space).
+bool split_shear_by_normals(ConstrainedData& out) {
   const int rows = out.num_rows;
-  // the null space: of S itself when symmetric, else of S'S (the same right null space); when
-  // `decomposed`, the least-norm solve has decomposed it already
-  if (!decomposed) {
-    if (out.symmetric) {
-      out.schur_eigen.compute(out.schur);
-    } else {
-      out.schur_eigen.compute(out.schur.transpose() * out.schur);
-    }
-  }
-  if (out.schur_eigen.info() != Eigen::Success) return false;
   const int k = null_dimension(out);
   if (k == 0) return true;
   const auto null = out.schur_eigen.eigenvectors().leftCols(k);
@@ -298,7 +289,7 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
       // orthogonal decomposition, allocates nothing)
       if (!least_norm_symmetric(out)) return SolveStatus::ConstraintsSingular;
       out.redundant = true;
-      if (!split_shear_by_normals(out, true)) return SolveStatus::ConstraintsSingular;
+      if (!split_shear_by_normals(out)) return SolveStatus::ConstraintsSingular;
     }
   } else {
     out.schur_lu.compute(out.schur);
@@ -324,7 +315,7 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
       } else {
         if (!least_norm_general(out)) return SolveStatus::ConstraintsSingular;
         out.redundant = true;
-        if (!split_shear_by_normals(out, true)) return SolveStatus::ConstraintsSingular;
+        if (!split_shear_by_normals(out)) return SolveStatus::ConstraintsSingular;
       }
     }
   }
