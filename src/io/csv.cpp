@@ -16,7 +16,6 @@ namespace sepdyn {
 namespace {
 
 constexpr std::size_t kBlockBytes = 1 << 16;
-constexpr std::size_t kMaxRowColumns = 256;  // formatted in one piece on the stack
 // rows the run hands the writer at a time: a lock and a copy per sample cost the run more
 // than the table's formatting on the writer's core (which writes whole blocks anyway)
 constexpr std::size_t kRowsPerHandOver = 32;
@@ -49,20 +48,30 @@ char* format_row(const double* values, std::size_t columns, char* out) {
   return out;
 }
 
-void append_row(const Trajectory& trajectory, std::size_t row, std::string& out) {
-  char text[max_row_chars(kMaxRowColumns)];
-  const std::size_t columns = trajectory.num_columns();
-  if (columns > kMaxRowColumns) {
-    for (std::size_t c = 0; c < columns; c += kMaxRowColumns) {  // a very wide table
-      const std::size_t n = std::min(kMaxRowColumns, columns - c);
-      char* end = format_row(trajectory.row_data(row) + c, n, text);
-      end[-1] = c + n < columns ? ',' : '\n';
-      out.append(text, end);
-    }
-    return;
+// Rows formatted into a block of about kBlockBytes, written out whole: only whole rows reach
+// the file, so a run killed outright leaves no half row.
+class RowBlock {
+ public:
+  explicit RowBlock(std::size_t columns)
+      : columns_(columns), block_(kBlockBytes + max_row_chars(columns)) {}
+  // true when the row filled the block and it was written to `out`
+  bool add(const double* row, std::ostream& out) {
+    used_ =
+        static_cast<std::size_t>(format_row(row, columns_, block_.data() + used_) - block_.data());
+    if (used_ < kBlockBytes) return false;
+    write(out);
+    return true;
   }
-  out.append(text, format_row(trajectory.row_data(row), columns, text));
-}
+  void write(std::ostream& out) {
+    out.write(block_.data(), static_cast<std::streamsize>(used_));
+    used_ = 0;
+  }
+
+ private:
+  std::size_t columns_;
+  std::vector<char> block_;  // a block and one more row
+  std::size_t used_ = 0;
+};
 
 }  // namespace
 
@@ -113,10 +122,7 @@ void CsvStream::append_remaining_rows(const Trajectory& trajectory) {
 
 void CsvStream::write_rows() {
   std::vector<double> values;
-  // a block and one more row: whole rows only reach the disk, so a run killed outright leaves
-  // no half row
-  std::vector<char> block(kBlockBytes + max_row_chars(columns_));
-  std::size_t used = 0;
+  RowBlock block(columns_);
   for (bool last = false; !last;) {
     {
       std::unique_lock lock(mutex_);
@@ -125,17 +131,11 @@ void CsvStream::write_rows() {
       last = closing_;  // nothing is queued after close(): this batch is the last
     }
     for (std::size_t i = 0; i + columns_ <= values.size(); i += columns_) {
-      used = static_cast<std::size_t>(format_row(values.data() + i, columns_, block.data() + used) -
-                                      block.data());
-      if (used >= kBlockBytes) {
-        out_.write(block.data(), static_cast<std::streamsize>(used));
-        out_.flush();
-        used = 0;
-      }
+      if (block.add(values.data() + i, out_)) out_.flush();
     }
     values.clear();
   }
-  out_.write(block.data(), static_cast<std::streamsize>(used));
+  block.write(out_);
   out_.flush();
   failed_ = !out_;
 }
@@ -153,16 +153,12 @@ void CsvStream::close() {
 }
 
 void write_csv(const Trajectory& trajectory, std::ostream& out) {
-  std::string text;
-  append_header(trajectory, text);
-  for (std::size_t r = 0; r < trajectory.num_rows(); ++r) {
-    append_row(trajectory, r, text);
-    if (text.size() >= kBlockBytes) {
-      out << text;
-      text.clear();
-    }
-  }
-  out << text;
+  std::string header;
+  append_header(trajectory, header);
+  out << header;
+  RowBlock block(trajectory.num_columns());
+  for (std::size_t r = 0; r < trajectory.num_rows(); ++r) block.add(trajectory.row_data(r), out);
+  block.write(out);
 }
 
 void write_csv(const Trajectory& trajectory, const std::string& path) {

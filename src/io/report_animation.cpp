@@ -22,8 +22,6 @@ class Text {
  public:
   explicit Text(std::string& out) : out_(out) {}
   void number(double v, int decimals) {
-    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3,  1e4,  1e5, 1e6,
-                                        1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
     static constexpr long long kIntPow10[] = {
         1,        10,        100,        1000,        10000,        100000,       1000000,
         10000000, 100000000, 1000000000, 10000000000, 100000000000, 1000000000000};
@@ -32,10 +30,11 @@ class Text {
       return;
     }
     const auto d = static_cast<std::size_t>(decimals);
-    const double count = std::round(v * kPow10[d]);
+    const auto scale = static_cast<double>(kIntPow10[d]);  // exact
+    const double count = std::round(v * scale);
     char text[40];
     if (!(std::abs(count) < 1e15)) {  // beyond the exact integers' digits: the shortest form
-      out_.append(text, std::to_chars(text, text + sizeof text, count / kPow10[d] + 0.0).ptr);
+      out_.append(text, std::to_chars(text, text + sizeof text, count / scale + 0.0).ptr);
       return;
     }
     long long k = static_cast<long long>(count);
