@@ -51,6 +51,7 @@ add_library(sepdyn_objects OBJECT
   sim/integrator.cpp
   sim/vector_ops.cpp
   sim/dense_lu_solver.cpp
+  sim/difference_jacobian.cpp
   sim/cvode_integrator.cpp
   sim/arkode_integrator.cpp
   sim/rk4_integrator.cpp

@@ -115,7 +115,15 @@ target_link_libraries(dense_lu_solver_test PRIVATE sepdyn_test_support GTest::gt
                       SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
                       SUNDIALS::sunmatrixdense_shared)
 gtest_discover_tests(dense_lu_solver_test DISCOVERY_TIMEOUT 60)
-foreach(name vector_ops_test dense_lu_solver_test)
+add_executable(difference_jacobian_test sim/difference_jacobian_test.cpp
+               $<TARGET_OBJECTS:sepdyn_alloc_counter>)
+target_include_directories(difference_jacobian_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+target_compile_definitions(difference_jacobian_test PRIVATE
+                           SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(difference_jacobian_test PRIVATE sepdyn_test_support GTest::gtest_main
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared)
+gtest_discover_tests(difference_jacobian_test DISCOVERY_TIMEOUT 60)
+foreach(name vector_ops_test dense_lu_solver_test difference_jacobian_test)
   target_link_options(${name} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endforeach()
 

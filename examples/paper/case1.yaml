@@ -25,5 +25,9 @@ simulation:
   friction_check: in-plane
   output_interval: 0.01
   integrator: cvode-bdf
+  # difference quotients of a unit's size: at rest the constrained rates are 1e-13 rad/s, and
+  # CVODE's own increments (scaled to them and to atol) give Jacobian columns of round-off
+  # (docs/simulation.md)
+  jacobian: unit-scaled
   rtol: 1e-9
   atol: 1e-11

@@ -815,8 +815,8 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   const auto s = root.optional_child("simulation");
   if (!s) return o;
   s->expect_keys({"start_time", "end_time", "output_interval", "integrator", "rtol", "atol",
-                  "max_step", "step", "max_steps", "baumgarte", "erk_method", "energy_accounting",
-                  "friction_check", "stop_when", "max_samples"});
+                  "max_step", "step", "max_steps", "baumgarte", "erk_method", "jacobian",
+                  "energy_accounting", "friction_check", "stop_when", "max_samples"});
   o.start_time = s->number("start_time", 0.0);
   o.max_samples = s->number(
       "max_samples", 1e6, [](double v) { return v >= 1.0 && v <= 1e12; },
@@ -831,6 +831,9 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   o.integrator.erk_method = erk_method_from_string(
       s->choice("erk_method", {"verner-6-5", "dormand-prince-5-4", "fehlberg-7-8"}, "verner-6-5"),
       "");
+  o.integrator.jacobian = s->choice("jacobian", {"cvode", "unit-scaled"}, "cvode") == "cvode"
+                              ? BdfJacobian::Cvode
+                              : BdfJacobian::UnitScaled;
   o.integrator.max_step = s->number("max_step", 0.0, non_negative, "must be >= 0 (0: no limit)");
   o.integrator.fixed_step = s->number("step", 1e-3, positive, "must be > 0 (s)");
   o.integrator.max_steps = static_cast<long>(s->number(

@@ -88,6 +88,9 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
   if (file.scenario.simulation.integrator.kind == IntegratorKind::ArkodeErk) {
     s["solver"]["erk_method"] = to_string(file.scenario.simulation.integrator.erk_method);
   }
+  if (file.scenario.simulation.integrator.kind == IntegratorKind::CvodeBdf) {
+    s["solver"]["jacobian"] = to_string(file.scenario.simulation.integrator.jacobian);
+  }
   nlohmann::json events = nlohmann::json::array();
   for (const ContactEvent& e : result.events) {
     nlohmann::json row = {{"time", e.time},

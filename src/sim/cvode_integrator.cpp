@@ -1,7 +1,9 @@
 // CVODE (SUNDIALS): Adams with fixed-point iteration, or BDF with Newton and a dense Jacobian
-// (difference quotients; factored by Eigen, dense_lu_solver.hpp).
+// (CVODE's difference quotients, or difference_jacobian.hpp's; factored by Eigen,
+// dense_lu_solver.hpp).
 
 #include "dense_lu_solver.hpp"
+#include "difference_jacobian.hpp"
 #include "integrators.hpp"
 #include <cvode/cvode.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -35,6 +37,8 @@ class CvodeIntegrator final : public SundialsIntegrator {
       matrix_ = SUNDenseMatrix(n_, n_, sun_);
       linear_ = make_dense_lu_solver(n_, sun_);  // SUNLinSol_Dense, but optimised
       SEPDYN_DEMAND(CVodeSetLinearSolver(mem_, linear_, matrix_) == CV_SUCCESS);
+      if (options.jacobian == BdfJacobian::UnitScaled)
+        SEPDYN_DEMAND(CVodeSetJacFn(mem_, jacobian) == CV_SUCCESS);
     } else {
       nonlinear_ = SUNNonlinSol_FixedPoint(y_, 0, sun_);
       SEPDYN_DEMAND(CVodeSetNonlinearSolver(mem_, nonlinear_) == CV_SUCCESS);
@@ -82,6 +86,11 @@ class CvodeIntegrator final : public SundialsIntegrator {
   }
 
  private:
+  static int jacobian(
+      double t, N_Vector x, N_Vector fx, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+    return difference_jacobian(*static_cast<RhsContext*>(user), t, N_VGetArrayPointer(x),
+                               N_VGetArrayPointer(fx), J);
+  }
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver linear_ = nullptr;
   SUNNonlinearSolver nonlinear_ = nullptr;

@@ -54,6 +54,10 @@ ErkMethod erk_method_from_string(const std::string& name, const std::string& fie
       field, "'" + name + "'", "expected one of verner-6-5, dormand-prince-5-4, fehlberg-7-8"));
 }
 
+const char* to_string(BdfJacobian jacobian) {
+  return jacobian == BdfJacobian::UnitScaled ? "unit-scaled" : "cvode";
+}
+
 std::unique_ptr<Integrator> make_integrator(const System& system,
                                             const IntegratorOptions& options) {
   const auto& o = options;

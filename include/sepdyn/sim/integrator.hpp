@@ -41,6 +41,14 @@ const char* to_string(ErkMethod method);
 /// Parses a name; throws InputError naming `field` for an unknown one.
 ErkMethod erk_method_from_string(const std::string& name, const std::string& field);
 
+/// CvodeBdf's difference-quotient Jacobian, for its Newton iteration (docs/simulation.md).
+enum class BdfJacobian {
+  Cvode,       ///< CVODE's own: increments max(sqrt(eps) |x_j|, minInc / ewt_j)
+  UnitScaled,  ///< increments sqrt(eps) max(|x_j|, 1), the work-energy account's columns zero
+};
+/// Name used in scenario files: cvode, unit-scaled.
+const char* to_string(BdfJacobian jacobian);
+
 /// Integrator settings.
 struct IntegratorOptions {
   IntegratorKind kind = IntegratorKind::CvodeBdf;
@@ -50,6 +58,7 @@ struct IntegratorOptions {
   double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
   long max_steps = 100000;            ///< adaptive methods: steps allowed between two outputs
   ErkMethod erk_method = ErkMethod::Verner65;  ///< ArkodeErk's table
+  BdfJacobian jacobian = BdfJacobian::Cvode;   ///< CvodeBdf's Jacobian
   /// When set and true (a signal handler's flag), the next right-hand side fails and advance()
   /// throws SimulationError("interrupted at t = ..."), at the last step the solver completed.
   const std::atomic<bool>* interrupt = nullptr;

@@ -1,0 +1,77 @@
+// The unit-scaled difference-quotient Jacobian (src/sim/difference_jacobian.hpp) on paper case 1
+// at rest, where its rates are of round-off size: each column against a central difference
+// with a step of 1e-5 in the state's units; the position rows' rate columns exactly the
+// identity; the work-energy account's columns exactly zero; the state restored; and no heap
+// allocation.
+
+#include "difference_jacobian.hpp"
+
+#include <cmath>
+
+#include "support/alloc_counter.hpp"
+#include <gtest/gtest.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "sepdyn/io/scenario_file.hpp"
+
+namespace sepdyn::detail {
+namespace {
+
+TEST(DifferenceJacobian, MatchesCentralDifferencesAtRest) {
+  const ScenarioFile file =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case1.yaml");
+  const System& system = *file.scenario.system;
+  Eigen::VectorXd x = file.scenario.initial_state();
+  const Eigen::Index n = x.size();
+  const int dynamic = static_cast<int>(system.dynamic_coordinates().size());
+  ASSERT_GE(system.account_offset(), 2 * dynamic);  // the account is there to be left out
+  for (int k = 0; k < dynamic; ++k) x[dynamic + k] = 1e-13 * (k + 1);  // rates of round-off
+  const double t = 2.0;
+
+  RhsContext context(system, false, nullptr);
+  Eigen::VectorXd fx(n);
+  ASSERT_EQ(evaluate_rhs(context, t, x.data(), fx.data()), 0);
+  SUNContext sun = nullptr;
+  ASSERT_EQ(SUNContext_Create(nullptr, &sun), 0);
+  SUNMatrix J = SUNDenseMatrix(n, n, sun);
+  const Eigen::VectorXd x_before = x;
+  long during = -1;
+  {
+    const test::AllocationCounter counter;
+    ASSERT_EQ(difference_jacobian(context, t, x.data(), fx.data(), J), 0);
+    during = counter.count();
+  }
+  EXPECT_EQ(during, 0);
+  EXPECT_EQ(x, x_before);
+  const Eigen::Map<const Eigen::MatrixXd> ours(SUNDenseMatrix_Data(J), n, n);
+
+  // central differences, O(h^2) = 1e-10 truncation, round-off 1e-15 / 1e-5 = 1e-10
+  constexpr double h = 1e-5;
+  Eigen::MatrixXd central(n, n);
+  Eigen::VectorXd plus(n), minus(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    Eigen::VectorXd xp = x_before, xm = x_before;
+    xp[j] += h;
+    xm[j] -= h;
+    ASSERT_EQ(evaluate_rhs(context, t, xp.data(), plus.data()), 0);
+    ASSERT_EQ(evaluate_rhs(context, t, xm.data(), minus.data()), 0);
+    central.col(j) = (plus - minus) / (2.0 * h);
+  }
+  const int fed_back = system.account_offset();
+  for (Eigen::Index j = 0; j < fed_back; ++j) {
+    const double scale = 1.0 + central.col(j).cwiseAbs().maxCoeff();
+    // forward differences of step 1.5e-8: truncation about 1e-8 of the second derivatives
+    EXPECT_LT((ours.col(j) - central.col(j)).cwiseAbs().maxCoeff(), 1e-6 * scale) << "column " << j;
+  }
+  for (int k = 0; k < dynamic; ++k) {
+    for (int i = 0; i < dynamic; ++i)  // q' = qd, exactly
+      EXPECT_EQ(ours(i, dynamic + k), i == k ? 1.0 : 0.0) << i << ", " << k;
+  }
+  for (Eigen::Index j = fed_back; j < n; ++j) EXPECT_EQ(ours.col(j).cwiseAbs().maxCoeff(), 0.0);
+
+  SUNMatDestroy(J);
+  SUNContext_Free(&sun);
+}
+
+}  // namespace
+}  // namespace sepdyn::detail
