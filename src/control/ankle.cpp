@@ -111,6 +111,15 @@ std::string SumController::describe() const {
 
 namespace sepdyn {
 
+std::vector<double> SumController::breakpoints() const {
+  std::vector<double> all;
+  for (const auto& c : parts_) {
+    const std::vector<double> b = c->breakpoints();
+    all.insert(all.end(), b.begin(), b.end());
+  }
+  return all;
+}
+
 std::vector<double> SumController::delays() const {
   std::vector<double> all;
   for (const auto& c : parts_) {

@@ -141,6 +141,15 @@ std::string LinearFeedback::describe() const {
   return "linear state feedback" + planned + " delayed by " + std::to_string(delay_) + " s";
 }
 
+std::vector<double> LinearFeedback::breakpoints() const {
+  std::vector<double> out;
+  for (const auto& [k, plan] : plans_) {  // read at t, not delayed
+    const std::vector<double> b = plan.breakpoints();
+    out.insert(out.end(), b.begin(), b.end());
+  }
+  return out;
+}
+
 std::vector<double> LinearFeedback::delays() const {
   if (delay_ > 0.0) return {delay_};
   return {};

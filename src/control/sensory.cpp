@@ -105,6 +105,15 @@ SensoryFeedback::SensoryFeedback(const Model& model, SensorySpec spec, double st
   }
 }
 
+std::vector<double> SensoryFeedback::breakpoints() const {
+  // the scene is read at the visual channel's delayed time: its breakpoints arrive that late
+  const ChannelSpec& visual = spec_.channels[static_cast<std::size_t>(Channel::Visual)];
+  std::vector<double> out;
+  if (visual.weight == 0.0) return out;
+  for (const double b : spec_.scene.breakpoints()) out.push_back(b + visual.delay);
+  return out;
+}
+
 std::vector<double> SensoryFeedback::delays() const {
   std::vector<double> out;
   for (const ChannelSpec& c : spec_.channels) {

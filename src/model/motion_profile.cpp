@@ -245,6 +245,20 @@ MotionProfile MotionProfile::of_rate(double initial) const {
   return p;
 }
 
+std::vector<double> MotionProfile::breakpoints() const {
+  std::vector<double> out;
+  for (const Term& term : terms_) {
+    if (const auto* r = std::get_if<SmoothRamp>(&term)) {
+      for (int k = 0; k <= kRampParts; ++k) out.push_back(r->start + r->duration * k / kRampParts);
+    } else if (const auto* table = std::get_if<Table>(&term)) {
+      out.insert(out.end(), {table->time.front(), table->time.back()});
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 ProfileSample MotionProfile::sample(double t) const {
   ProfileSample s;
   for (const Term& term : terms_) {

@@ -39,37 +39,48 @@ void append_events(std::vector<ContactEvent>& events, const std::vector<ContactE
   }
 }
 
-// The times where a delay carries a discontinuity forward: a restart (the start, an event) at t0
-// leaves a jump in x' there, which the delayed feedback repeats, one derivative smoother, at
-// t0 + tau, t0 + 2 tau, ... (and at sums of different delays). The run lands on each of the
-// first kOrders and restarts its solver there, so that no step, and no multistep history,
-// straddles one.
-class DelayBreakpoints {
+// The times the run lands on and restarts its solver at, so that no step, and no multistep
+// history, straddles one:
+// - where a delay carries a discontinuity forward: a restart (the start, an event) at t0 leaves
+//   a jump in x' there, which the delayed feedback repeats, one derivative smoother, at t0 + tau,
+//   t0 + 2 tau, ... (and at sums of different delays), the first kOrders of them;
+// - with BDF's unit-scaled Jacobian, where an input of time starts or stops moving
+//   (System::input_breakpoints): with an accurate Jacobian BDF's steps through a quiet stretch
+//   are long enough to pass over a platform's short ramp.
+class Breakpoints {
  public:
-  explicit DelayBreakpoints(std::vector<double> delays) : delays_(std::move(delays)) {}
+  Breakpoints(std::vector<double> delays, std::vector<double> inputs)
+      : delays_(std::move(delays)), inputs_(std::move(inputs)) {
+    std::sort(inputs_.begin(), inputs_.end());
+  }
+  // none at all: the solver runs without a stop time
+  bool none() const { return delays_.empty() && inputs_.empty(); }
   void add_restart(double t0) {
     add_sums(t0, 0);
-    std::sort(pending_.begin(), pending_.end());
+    std::sort(delayed_.begin(), delayed_.end());
   }
-  // the next breakpoint after t (the ones up to t are dropped), or infinity
-  double next_after(double t) {
-    const double eps = 1e-12 * std::max(1.0, std::abs(t));
-    auto done = std::upper_bound(pending_.begin(), pending_.end(), t + eps);
-    pending_.erase(pending_.begin(), done);
-    return pending_.empty() ? INFINITY : pending_.front();
-  }
+  // the next delayed discontinuity or input breakpoint after t (those up to t are dropped), or
+  // infinity
+  double next_delayed(double t) { return next_after(delayed_, t); }
+  double next_input(double t) { return next_after(inputs_, t); }
+  double next(double t) { return std::min(next_delayed(t), next_input(t)); }
 
  private:
   static constexpr int kOrders = 3;
+  static double next_after(std::vector<double>& times, double t) {
+    const double eps = 1e-12 * std::max(1.0, std::abs(t));
+    times.erase(times.begin(), std::upper_bound(times.begin(), times.end(), t + eps));
+    return times.empty() ? INFINITY : times.front();
+  }
   void add_sums(double t, int depth) {
     if (depth == kOrders) return;
     for (double d : delays_) {
-      pending_.push_back(t + d);
+      delayed_.push_back(t + d);
       add_sums(t + d, depth + 1);
     }
   }
   std::vector<double> delays_;
-  std::vector<double> pending_;
+  std::vector<double> delayed_, inputs_;  // pending, sorted
 };
 
 }  // namespace
@@ -485,7 +496,10 @@ SimulationResult simulate(const System& system,
   auto integrator = make_integrator(system, integrator_options);
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
   std::unique_ptr<StateHistory> history;
-  DelayBreakpoints breakpoints(delays);
+  const bool lands_on_inputs = integrator_options.kind == IntegratorKind::CvodeBdf &&
+                               integrator_options.jacobian == BdfJacobian::UnitScaled;
+  Breakpoints breakpoints(delays,
+                          lands_on_inputs ? system.input_breakpoints() : std::vector<double>{});
   if (!delays.empty()) {
     const double longest = *std::max_element(delays.begin(), delays.end());
     history = std::make_unique<StateHistory>(system, 2.0 * longest);
@@ -497,15 +511,17 @@ SimulationResult simulate(const System& system,
   // after a (re)start at t: the history's point there (the right limit at an impact), the
   // discontinuities it carries forward, and the next one as the solver's stop time
   auto restart_history = [&](double t_restart) {
-    if (!history) return;
-    if (!system.derivative(t_restart, x.data(), xdot.data(), ws)) {
-      throw SimulationError("at t = " + std::to_string(t_restart) +
-                                " s: the dynamics could not be evaluated (singular or non-finite)",
-                            t_restart);
+    if (history) {
+      if (!system.derivative(t_restart, x.data(), xdot.data(), ws)) {
+        throw SimulationError(
+            "at t = " + std::to_string(t_restart) +
+                " s: the dynamics could not be evaluated (singular or non-finite)",
+            t_restart);
+      }
+      history->record(t_restart, x.data(), xdot.data());
+      breakpoints.add_restart(t_restart);
     }
-    history->record(t_restart, x.data(), xdot.data());
-    breakpoints.add_restart(t_restart);
-    integrator->set_stop_time(std::min(breakpoints.next_after(t_restart), t1));
+    if (!breakpoints.none()) integrator->set_stop_time(std::min(breakpoints.next(t_restart), t1));
   };
   const double count = std::floor((t1 - t0) / dt + 1e-9);
   const long samples = static_cast<long>(count);
@@ -548,14 +564,15 @@ SimulationResult simulate(const System& system,
       const double eps = 1e-12 * std::max(1.0, std::abs(next));
       if (next <= t + eps) continue;
       while (true) {
-        const double breakpoint = history ? breakpoints.next_after(t) : INFINITY;
+        const double breakpoint = breakpoints.none() ? INFINITY : breakpoints.next(t);
         const bool to_breakpoint = breakpoint < next - eps;
         const AdvanceResult a = integrator->advance(to_breakpoint ? breakpoint : next, x);
         if (!a.event && to_breakpoint) {
-          // a discontinuity the delay carried forward: the solver starts afresh past it
+          // a discontinuity a delay carried forward, or an input's start or end: the solver
+          // starts afresh past it
           t = breakpoint;
           integrator->reset(t, x);
-          integrator->set_stop_time(std::min(breakpoints.next_after(t), t1));
+          integrator->set_stop_time(std::min(breakpoints.next(t), t1));
           continue;
         }
         if (!a.event) break;
@@ -598,6 +615,10 @@ SimulationResult simulate(const System& system,
       }
       if (result.stopped_at_event) break;
       t = next;
+      // a breakpoint on the output time was landed on as the solver's stop time: the next one
+      // is its stop time now
+      if (lands_on_inputs && !breakpoints.none())
+        integrator->set_stop_time(std::min(breakpoints.next(t), t1));
       // the event functions at an output time evaluate the system there: the sample reuses it
       if (const Workspace* held = integrator->evaluation_at(t, x)) {
         append_sample(system, t, x.data(), *held, result.trajectory);

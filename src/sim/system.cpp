@@ -442,4 +442,17 @@ void System::account_rates(const Workspace& ws, double* rate) const {
   rate[static_cast<int>(Account::ImpactLoss)] = 0.0;
 }
 
+std::vector<double> System::input_breakpoints() const {
+  std::vector<double> out = controller_->breakpoints();
+  const auto add = [&out](const MotionProfile& p) {
+    const std::vector<double> b = p.breakpoints();
+    out.insert(out.end(), b.begin(), b.end());
+  };
+  for (const BaseCoordinate* b : prescribed_) add(b->spec.profile);
+  for (const Servo& s : servos_) add(s.base->spec.profile);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 }  // namespace sepdyn

@@ -50,6 +50,20 @@ TEST(MotionProfile, DerivativesAreConsistent) {
   }
 }
 
+TEST(MotionProfile, BreakpointsAreARampsEighthsAndATablesEnds) {
+  MotionProfile p = MotionProfile::smooth_ramp(0.0, 1.0, 0.5, 2.0);
+  p.add(MotionProfile::table({1.0, 1.5, 4.0}, {0.0, 1.0, 0.5}));
+  p.add(MotionProfile::sine(1.0, 3.0));  // moves throughout: none of its own
+  const std::vector<double> b = p.breakpoints();
+  const std::vector<double> expected = {0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 4.0};
+  ASSERT_EQ(b.size(), expected.size());
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_DOUBLE_EQ(b[i], expected[i]) << i;
+  // the ramp's start is where it starts moving: just before it, it holds its value
+  const ProfileSample before = p.sample(0.5 - 1e-9), at = p.sample(0.5);
+  EXPECT_NEAR(before.value, at.value, 1e-8);
+  EXPECT_TRUE(MotionProfile::constant_rate(0.0, 1.0).breakpoints().empty());
+}
+
 TEST(MotionProfile, RateLevelValueIsTheIntegral) {
   // betad = sin(pi t), beta(0) = 0: beta = (1 - cos(pi t)) / pi
   const MotionProfile p = MotionProfile::sine(1.0, std::numbers::pi).of_rate(0.0);

@@ -26,10 +26,11 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
-TEST(EnergyAccount, EveryExampleBalancesItsEnergyAtEverySample) {
+// every example, with `overrides` (--set values), balances its energy at every sample
+void expect_every_example_balances(const std::vector<std::string>& overrides) {
   int checked = 0;
   for (const std::string& path : test::example_scenarios()) {
-    const ScenarioFile file = load_scenario(path);
+    const ScenarioFile file = load_scenario(path, overrides);
     const SimulationResult r = run(file.scenario);
     ASSERT_TRUE(r.completed) << path << ": " << r.error;
     const Trajectory& tr = r.trajectory;
@@ -57,6 +58,16 @@ TEST(EnergyAccount, EveryExampleBalancesItsEnergyAtEverySample) {
     ++checked;
   }
   EXPECT_GE(checked, 10);
+}
+
+TEST(EnergyAccount, EveryExampleBalancesItsEnergyAtEverySample) {
+  expect_every_example_balances({});
+}
+
+// BDF with sepdyn's unit-scaled Jacobian (docs/simulation.md) on every example; the others
+// ignore the setting
+TEST(EnergyAccount, EveryExampleBalancesItsEnergyWithTheUnitScaledJacobian) {
+  expect_every_example_balances({"simulation.jacobian=unit-scaled"});
 }
 
 // at t = 0 of case 2 the body is at rest in the spinning plane and betad = sin(pi t) gives

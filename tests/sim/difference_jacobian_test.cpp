@@ -2,10 +2,12 @@
 // at rest, where its rates are of round-off size: each column against a central difference
 // with a step of 1e-5 in the state's units; the position rows' rate columns exactly the
 // identity; the work-energy account's columns exactly zero; the state restored; and no heap
-// allocation.
+// allocation. And BDF with it through a quiet stretch into a platform's ramp: the run lands on
+// the ramp's breakpoints and agrees with CVODE's own Jacobian at every sample.
 
 #include "difference_jacobian.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "support/alloc_counter.hpp"
@@ -71,6 +73,27 @@ TEST(DifferenceJacobian, MatchesCentralDifferencesAtRest) {
 
   SUNMatDestroy(J);
   SUNContext_Free(&sun);
+}
+
+// The hip strategy stands still for 0.5 s, then its platform translates 2 cm in 0.5 s. Without
+// landing on the ramp's breakpoints, BDF with an accurate Jacobian took one step over the whole
+// ramp: the body never moved and the energy balance was 0.2 J off.
+TEST(DifferenceJacobian, BdfLandsOnARampAfterAQuietStretch) {
+  const std::string path = std::string(SEPDYN_SOURCE_DIR) + "/examples/standing/strategy-hip.yaml";
+  const ScenarioFile unit = load_scenario(path, {"simulation.jacobian=unit-scaled"});
+  const ScenarioFile cvode = load_scenario(path, {"simulation.jacobian=cvode"});
+  const SimulationResult a = run(unit.scenario), b = run(cvode.scenario);
+  ASSERT_TRUE(a.completed) << a.error;
+  ASSERT_TRUE(b.completed) << b.error;
+  ASSERT_EQ(a.trajectory.num_rows(), b.trajectory.num_rows());
+  double sway = 0.0;
+  for (std::size_t i = 0; i < a.trajectory.num_rows(); ++i) {
+    for (const char* c : {"ankle", "knee", "hip"})  // tolerances 1e-8 relative, 1e-10 absolute
+      EXPECT_NEAR(a.trajectory.at(i, c), b.trajectory.at(i, c), 2e-6) << c << " at row " << i;
+    EXPECT_LT(std::abs(a.trajectory.at(i, "energy_residual")), 1e-5);
+    sway = std::max(sway, std::abs(a.trajectory.at(i, "ankle") - a.trajectory.at(0, "ankle")));
+  }
+  EXPECT_GT(sway, 0.1);  // the ankle swings through 0.15 rad
 }
 
 }  // namespace

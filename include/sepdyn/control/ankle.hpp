@@ -41,6 +41,7 @@ class SumController final : public Controller {
   void compute(const ControlInput& in, VectorU& u) const override;
   std::string describe() const override;
   std::vector<double> delays() const override;
+  std::vector<double> breakpoints() const override;
   // the parts' states, one after another
   int num_states() const override;
   std::vector<std::pair<std::string, std::string>> state_columns() const override;

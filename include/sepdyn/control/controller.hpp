@@ -48,6 +48,9 @@ class Controller {
   /// The delays (s, > 0) of the signals it reads, each once: a run steps over the
   /// discontinuities they carry forward and keeps its steps shorter than the shortest.
   virtual std::vector<double> delays() const { return {}; }
+  /// The times (s) where an input of time it reads starts or stops moving (MotionProfile::
+  /// breakpoints of its plans or its visual scene, each as the run sees it): a run lands on each.
+  virtual std::vector<double> breakpoints() const { return {}; }
 
   // A controller may integrate states of its own with the motion (a sensor's filter, a slow
   // torque feedback), so that a delayed controller reads their past from the solution's
@@ -97,6 +100,7 @@ class LinearFeedback final : public Controller {
   void compute(const ControlInput& in, VectorU& u) const override;
   std::string describe() const override;
   std::vector<double> delays() const override;
+  std::vector<double> breakpoints() const override;
   double delay() const { return delay_; }
   const Eigen::MatrixXd& kp() const { return kp_; }
   const Eigen::MatrixXd& kd() const { return kd_; }

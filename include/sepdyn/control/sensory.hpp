@@ -62,6 +62,7 @@ class SensoryFeedback final : public Controller {
   void compute(const ControlInput& in, VectorU& u) const override;
   std::string describe() const override { return "sensory feedback"; }
   std::vector<double> delays() const override;
+  std::vector<double> breakpoints() const override;
   const SensorySpec& spec() const { return spec_; }
   // the torque feedback's filter, when K_T != 0
   int num_states() const override { return spec_.torque_feedback.gain != 0.0 ? 1 : 0; }

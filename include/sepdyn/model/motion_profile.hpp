@@ -82,6 +82,13 @@ class MotionProfile {
 
   /// Value, rate and acceleration at time t. Allocation-free.
   ProfileSample sample(double t) const;
+  /// The times an adaptive solver lands on, sorted: a smooth ramp's start, its end and the
+  /// kRampParts - 1 times that divide it evenly; a table's first and last time. After a quiet
+  /// stretch an implicit solver's steps are long, and with an accurate Jacobian one BDF step
+  /// passed over a 0.5 s platform ramp unseen (docs/simulation.md). Inside a table the samples
+  /// keep moving.
+  std::vector<double> breakpoints() const;
+  static constexpr int kRampParts = 8;
 
   const std::vector<Term>& terms() const { return terms_; }
   bool is_rate() const { return is_rate_; }

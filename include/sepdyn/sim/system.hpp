@@ -150,6 +150,10 @@ class System {
     std::vector<int> contacts;
   };
   const std::vector<Foot>& feet() const { return feet_; }
+  /// The times (s, sorted, each once) where an input of time starts or stops moving: the
+  /// profiles of the prescribed base coordinates and the servos' targets, and the controller's
+  /// (MotionProfile::breakpoints, Controller::breakpoints). A run lands on each.
+  std::vector<double> input_breakpoints() const;
   /// Indices in q of the integrated (dynamic) coordinates.
   const std::vector<int>& dynamic_coordinates() const { return dynamic_; }
   int num_servo_states() const { return static_cast<int>(servos_.size()); }
