@@ -61,9 +61,7 @@ class Breakpoints {
   }
   // the next delayed discontinuity or input breakpoint after t (those up to t are dropped), or
   // infinity
-  double next_delayed(double t) { return next_after(delayed_, t); }
-  double next_input(double t) { return next_after(inputs_, t); }
-  double next(double t) { return std::min(next_delayed(t), next_input(t)); }
+  double next(double t) { return std::min(next_after(delayed_, t), next_after(inputs_, t)); }
 
  private:
   static constexpr int kOrders = 3;
