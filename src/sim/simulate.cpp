@@ -562,7 +562,7 @@ SimulationResult simulate(const System& system,
       const double eps = 1e-12 * std::max(1.0, std::abs(next));
       if (next <= t + eps) continue;
       while (true) {
-        const double breakpoint = breakpoints.none() ? INFINITY : breakpoints.next(t);
+        const double breakpoint = breakpoints.next(t);
         const bool to_breakpoint = breakpoint < next - eps;
         const AdvanceResult a = integrator->advance(to_breakpoint ? breakpoint : next, x);
         if (!a.event && to_breakpoint) {
