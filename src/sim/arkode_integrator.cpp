@@ -89,12 +89,9 @@ class ArkodeIntegrator final : public SundialsIntegrator {
 
   AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
-    const int flag =
-        history_ == nullptr
-            ? ERKStepEvolve(mem_, t, y_, &t_, ARK_NORMAL)
-            : step_and_record(
-                  t, [this](double to) { return ERKStepEvolve(mem_, to, y_, &t_, ARK_ONE_STEP); },
-                  [this](double at, int k, N_Vector v) { return ERKStepGetDky(mem_, at, k, v); });
+    const int flag = step_to(
+        t, [this](double to) { return ERKStepEvolve(mem_, to, y_, &t_, ARK_ONE_STEP); },
+        [this](double at, int k, N_Vector v) { return ERKStepGetDky(mem_, at, k, v); });
     finish(flag, "ARKODE", t, x);
     if (flag == ARK_ROOT_RETURN) ERKStepGetRootInfo(mem_, context_.events.data());
     return {t_, flag == ARK_ROOT_RETURN};

@@ -60,12 +60,9 @@ class CvodeIntegrator final : public SundialsIntegrator {
 
   AdvanceResult advance(double t, Eigen::VectorXd& x) override {
     context_.failures = 0;
-    const int flag =
-        history_ == nullptr
-            ? CVode(mem_, t, y_, &t_, CV_NORMAL)
-            : step_and_record(
-                  t, [this](double to) { return CVode(mem_, to, y_, &t_, CV_ONE_STEP); },
-                  [this](double at, int k, N_Vector v) { return CVodeGetDky(mem_, at, k, v); });
+    const int flag = step_to(
+        t, [this](double to) { return CVode(mem_, to, y_, &t_, CV_ONE_STEP); },
+        [this](double at, int k, N_Vector v) { return CVodeGetDky(mem_, at, k, v); });
     finish(flag, "CVODE", t, x);
     if (flag == CV_ROOT_RETURN) CVodeGetRootInfo(mem_, context_.events.data());
     return {t_, flag == CV_ROOT_RETURN};

@@ -55,8 +55,8 @@ struct RhsContext {
   bool interrupted = false;            // a right-hand side refused because it was set
   Workspace workspace;
   Eigen::VectorXd scratch;  // xdot of the last evaluation
-  // (t, x) of the last successful evaluation: a point evaluated again (the event functions at
-  // an output time and then its sample; RK4's first stage after the events at the step's end)
+  // (t, x) of the last successful evaluation: a point evaluated again (the event functions at a
+  // step's end and then a sample there; RK4's first stage after the events at the step's end)
   // is not evaluated twice. Cleared whenever the modes may change (reset).
   bool holds_evaluation = false;
   double evaluated_t = 0.0;
@@ -111,12 +111,16 @@ class SundialsIntegrator : public Integrator {
   }
   static void error_handler(
       int code, const char* module, const char* function, char* msg, void* user);
-  /// With a history (Integrator::record_steps): steps towards `t` one step at a time, recording
-  /// each step's end, and interpolates to t. `step(t)` takes one step (setting t_ and y_) and
-  /// returns the solver's flag; `dky(t, k, v)` writes the k-th derivative of the solver's
-  /// interpolant at t into v. Returns the last flag (-1 after max_steps steps: too much work).
+  /// Steps towards `t` one step at a time and interpolates to t. The solver is never asked to
+  /// stop at an output time itself: CV_NORMAL (ARK_NORMAL) would re-enter it, interpolate twice
+  /// and check the event functions there at every output (measured: a twelfth of paper case 1,
+  /// a sixth with ARKODE; bench/RESULTS.md, session 22), while the events are watched over the
+  /// step either way. With a history (Integrator::record_steps) each step is recorded.
+  /// `step(t)` takes one step (setting t_ and y_) and returns the solver's flag; `dky(t, k, v)`
+  /// writes the k-th derivative of the solver's interpolant at t into v. Returns the last flag
+  /// (-1 after max_steps steps: too much work).
   template <typename Step, typename Dky>
-  int step_and_record(double t, Step&& step, Dky&& dky);
+  int step_to(double t, Step&& step, Dky&& dky);
 
   RhsContext context_;
   IntegratorOptions options_;
@@ -127,15 +131,15 @@ class SundialsIntegrator : public Integrator {
   N_Vector dky_ = nullptr;     // the interpolant's derivative, for the history
   N_Vector within_ = nullptr;  // the interpolant within a step, for the history
   double t_ = 0.0;
-  double stepped_to_ = 0.0;  // step_and_record: the last step's end
-  // step_and_record: a step that stopped past the output time at a root or the stop time
+  double stepped_to_ = 0.0;  // step_to: the last step's end
+  // step_to: a step that stopped past the output time at a root or the stop time
   // returns at the output time first; its flag waits here for the next call
   int pending_flag_ = 0;
   double pending_time_ = 0.0;
 };
 
 template <typename Step, typename Dky>
-int SundialsIntegrator::step_and_record(double t, Step&& step, Dky&& dky) {
+int SundialsIntegrator::step_to(double t, Step&& step, Dky&& dky) {
   constexpr int kIllegalInput = -22;  // CV_ILL_INPUT, ARK_ILL_INPUT
   if (pending_flag_ > 0) {
     // the last step stopped at a root (or the stop time) beyond the last output: report it
@@ -160,7 +164,7 @@ int SundialsIntegrator::step_and_record(double t, Step&& step, Dky&& dky) {
     // x and x' within the step and at its end from the solver's own interpolant (no
     // evaluation): the history's cubics then span a quarter step each, and their error is
     // 256 times below one over the whole step
-    for (int p = 1; p <= kHistoryPointsPerStep; ++p) {
+    for (int p = 1; history_ != nullptr && p <= kHistoryPointsPerStep; ++p) {
       const double at = p == kHistoryPointsPerStep
                             ? t_
                             : stepped_to_ + (t_ - stepped_to_) * p / kHistoryPointsPerStep;

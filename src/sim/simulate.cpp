@@ -617,7 +617,8 @@ SimulationResult simulate(const System& system,
       // is its stop time now
       if (lands_on_inputs && !breakpoints.none())
         integrator->set_stop_time(std::min(breakpoints.next(t), t1));
-      // the event functions at an output time evaluate the system there: the sample reuses it
+      // a sample where the integrator last evaluated the system (the event functions at a step's
+      // end that fell on the output time) reuses that evaluation
       if (const Workspace* held = integrator->evaluation_at(t, x)) {
         append_sample(system, t, x.data(), *held, result.trajectory);
       } else {
