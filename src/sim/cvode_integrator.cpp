@@ -1,6 +1,6 @@
 // CVODE (SUNDIALS): Adams with fixed-point iteration, or BDF with Newton and a dense Jacobian
-// (CVODE's difference quotients, or difference_jacobian.hpp's; factored by Eigen,
-// dense_lu_solver.hpp).
+// (CVODE's difference quotients, or difference_jacobian.hpp's; factored by Eigen, by blocks
+// with sepdyn's own: dense_lu_solver.hpp).
 
 #include "dense_lu_solver.hpp"
 #include "difference_jacobian.hpp"
@@ -35,10 +35,17 @@ class CvodeIntegrator final : public SundialsIntegrator {
     }
     if (bdf) {
       matrix_ = SUNDenseMatrix(n_, n_, sun_);
-      linear_ = make_dense_lu_solver(n_, sun_);  // SUNLinSol_Dense, but optimised
+      // SUNLinSol_Dense, but optimised; with sepdyn's Jacobian (q' = qd exactly, the account's
+      // columns zero) it factors only the rates' block
+      const bool ours = options.jacobian == BdfJacobian::UnitScaled;
+      StateStructure structure;
+      if (ours) {
+        structure.positions = static_cast<long>(system.dynamic_coordinates().size());
+        structure.quadratures = system.account_offset() >= 0 ? kAccountEntries : 0;
+      }
+      linear_ = make_dense_lu_solver(n_, sun_, structure);
       SEPDYN_DEMAND(CVodeSetLinearSolver(mem_, linear_, matrix_) == CV_SUCCESS);
-      if (options.jacobian == BdfJacobian::UnitScaled)
-        SEPDYN_DEMAND(CVodeSetJacFn(mem_, jacobian) == CV_SUCCESS);
+      if (ours) SEPDYN_DEMAND(CVodeSetJacFn(mem_, jacobian) == CV_SUCCESS);
     } else {
       nonlinear_ = SUNNonlinSol_FixedPoint(y_, 0, sun_);
       SEPDYN_DEMAND(CVodeSetNonlinearSolver(mem_, nonlinear_) == CV_SUCCESS);

@@ -11,10 +11,27 @@
 namespace sepdyn::detail {
 namespace {
 
+using ConstMap = Eigen::Map<const Eigen::MatrixXd>;
+
 struct DenseLu {
-  explicit DenseLu(Eigen::Index n) : lu(n), rhs(n) {}
+  DenseLu(Eigen::Index size, StateStructure s)
+      : n(size),
+        np(s.positions),
+        na(s.quadratures),
+        lu(size),
+        rhs(size),
+        reduced_lu(size - s.positions - s.quadratures),
+        reduced(size - s.positions - s.quadratures, size - s.positions - s.quadratures),
+        reduced_rhs(size - s.positions - s.quadratures) {}
+  Eigen::Index n, np, na;                   // size, positions, quadratures
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: set-up and solve allocate nothing
-  Eigen::VectorXd rhs;                      // b, when the solver is asked to solve in place
+  Eigen::VectorXd rhs;                      // b, kept while x is written
+  // the structured path: S = M_rr - c M_rp E (E: the rates of p among r), factored
+  Eigen::PartialPivLU<Eigen::MatrixXd> reduced_lu;
+  Eigen::MatrixXd reduced;
+  Eigen::VectorXd reduced_rhs;
+  double rate_entry = 0.0;  // c = -gamma: M(i, np + i) for every position row i
+  bool structured = false;
   long last_flag = 0;
 };
 
@@ -32,36 +49,75 @@ sunindextype last_flag(SUNLinearSolver S) {
   return content(S).last_flag;
 }
 
+// Rows of p exactly [I, c I, 0] and the columns of a exactly those of I.
+bool has_structure(const DenseLu& c, const ConstMap& M, double& rate_entry) {
+  if (c.np == 0 && c.na == 0) return false;
+  rate_entry = c.np > 0 ? M(0, c.np) : 0.0;
+  for (Eigen::Index j = 0; j < c.n; ++j) {
+    for (Eigen::Index i = 0; i < c.np; ++i) {
+      const double expected = i == j ? 1.0 : j == c.np + i ? rate_entry : 0.0;
+      if (M(i, j) != expected) return false;
+    }
+  }
+  for (Eigen::Index j = c.n - c.na; j < c.n; ++j) {
+    for (Eigen::Index i = 0; i < c.n; ++i) {
+      if (M(i, j) != (i == j ? 1.0 : 0.0)) return false;
+    }
+  }
+  return true;
+}
+
+// A zero pivot of a factored LU: LAPACK's info (index + 1), or 0.
+long zero_pivot(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, Eigen::Index offset) {
+  for (Eigen::Index i = 0; i < lu.rows(); ++i) {
+    if (lu.matrixLU()(i, i) == 0.0) return offset + i + 1;
+  }
+  return 0;
+}
+
 int setup(SUNLinearSolver S, SUNMatrix A) {
   DenseLu& c = content(S);
-  const Eigen::Index n = c.lu.rows();
-  if (SUNMatGetID(A) != SUNMATRIX_DENSE || SUNDenseMatrix_Rows(A) != n ||
-      SUNDenseMatrix_Columns(A) != n) {
+  if (SUNMatGetID(A) != SUNMATRIX_DENSE || SUNDenseMatrix_Rows(A) != c.n ||
+      SUNDenseMatrix_Columns(A) != c.n) {
     c.last_flag = SUNLS_ILL_INPUT;
     return SUNLS_ILL_INPUT;
   }
   // SUNDIALS stores dense matrices by columns, as Eigen does
-  c.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(A), n, n));
-  c.last_flag = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (c.lu.matrixLU()(i, i) == 0.0) {  // LAPACK's info = i + 1
-      c.last_flag = i + 1;
-      return SUNLS_LUFACT_FAIL;
-    }
+  const ConstMap M(SUNDenseMatrix_Data(A), c.n, c.n);
+  c.structured = has_structure(c, M, c.rate_entry);
+  if (c.structured) {
+    // with dp = r_p - c dv: (M_rr - c M_rp E) dr = r_r - M_rp r_p
+    const Eigen::Index m = c.n - c.np - c.na;
+    c.reduced = M.block(c.np, c.np, m, m);
+    c.reduced.leftCols(c.np) -= c.rate_entry * M.block(c.np, 0, m, c.np);
+    c.reduced_lu.compute(c.reduced);
+    c.last_flag = zero_pivot(c.reduced_lu, c.np);
+  } else {
+    c.lu.compute(M);
+    c.last_flag = zero_pivot(c.lu, 0);
   }
-  return SUNLS_SUCCESS;
+  return c.last_flag == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
-int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, double) {
+int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double) {
   DenseLu& c = content(S);
-  const Eigen::Index n = c.lu.rows();
-  Eigen::Map<Eigen::VectorXd> xv(NV_DATA_S(x), n);
-  if (NV_DATA_S(x) == NV_DATA_S(b)) {
-    c.rhs = xv;
+  Eigen::Map<Eigen::VectorXd> xv(NV_DATA_S(x), c.n);
+  c.rhs = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(b), c.n);  // x may be b
+  if (!c.structured) {
     xv = c.lu.solve(c.rhs);
-  } else {
-    xv = c.lu.solve(Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(b), n));
+    c.last_flag = 0;
+    return SUNLS_SUCCESS;
   }
+  // A is the matrix of the set-up (CVODE changes it only there)
+  const ConstMap M(SUNDenseMatrix_Data(A), c.n, c.n);
+  const Eigen::Index m = c.n - c.np - c.na, a = c.n - c.na;
+  c.reduced_rhs = c.rhs.segment(c.np, m);
+  c.reduced_rhs.noalias() -= M.block(c.np, 0, m, c.np) * c.rhs.head(c.np);
+  auto dr = xv.segment(c.np, m);
+  dr = c.reduced_lu.solve(c.reduced_rhs);
+  xv.head(c.np) = c.rhs.head(c.np) - c.rate_entry * dr.head(c.np);
+  xv.tail(c.na) = c.rhs.tail(c.na);
+  xv.tail(c.na).noalias() -= M.block(a, 0, c.na, a) * xv.head(a);
   c.last_flag = 0;
   return SUNLS_SUCCESS;
 }
@@ -76,10 +132,13 @@ int free_solver(SUNLinearSolver S) {
 
 }  // namespace
 
-SUNLinearSolver make_dense_lu_solver(long n, SUNContext context) {
+SUNLinearSolver make_dense_lu_solver(long n, SUNContext context, StateStructure structure) {
+  SEPDYN_DEMAND(structure.positions >= 0 && structure.quadratures >= 0 &&
+                2 * structure.positions + structure.quadratures <= n);
+  if (structure.quadratures == n) structure = {};  // no block left to factor
   SUNLinearSolver S = SUNLinSolNewEmpty(context);
   SEPDYN_DEMAND(S != nullptr);
-  S->content = new DenseLu(n);
+  S->content = new DenseLu(n, structure);
   S->ops->gettype = type;
   S->ops->getid = id;
   S->ops->setup = setup;
@@ -87,6 +146,10 @@ SUNLinearSolver make_dense_lu_solver(long n, SUNContext context) {
   S->ops->lastflag = last_flag;
   S->ops->free = free_solver;
   return S;
+}
+
+bool dense_lu_solver_reduced(SUNLinearSolver solver) {
+  return content(solver).structured;
 }
 
 }  // namespace sepdyn::detail

@@ -1,10 +1,12 @@
 // The dense direct solver CVODE's BDF uses (src/sim/dense_lu_solver.hpp) against SUNDIALS' own
 // SUNLinSol_Dense: the same solutions of random well-conditioned systems, in place and out of
 // place, repeated solves after one set-up, a recoverable failure on a singular matrix, and no
-// heap allocation in set-up or solve.
+// heap allocation in set-up or solve; with the structure of a system's state (positions whose
+// rates are states, quadratures that feed nothing back), the same solutions by blocks.
 
 #include "dense_lu_solver.hpp"
 
+#include <array>
 #include <random>
 
 #include "support/alloc_counter.hpp"
@@ -118,6 +120,84 @@ TEST_P(DenseLuSolver, SetUpAndSolveAllocateNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, DenseLuSolver, ::testing::Values(1, 10, 13, 40));
+
+// I - gamma J for a state [p, r, a] with p' = the first np entries of r exactly and a feeding
+// nothing back (J's columns of a zero), the rest of J random, as CVODE forms it
+void structured_matrix(SUNMatrix M, long np, long na, double gamma, std::mt19937& rng) {
+  const long n = SUNDenseMatrix_Rows(M);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (long j = 0; j < n; ++j) {
+    for (long i = 0; i < n; ++i) {
+      double jacobian = u(rng);
+      if (i < np) jacobian = j == np + i ? 1.0 : 0.0;
+      if (j >= n - na) jacobian = 0.0;
+      SM_ELEMENT_D(M, i, j) = (i == j ? 1.0 : 0.0) - gamma * jacobian;
+    }
+  }
+}
+
+TEST(DenseLuSolverByBlocks, SolvesAsTheWholeMatrixDoesAndAllocatesNothing) {
+  SUNContext context = nullptr;
+  SUNContext_Create(nullptr, &context);
+  std::mt19937 rng(5);
+  // paper case 1 (5 coordinates, the account), a controller's states among r, no account
+  for (const auto [np, nr, na] : {std::array<long, 3>{5, 5, 5}, {3, 6, 5}, {4, 4, 0}}) {
+    const long n = np + nr + na;
+    SUNMatrix A = SUNDenseMatrix(n, n, context), copy = SUNDenseMatrix(n, n, context);
+    N_Vector x = N_VNew_Serial(n, context), b = N_VNew_Serial(n, context),
+             reference = N_VNew_Serial(n, context);
+    SUNLinearSolver ours = make_dense_lu_solver(n, context, {np, na});
+    SUNLinearSolver theirs = SUNLinSol_Dense(x, copy, context);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const double gamma : {0.01, 0.5, 10.0}) {
+      structured_matrix(A, np, na, gamma, rng);
+      SUNMatCopy(A, copy);
+      for (long i = 0; i < n; ++i) NV_Ith_S(b, i) = u(rng);
+      test::AllocationCounter counter;
+      ASSERT_EQ(SUNLinSolSetup(ours, A), SUNLS_SUCCESS);
+      EXPECT_TRUE(dense_lu_solver_reduced(ours));
+      ASSERT_EQ(SUNLinSolSolve(ours, A, x, b, 0.0), SUNLS_SUCCESS);
+      EXPECT_EQ(counter.count(), 0);
+      ASSERT_EQ(SUNLinSolSetup(theirs, copy), SUNLS_SUCCESS);
+      N_VScale(1.0, b, reference);
+      ASSERT_EQ(SUNLinSolSolve(theirs, copy, reference, reference, 0.0), SUNLS_SUCCESS);
+      const double scale = N_VMaxNorm(reference);
+      for (long i = 0; i < n; ++i)
+        EXPECT_NEAR(NV_Ith_S(x, i), NV_Ith_S(reference, i), 1e-12 * scale) << i << " " << gamma;
+      // in place
+      N_VScale(1.0, b, x);
+      ASSERT_EQ(SUNLinSolSolve(ours, A, x, x, 0.0), SUNLS_SUCCESS);
+      for (long i = 0; i < n; ++i)
+        EXPECT_NEAR(NV_Ith_S(x, i), NV_Ith_S(reference, i), 1e-12 * scale) << i;
+    }
+    // a position row that is not exactly [I, -gamma I, 0] (difference quotients' rounding): the
+    // whole matrix, and the same answer
+    structured_matrix(A, np, na, 0.5, rng);
+    SM_ELEMENT_D(A, 0, np) *= 1.0 + 1e-15;
+    SUNMatCopy(A, copy);
+    ASSERT_EQ(SUNLinSolSetup(ours, A), SUNLS_SUCCESS);
+    EXPECT_FALSE(dense_lu_solver_reduced(ours));
+    ASSERT_EQ(SUNLinSolSolve(ours, A, x, b, 0.0), SUNLS_SUCCESS);
+    ASSERT_EQ(SUNLinSolSetup(theirs, copy), SUNLS_SUCCESS);
+    N_VScale(1.0, b, reference);
+    ASSERT_EQ(SUNLinSolSolve(theirs, copy, reference, reference, 0.0), SUNLS_SUCCESS);
+    for (long i = 0; i < n; ++i)
+      EXPECT_NEAR(NV_Ith_S(x, i), NV_Ith_S(reference, i), 1e-12 * N_VMaxNorm(reference));
+    // a singular block (a zero row of r) fails recoverably
+    structured_matrix(A, np, na, 0.5, rng);
+    for (long j = 0; j < n - na; ++j) SM_ELEMENT_D(A, np + nr - 1, j) = 0.0;
+    EXPECT_EQ(SUNLinSolSetup(ours, A), SUNLS_LUFACT_FAIL);
+    EXPECT_TRUE(dense_lu_solver_reduced(ours));
+    SUNLinSolFree(ours);
+    SUNLinSolFree(theirs);
+    SUNMatDestroy(A);
+    SUNMatDestroy(copy);
+    N_VDestroy(x);
+    N_VDestroy(b);
+    N_VDestroy(reference);
+  }
+  SUNContext_Free(&context);
+}
 
 }  // namespace
 }  // namespace sepdyn::detail
