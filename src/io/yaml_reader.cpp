@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 #include <yaml-cpp/eventhandler.h>
 
@@ -32,6 +33,12 @@ double evaluate_expression(const std::string& text, const std::string& field) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() && *end == '\0') return value;
+  // an expression's value by its text, a thread's last few hundred: a sweep reads the same
+  // scenario for every run, and muparser takes about 6 us to parse `cos(pi/4) + 0.28`
+  constexpr std::size_t kRemembered = 256;
+  thread_local std::unordered_map<std::string, double> values;
+  if (const auto found = values.find(text); found != values.end()) return found->second;
+  if (values.size() >= kRemembered) values.clear();
   try {
     // one parser a thread, its constants and functions defined once (a parser costs more to
     // set up than to evaluate a short expression)
@@ -43,7 +50,9 @@ double evaluate_expression(const std::string& text, const std::string& field) {
       return made;
     }();
     p.SetExpr(text);
-    return p.Eval();
+    const double evaluated = p.Eval();
+    values.emplace(text, evaluated);
+    return evaluated;
   } catch (const mu::Parser::exception_type& e) {
     // muparser's message quotes the expression or its token: cut both
     throw InputError(detail::field_message(

@@ -281,7 +281,8 @@ void record_sample(const System& system,
 void append_sample(
     const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory) {
   const Model& m = system.model();
-  double* out = trajectory.new_row();
+  double* const row = trajectory.new_row();
+  double* out = row;
   double* const end = out + trajectory.num_columns();
   auto put = [&out, end](double v) {
     SEPDYN_DEMAND(out < end);
@@ -332,6 +333,7 @@ void append_sample(
   put_balance(system, ws, put);
   const double energy =
       kinetic_energy(m, ws.data) + potential_energy(m, ws.data) + system.compliant_energy(ws);
+  const auto energy_column = static_cast<std::size_t>(out - row);
   put(energy);
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);
@@ -359,7 +361,7 @@ void append_sample(
     put(entry(Account::ImpactLoss));
     // E(t) - E(0) less the works done and the energy dissipated since: zero but for the
     // integration error (the first row is the start)
-    const double start = trajectory.num_rows() > 1 ? trajectory.at(0, "energy") : energy;
+    const double start = trajectory.num_rows() > 1 ? trajectory.at(0, energy_column) : energy;
     put(energy - start - entry(Account::ActuatorWork) - entry(Account::DriveWork) -
         entry(Account::ContactWork) - entry(Account::DamperWork) + entry(Account::ImpactLoss));
   }

@@ -160,7 +160,20 @@ TEST(ScenarioFileErrors, UnknownNames) {
 TEST(ScenarioFileErrors, BadExpressionAndYaml) {
   expect_error(with("th2: 3*pi/4", "th2: 3*pie/4"),
                "initial.q.th2 = '3*pie/4': expected a number or an expression");
+  // read again (the values of expressions are remembered): the same error, not a stale value
+  expect_error(with("th2: 3*pi/4", "th2: 3*pie/4"),
+               "initial.q.th2 = '3*pie/4': expected a number or an expression");
   expect_error("name: [unclosed\n", "case.yaml:2: not valid YAML");
+}
+
+// an expression read many times (a sweep reads its scenario for every run) has one value,
+// the exact one, whichever field it is in
+TEST(ScenarioFile, AnExpressionReadAgainHasTheSameValue) {
+  for (int k = 0; k < 3; ++k) {
+    const ScenarioFile f = parse_scenario(kCase1, "case.yaml");
+    EXPECT_EQ(f.scenario.q0[1], std::cos(std::numbers::pi / 4) + 0.28);  // y
+    EXPECT_EQ(f.scenario.q0[3], 3 * std::numbers::pi / 4);               // th2
+  }
 }
 
 TEST(ScenarioFile, InitialStateMustSatisfyTheContacts) {
