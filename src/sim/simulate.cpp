@@ -99,6 +99,11 @@ double along_surface(const Contact& c, const ContactKinematics& k) {
   return c.tangent.dot(c.spec.base_point) + k.along;
 }
 
+// put_balance's columns
+std::size_t balance_columns(const System& system) {
+  return 2 * system.feet().size() + (first_base_contact(system) != nullptr ? 5 : 0);
+}
+
 // Each foot's centre of pressure and its margin to the foot's ends (its outermost contact
 // points; negative outside, NaN unloaded), then the extrapolated centre of mass and its margin
 // of stability to the base of support (the loaded base contacts) (docs/senses.md).
@@ -260,7 +265,8 @@ void record_sample(const System& system,
                    double t,
                    const Eigen::VectorXd& x,
                    Workspace& ws,
-                   Trajectory& trajectory) {
+                   Trajectory& trajectory,
+                   const SampleGroups& groups) {
   for (int i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
       throw SimulationError("at t = " + std::to_string(t) + " s: state entry " + std::to_string(i) +
@@ -275,11 +281,15 @@ void record_sample(const System& system,
                               " s: the dynamics could not be evaluated (singular or non-finite)",
                           t);
   }
-  append_sample(system, t, x.data(), ws, trajectory);
+  append_sample(system, t, x.data(), ws, trajectory, groups);
 }
 
-void append_sample(
-    const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory) {
+void append_sample(const System& system,
+                   double t,
+                   const double* x,
+                   const Workspace& ws,
+                   Trajectory& trajectory,
+                   const SampleGroups& groups) {
   const Model& m = system.model();
   double* const row = trajectory.new_row();
   double* out = row;
@@ -287,6 +297,9 @@ void append_sample(
   auto put = [&out, end](double v) {
     SEPDYN_DEMAND(out < end);
     *out++ = v;
+  };
+  auto leave_out = [&put](std::size_t columns) {
+    for (std::size_t k = 0; k < columns; ++k) put(kNaN);
   };
   put(t);
   for (int k = 0; k < m.num_coordinates(); ++k) put(ws.data.q[k]);
@@ -330,7 +343,10 @@ void append_sample(
     }
     put(normal_sum != 0.0 ? normal_moment / normal_sum : std::numeric_limits<double>::quiet_NaN());
   }
-  put_balance(system, ws, put);
+  if (groups.balance)
+    put_balance(system, ws, put);
+  else
+    leave_out(balance_columns(system));
   const double energy =
       kinetic_energy(m, ws.data) + potential_energy(m, ws.data) + system.compliant_energy(ws);
   const auto energy_column = static_cast<std::size_t>(out - row);
@@ -338,7 +354,9 @@ void append_sample(
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);
   put(drift_v);
-  if (m.has_spin() && !system.contacts().empty()) {
+  if (m.has_spin() && !system.contacts().empty() && !groups.out_of_plane) {
+    leave_out(system.contacts().size() + 3);
+  } else if (m.has_spin() && !system.contacts().empty()) {
     OutOfPlaneLoads loads;
     out_of_plane_loads(m, ws.data, system.contacts(), ws.modes, cd.contacts, cd.qdd[m.spin_index()],
                        loads);
@@ -348,8 +366,13 @@ void append_sample(
     put(loads.moment_yaw_left);
   }
   for (const BaseCoordinate& b : m.base_coordinates()) {
+    const bool dynamic = b.spec.mode == BaseMode::Dynamic;
+    if (!groups.drives) {
+      leave_out(dynamic ? 2 : 1);
+      continue;
+    }
     put(system.drive_load(ws, b.index));
-    if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));
+    if (dynamic) put(system.body_reaction(ws, b.index));
   }
   for (int i = 0; i < system.num_controller_states(); ++i) put(x[system.controller_offset() + i]);
   if (const int a = system.account_offset(); a >= 0) {
@@ -377,6 +400,40 @@ void append_sample(
   }
   for (const SystemOptions::Signal& s : system.options().recorded) put(s.profile.sample(t).value);
   SEPDYN_DEMAND(out == end);
+}
+
+SampleGroups sample_groups(const System& system, const std::vector<std::string>& columns) {
+  if (columns.empty()) return {};
+  const Trajectory all = make_trajectory(system);
+  for (const std::string& c : columns) (void)all.column(c);  // names a column, or throws
+  const Model& m = system.model();
+  std::vector<std::string> balance, out_of_plane, drives;
+  for (const System::Foot& f : system.feet()) {
+    balance.push_back(m.bodies()[f.body].name + ".cop");
+    balance.push_back(m.bodies()[f.body].name + ".cop_margin");
+  }
+  if (first_base_contact(system) != nullptr) {
+    for (const char* name :
+         {"com_along", "xcom", "margin_of_stability", "tipping_ratio", "tipping_margin"})
+      balance.emplace_back(name);
+  }
+  for (const auto& c : system.contacts()) out_of_plane.push_back(c.spec.name + ".lateral");
+  for (const char* name : {"lateral_load", "lateral_moment_radial", "lateral_moment_yaw"})
+    out_of_plane.emplace_back(name);
+  for (const BaseCoordinate& b : m.base_coordinates()) {
+    drives.push_back(drive_column_prefix(m, b) + ".drive");
+    drives.push_back(drive_column_prefix(m, b) + ".reaction");
+  }
+  const auto named = [&columns](const std::vector<std::string>& group) {
+    return std::any_of(group.begin(), group.end(), [&columns](const std::string& g) {
+      return std::find(columns.begin(), columns.end(), g) != columns.end();
+    });
+  };
+  SampleGroups groups;
+  groups.balance = named(balance);
+  groups.out_of_plane = named(out_of_plane);
+  groups.drives = named(drives);
+  return groups;
 }
 
 namespace {
@@ -481,6 +538,10 @@ SimulationResult simulate(const System& system,
       expected,
       8e6 / static_cast<double>(std::max<std::size_t>(1, result.trajectory.num_columns())))));
   const std::vector<std::size_t> stop_at = stop_columns(options.stop_when, result.trajectory);
+  std::vector<std::string> computed = options.columns;  // and what the stop conditions read
+  if (!computed.empty())
+    for (const StopCondition& c : options.stop_when) computed.push_back(c.column);
+  const SampleGroups groups = sample_groups(system, computed);
   Workspace ws = system.make_workspace();
   IntegratorOptions integrator_options = options.integrator;
   integrator_options.interrupt = options.interrupt;  // stops within a step, not at a sample
@@ -550,7 +611,7 @@ SimulationResult simulate(const System& system,
       integrator->reset(t0, x);
     }
     restart_history(t0);
-    record_sample(system, t0, x, ws, result.trajectory);
+    record_sample(system, t0, x, ws, result.trajectory, groups);
     if (options.on_sample) options.on_sample(result.trajectory);
     result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
     result.stopped_at_event = options.stop_at_first_event && !result.events.empty();
@@ -580,7 +641,7 @@ SimulationResult simulate(const System& system,
         if (options.stop_at_first_event) {
           // record what triggered, without resolving the new modes
           ws.modes = iws.modes;
-          record_sample(system, a.time, x, ws, result.trajectory);
+          record_sample(system, a.time, x, ws, result.trajectory, groups);
           if (options.on_sample) options.on_sample(result.trajectory);
           const std::vector<int>& found = integrator->events_found();
           for (int f = 0; f < static_cast<int>(found.size()); ++f) {
@@ -622,10 +683,10 @@ SimulationResult simulate(const System& system,
       // a sample where the integrator last evaluated the system (the event functions at a step's
       // end that fell on the output time) reuses that evaluation
       if (const Workspace* held = integrator->evaluation_at(t, x)) {
-        append_sample(system, t, x.data(), *held, result.trajectory);
+        append_sample(system, t, x.data(), *held, result.trajectory, groups);
       } else {
         ws.modes = integrator->workspace().modes;
-        record_sample(system, t, x, ws, result.trajectory);
+        record_sample(system, t, x, ws, result.trajectory, groups);
       }
       if (options.on_sample) options.on_sample(result.trajectory);
       result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);

@@ -122,6 +122,17 @@ void collect_seed_paths(const nlohmann::json& j,
   }
 }
 
+// the columns a row reads: the contacts' loading, the energy balance, the metrics
+std::vector<std::string> row_columns(const SweepSpec& spec, const System& system) {
+  std::vector<std::string> columns = {"time"};
+  for (const Contact& c : system.contacts()) {
+    for (const char* part : {".shear", ".normal", ".mode"}) columns.push_back(c.spec.name + part);
+  }
+  if (system.account_offset() >= 0) columns.emplace_back("energy_residual");
+  for (const SweepMetric& m : spec.metrics) columns.push_back(m.column);
+  return columns;
+}
+
 SweepRow sweep_run(const SweepSpec& spec,
                    const ParsedScenario* parsed,
                    std::size_t index,
@@ -149,7 +160,11 @@ SweepRow sweep_run(const SweepSpec& spec,
     // says so in every row
     ScenarioFile file = parsed ? parsed->build(sets) : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
-    const SimulationResult r = run(file.scenario);
+    // a run whose time series is not kept computes only the columns its row reads; one kept by
+    // --keep-if is run again whole (the same run: the same numbers)
+    const bool keeps_first = index < spec.keep_first && !spec.keep_folder.empty();
+    if (!keeps_first) file.scenario.simulation.columns = row_columns(spec, *file.scenario.system);
+    SimulationResult r = run(file.scenario);
     row.wall_time = r.wall_time;
     row.status = r.completed ? (r.stopped_by.empty() ? "completed" : "stopped") : "failed";
     if (r.interrupted) row.status = "interrupted";
@@ -186,6 +201,10 @@ SweepRow sweep_run(const SweepSpec& spec,
     const bool keep =
         index < spec.keep_first ||
         (!spec.keep_if.empty() && evaluate_keep_if(spec, keep_values(spec, row)) != 0.0);
+    if (keep && !spec.keep_folder.empty() && !file.scenario.simulation.columns.empty()) {
+      file.scenario.simulation.columns.clear();
+      r = run(file.scenario);
+    }
     if (keep && !spec.keep_folder.empty()) {
       const std::filesystem::path dir =
           std::filesystem::path(spec.keep_folder) / ("run-" + std::to_string(index));

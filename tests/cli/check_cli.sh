@@ -197,6 +197,12 @@ rows=$(($(wc -l < "$work/sweep/sweep.csv") - 1))
 [ "$(ls "$work/keep/runs" | tr '\n' ' ')" = "run-0 run-3 " ] || fail "kept $(ls "$work/keep/runs")"
 [ "$(($(wc -l < "$work/keep/runs/run-3/timeseries.csv") - 1))" = 301 ] || fail "a kept run's time series"
 grep -q '"set": "--set controller.kp=700"' "$work/keep/runs/run-3/summary.json" || fail "a kept run names its set"
+# the runs compute only their rows' columns; one kept by --keep-if is run again whole: the
+# time series `sepdyn run` writes for its set
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/keep-alone" --set simulation.end_time=3 \
+  --set controller.kp=700 --set outputs.report=false > /dev/null || fail "the kept run alone"
+cmp -s "$work/keep/runs/run-3/timeseries.csv" "$work/keep-alone/timeseries.csv" \
+  || fail "a run kept by --keep-if must be the whole run"
 [ -f "$work/keep/sweep.json" ] && [ -f "$work/keep/report.html" ] || fail "sweep.json and report.html"
 "$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep" --grid controller.kp=100:700:2 \
   --set simulation.end_time=1 --force > /dev/null || fail "--force"

@@ -221,6 +221,49 @@ TEST(Simulation, ASampleThatReusesAnEvaluationEqualsAFreshOne) {
   }
 }
 
+// a run asked for some columns computes their groups and every cheap column, to the bit, and
+// leaves the other costly groups NaN
+TEST(Simulation, ARunComputesTheColumnsItIsAskedFor) {
+  Scenario s = paper_double_support_case(1);  // spinning: every group has columns
+  s.simulation.end_time = 0.5;
+  s.simulation.output_interval = 0.05;
+  const SimulationResult whole = run(s);
+  ASSERT_TRUE(whole.completed) << whole.error;
+  const Trajectory& all = whole.trajectory;
+  const std::vector<std::string> balance = {"com_along", "xcom", "margin_of_stability",
+                                            "tipping_ratio", "tipping_margin"};
+  const std::vector<std::string> lateral = {"foot2.lateral", "foot3.lateral", "lateral_load",
+                                            "lateral_moment_radial", "lateral_moment_yaw"};
+  for (const std::vector<std::string>& asked :
+       std::vector<std::vector<std::string>>{{"foot2.normal"}, {"xcom"}, {"lateral_load"}}) {
+    s.simulation.columns = asked;
+    const SimulationResult some = run(s);
+    ASSERT_TRUE(some.completed) << some.error;
+    const Trajectory& t = some.trajectory;
+    ASSERT_EQ(t.num_rows(), all.num_rows());
+    ASSERT_EQ(t.names(), all.names());
+    const auto in = [](const std::vector<std::string>& group, const std::string& name) {
+      return std::find(group.begin(), group.end(), name) != group.end();
+    };
+    for (std::size_t c = 0; c < t.num_columns(); ++c) {
+      const std::string& name = t.names()[c];
+      const bool left_out = (in(balance, name) && asked[0] != "xcom") ||
+                            (in(lateral, name) && asked[0] != "lateral_load") ||
+                            name == "base.beta.drive";
+      for (std::size_t i = 0; i < t.num_rows(); ++i) {
+        if (left_out) {
+          EXPECT_TRUE(std::isnan(t.at(i, c))) << asked[0] << ": " << name;
+        } else if (!std::isnan(all.at(i, c))) {
+          EXPECT_EQ(t.at(i, c), all.at(i, c)) << asked[0] << ": " << name;
+        }
+      }
+    }
+  }
+  s.simulation.columns = {"foot2.norma"};
+  EXPECT_THAT([&] { run(s); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("'foot2.norma'")));
+}
+
 // Counts its calls: System::derivative calls the controller exactly once per evaluation.
 class CountingController final : public Controller {
  public:

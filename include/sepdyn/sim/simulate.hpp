@@ -48,6 +48,10 @@ struct SimulationOptions {
   /// Called after each recorded sample with the trajectory (its last row is the new one), e.g.
   /// to stream it to disk (CsvStream); may be empty.
   std::function<void(const Trajectory&)> on_sample;
+  /// The columns the run must compute (empty: all). The costlier groups of columns none of
+  /// which is named (SampleGroups) are left out of every sample and hold NaN. A sweep's runs
+  /// name what their rows read.
+  std::vector<std::string> columns;
   IntegratorOptions integrator;
 };
 
@@ -91,18 +95,35 @@ Trajectory make_trajectory(const System& system);
 /// `base.<name>` for a base coordinate, `<name>` for a driven body coordinate.
 std::string drive_column_prefix(const Model& model, const BaseCoordinate& drive);
 
+/// The groups of a sample's columns that cost more than a copy; a group left out holds NaN.
+struct SampleGroups {
+  bool balance = true;       ///< `<foot>.cop`, `.cop_margin`, com_along, xcom, margin_of_stability,
+                             ///< tipping_ratio, tipping_margin
+  bool out_of_plane = true;  ///< `<contact>.lateral`, lateral_load, lateral_moment_*
+  bool drives = true;        ///< `<prefix>.drive`, `<prefix>.reaction`
+};
+
+/// The groups that hold one of `columns` of the system's samples (make_trajectory); every group
+/// when `columns` is empty. Throws InputError for a name that is not a column.
+SampleGroups sample_groups(const System& system, const std::vector<std::string>& columns);
+
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
 /// SimulationError if the state is not finite or the evaluation fails.
 void record_sample(const System& system,
                    double t,
                    const Eigen::VectorXd& x,
                    Workspace& ws,
-                   Trajectory& trajectory);
+                   Trajectory& trajectory,
+                   const SampleGroups& groups = {});
 
 /// Records one sample of state x from a workspace already evaluated at (t, x)
 /// (System::derivative).
-void append_sample(
-    const System& system, double t, const double* x, const Workspace& ws, Trajectory& trajectory);
+void append_sample(const System& system,
+                   double t,
+                   const double* x,
+                   const Workspace& ws,
+                   Trajectory& trajectory,
+                   const SampleGroups& groups = {});
 
 /// Throws InputError for options a run would refuse before its first step: times that are not
 /// finite or not ordered, an interval that gives more than `max_samples` samples or that is lost
