@@ -181,15 +181,19 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
     context.interrupted = true;
     return -1;  // unrecoverable: the solver returns at the last step it completed
   }
-  if (const int k = context.recent.find(t, x); k >= 0) {
-    std::copy_n(context.recent.derivative(k), context.scratch.size(), xdot);
-    return 0;
+  if (context.remembers) {
+    if (const int k = context.recent.find(t, x); k >= 0) {
+      std::copy_n(context.recent.derivative(k), context.scratch.size(), xdot);
+      return 0;
+    }
   }
   if (evaluate_at(context, t, x)) {
     std::copy_n(context.scratch.data(), context.scratch.size(), xdot);
-    if (context.event_values.size() > 0)  // remembered only where they are asked for again
-      context.system.events(context.workspace, context.event_values.data());
-    context.recent.insert(t, x, xdot, context.event_values.data());
+    if (context.remembers) {
+      if (context.event_values.size() > 0)
+        context.system.events(context.workspace, context.event_values.data());
+      context.recent.insert(t, x, xdot, context.event_values.data());
+    }
     return 0;
   }
   context.failed_at = t;

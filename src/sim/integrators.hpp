@@ -38,19 +38,23 @@ class RecentDerivatives {
 
 /// The system and its scratch space, shared by the SUNDIALS callbacks.
 struct RhsContext {
-  /// remember_events: keep the event functions with each remembered right-hand side (ARKODE,
-  /// whose event check at a step's end is the point of the step's last stage; the other
-  /// solvers never ask for a remembered point's events, so they do not pay for them).
-  RhsContext(const System& s, bool remember_events, const std::atomic<bool>* interrupt_flag)
+  /// remember: keep the last few right-hand sides, with the event functions there (ARKODE,
+  /// whose interpolant asks for its interior points again and whose event check at a step's end
+  /// is the point of the step's last stage). CVODE's points hardly repeat (34 of about 5 000 in
+  /// examples/bodies/stack.yaml, none in paper case 1), so it keeps none and pays for neither
+  /// the copies nor the look-ups.
+  RhsContext(const System& s, bool remember, const std::atomic<bool>* interrupt_flag)
       : system(s),
+        remembers(remember),
         interrupt(interrupt_flag),
         workspace(s.make_workspace()),
         scratch(s.state_size()),
         evaluated_x(s.state_size()),
-        event_values(remember_events ? s.num_events() : 0),
+        event_values(remember ? s.num_events() : 0),
         recent(s.state_size(), event_values.size()),
         events(static_cast<std::size_t>(s.num_events()), 0) {}
   const System& system;
+  const bool remembers;                // `recent` is kept
   const std::atomic<bool>* interrupt;  // IntegratorOptions::interrupt
   bool interrupted = false;            // a right-hand side refused because it was set
   Workspace workspace;
