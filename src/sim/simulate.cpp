@@ -404,8 +404,6 @@ void append_sample(const System& system,
 
 SampleGroups sample_groups(const System& system, const std::vector<std::string>& columns) {
   if (columns.empty()) return {};
-  const Trajectory all = make_trajectory(system);
-  for (const std::string& c : columns) (void)all.column(c);  // names a column, or throws
   const Model& m = system.model();
   std::vector<std::string> balance, out_of_plane, drives;
   for (const System::Foot& f : system.feet()) {
@@ -538,6 +536,7 @@ SimulationResult simulate(const System& system,
       expected,
       8e6 / static_cast<double>(std::max<std::size_t>(1, result.trajectory.num_columns())))));
   const std::vector<std::size_t> stop_at = stop_columns(options.stop_when, result.trajectory);
+  for (const std::string& c : options.columns) (void)result.trajectory.column(c);  // or throws
   std::vector<std::string> computed = options.columns;  // and what the stop conditions read
   if (!computed.empty())
     for (const StopCondition& c : options.stop_when) computed.push_back(c.column);

@@ -104,7 +104,7 @@ struct SampleGroups {
 };
 
 /// The groups that hold one of `columns` of the system's samples (make_trajectory); every group
-/// when `columns` is empty. Throws InputError for a name that is not a column.
+/// when `columns` is empty. A name that is no column's is in no group (simulate() refuses it).
 SampleGroups sample_groups(const System& system, const std::vector<std::string>& columns);
 
 /// Records one sample of (t, x) into `trajectory`, evaluating the forces. Throws
