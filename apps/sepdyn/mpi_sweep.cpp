@@ -18,6 +18,10 @@ namespace {
 
 constexpr int kRowsTag = 1;  // worker -> rank 0: the rows of its last chunk (and a request)
 constexpr int kWorkTag = 2;  // rank 0 -> worker: the next chunk's run indices (empty: done)
+// requests a worker keeps in flight: one chunk to run, the next already on its way, so that a
+// worker never waits for rank 0's reply (whose thread shares a core with rank 0's own runs, and
+// may wait for the scheduler for a millisecond or more)
+constexpr int kRequestsInFlight = 2;
 constexpr std::size_t kFingerprint = 512;
 
 int announced_size() {
@@ -136,12 +140,18 @@ std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
       spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency());
   const std::size_t ranks = static_cast<std::size_t>(world.size());
   const MpiTransport& mpi = world.transport();
+  // what every chunk shares (the text, the seeds' paths, the parsed documents), prepared once
+  sepdyn::SweepRunner runner(spec);
   if (world.rank() != 0) {
-    mpi.send("[]", 0, kRowsTag);  // the first request
+    for (int k = 0; k < kRequestsInFlight; ++k) mpi.send("[]", 0, kRowsTag);  // the first ones
     for (;;) {
       const std::vector<std::size_t> runs = indices_of(mpi.receive(0, kWorkTag));
-      if (runs.empty()) return {};
-      mpi.send(rows_text(sepdyn::run_sweep_runs(spec, runs)), 0, kRowsTag);
+      if (runs.empty()) {
+        // the answers to the other requests in flight are empty too (the runs only run out)
+        for (int k = 1; k < kRequestsInFlight; ++k) mpi.receive(0, kWorkTag);
+        return {};
+      }
+      mpi.send(rows_text(runner.run(runs)), 0, kRowsTag);
     }
   }
   // rank 0: the runs handed out in order, to whoever asks first
@@ -171,19 +181,21 @@ std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
   // rank 0 works too, on a thread of its own (only this thread calls MPI)
   std::thread local([&] {
     for (std::vector<std::size_t> chunk = take(); !chunk.empty(); chunk = take())
-      keep(sepdyn::run_sweep_runs(spec, chunk));
+      keep(runner.run(chunk));
   });
   int working = world.size() - 1;
+  std::vector<int> done_sent(static_cast<std::size_t>(world.size()), 0);  // empty chunks, by rank
   while (working > 0) {
     const int from = mpi.probe(kRowsTag);
     if (from < 0) {  // a blocking receive would spin a core that rank 0's runs need
-      std::this_thread::sleep_for(std::chrono::microseconds(300));
+      std::this_thread::sleep_for(std::chrono::microseconds(1000));
       continue;
     }
     keep(rows_of(mpi.receive(from, kRowsTag)));
     const std::vector<std::size_t> chunk = take();
     mpi.send(indices_bytes(chunk), from, kWorkTag);
-    working -= chunk.empty();
+    if (chunk.empty() && ++done_sent[static_cast<std::size_t>(from)] == kRequestsInFlight)
+      --working;
   }
   local.join();
   std::sort(rows.begin(), rows.end(),

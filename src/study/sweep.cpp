@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -251,28 +252,40 @@ std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
   return out;
 }
 
-std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
-                                     const std::vector<std::size_t>& todo,
-                                     const std::function<void(std::size_t)>& finished_one) {
-  // the file read once, not once a run (one that cannot be read: each run's row says so)
-  SweepSpec spec = given;
-  if (!spec.file.empty()) {
-    if (std::ifstream in(spec.file); in) {
-      std::stringstream text;
-      text << in.rdbuf();
-      spec.text = text.str();
+struct SweepRunner::Shared {
+  explicit Shared(const SweepSpec& given) : spec(given) {
+    // the file read once, not once a run (one that cannot be read: each run's row says so)
+    if (!spec.file.empty()) {
+      if (std::ifstream in(spec.file); in) {
+        std::stringstream text;
+        text << in.rdbuf();
+        spec.text = text.str();
+      }
     }
+    seed_paths = sweep_seed_paths(spec);
+    if (spec.latin_hypercube) {
+      for (std::size_t r = 0; r < spec.random.size(); ++r)
+        strata.push_back(latin_strata(r, spec.samples, spec.seed));
+    }
+    readable = spec.file.empty() || !spec.text.empty();
+    parsed.emplace(spec.text, spec.file.empty() ? "<string>" : spec.file);
   }
-  const std::vector<std::string> seed_paths = sweep_seed_paths(spec);
+  SweepSpec spec;
+  std::vector<std::string> seed_paths;
   std::vector<std::vector<std::size_t>> strata;
-  if (spec.latin_hypercube) {
-    for (std::size_t r = 0; r < spec.random.size(); ++r)
-      strata.push_back(latin_strata(r, spec.samples, spec.seed));
-  }
+  bool readable = false;
   // each worker parses the text once, then reads a copy of the document for each of its runs
-  const bool readable = spec.file.empty() || !spec.text.empty();
-  oneapi::tbb::enumerable_thread_specific<ParsedScenario> parsed(
-      spec.text, spec.file.empty() ? "<string>" : spec.file);
+  std::optional<oneapi::tbb::enumerable_thread_specific<ParsedScenario>> parsed;
+};
+
+SweepRunner::SweepRunner(const SweepSpec& spec) : shared_(std::make_unique<Shared>(spec)) {}
+
+SweepRunner::~SweepRunner() = default;
+
+std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
+                                       const std::function<void(std::size_t)>& finished_one) {
+  Shared& sh = *shared_;
+  const SweepSpec& spec = sh.spec;
   std::vector<SweepRow> rows(todo.size());
   std::vector<char> finished(todo.size(), 0);
   const int threads = spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency();
@@ -284,8 +297,8 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] =
-                sweep_run(spec, readable ? &parsed.local() : nullptr, todo[k], strata, seed_paths);
+            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed->local() : nullptr, todo[k],
+                                sh.strata, sh.seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             if (finished_one) finished_one(todo[k]);
@@ -297,6 +310,12 @@ std::vector<SweepRow> run_sweep_runs(const SweepSpec& given,
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (finished[k]) out.push_back(std::move(rows[k]));
   return out;
+}
+
+std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
+                                     const std::vector<std::size_t>& todo,
+                                     const std::function<void(std::size_t)>& finished_one) {
+  return SweepRunner(spec).run(todo, finished_one);
 }
 
 std::vector<std::string> sweep_keep_variables(const SweepSpec& spec) {

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -77,9 +78,27 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done = {},
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// The given runs (indices below sweep_size) on the worker pool, in the order given; runs an
-/// interrupt stopped are left out. `finished_one(run)` is called after each, from its worker.
-/// For a caller that hands the runs out itself (the MPI sweep, a Python pool).
+/// Runs a sweep's runs in batches, for a caller that hands them out itself (the MPI sweep):
+/// what every run shares (the file's text, the seeds' paths, the Latin hypercube's strata, each
+/// worker's parsed document) is prepared once, not once a batch.
+class SweepRunner {
+ public:
+  explicit SweepRunner(const SweepSpec& spec);
+  ~SweepRunner();
+  SweepRunner(const SweepRunner&) = delete;
+  SweepRunner& operator=(const SweepRunner&) = delete;
+  /// The given runs (indices below sweep_size) on the worker pool, in the order given; runs an
+  /// interrupt stopped are left out. `finished_one(run)` is called after each, from its worker.
+  /// One batch at a time.
+  std::vector<SweepRow> run(const std::vector<std::size_t>& runs,
+                            const std::function<void(std::size_t)>& finished_one = {});
+
+ private:
+  struct Shared;
+  std::unique_ptr<Shared> shared_;
+};
+
+/// SweepRunner(spec).run(runs, finished_one): one batch (a Python pool's).
 std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
                                      const std::vector<std::size_t>& runs,
                                      const std::function<void(std::size_t)>& finished_one = {});
