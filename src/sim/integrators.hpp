@@ -117,8 +117,8 @@ class SundialsIntegrator : public Integrator {
       int code, const char* module, const char* function, char* msg, void* user);
   /// Steps towards `t` one step at a time and interpolates to t. The solver is never asked to
   /// stop at an output time itself: CV_NORMAL (ARK_NORMAL) would re-enter it, interpolate twice
-  /// and check the event functions there at every output (measured: a twelfth of paper case 1,
-  /// a sixth with ARKODE; bench/RESULTS.md, session 22), while the events are watched over the
+  /// and check the event functions there at every output (measured: 8 % of paper case 1 with
+  /// BDF, 17 % with ARKODE; bench/RESULTS.md, session 22), while the events are watched over the
   /// step either way. With a history (Integrator::record_steps) each step is recorded.
   /// `step(t)` takes one step (setting t_ and y_) and returns the solver's flag; `dky(t, k, v)`
   /// writes the k-th derivative of the solver's interpolant at t into v. Returns the last flag

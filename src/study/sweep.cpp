@@ -157,7 +157,7 @@ SweepRow sweep_run(const SweepSpec& spec,
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
   try {
-    // the text read and parsed once a worker (run_sweep_runs); a file that cannot be read
+    // the text read and parsed once a worker (SweepRunner); a file that cannot be read
     // says so in every row
     ScenarioFile file = parsed ? parsed->build(sets) : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
@@ -312,12 +312,6 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
   return out;
 }
 
-std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
-                                     const std::vector<std::size_t>& todo,
-                                     const std::function<void(std::size_t)>& finished_one) {
-  return SweepRunner(spec).run(todo, finished_one);
-}
-
 std::vector<std::string> sweep_keep_variables(const SweepSpec& spec) {
   std::vector<std::string> names = {"run"};
   for (const ParameterAxis& a : spec.grid) names.push_back(variable_name(a.path));
@@ -367,7 +361,7 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
   for (std::size_t i = 0; i < total; ++i)
     if (!done.count(i)) todo.push_back(i);
   std::atomic<std::size_t> count{0};
-  std::vector<SweepRow> out = run_sweep_runs(spec, todo, [&](std::size_t) {
+  std::vector<SweepRow> out = SweepRunner(spec).run(todo, [&](std::size_t) {
     const std::size_t n = ++count;
     if (progress) progress(n + done.size(), total);
   });

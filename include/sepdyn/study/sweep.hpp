@@ -78,9 +78,10 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done = {},
                                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// Runs a sweep's runs in batches, for a caller that hands them out itself (the MPI sweep):
-/// what every run shares (the file's text, the seeds' paths, the Latin hypercube's strata, each
-/// worker's parsed document) is prepared once, not once a batch.
+/// Runs a sweep's runs in batches: all of them at once (run_sweep), or chunk by chunk for a
+/// caller that hands them out itself (the MPI sweep). What every run shares (the file's text, the
+/// seeds' paths, the Latin hypercube's strata, each worker's parsed document) is prepared once, not
+/// once a batch.
 class SweepRunner {
  public:
   explicit SweepRunner(const SweepSpec& spec);
@@ -97,11 +98,6 @@ class SweepRunner {
   struct Shared;
   std::unique_ptr<Shared> shared_;
 };
-
-/// SweepRunner(spec).run(runs, finished_one): one batch (a Python pool's).
-std::vector<SweepRow> run_sweep_runs(const SweepSpec& spec,
-                                     const std::vector<std::size_t>& runs,
-                                     const std::function<void(std::size_t)>& finished_one = {});
 
 /// The `--set` paths of the scenario's seeds (its sensory noise, its seas) that a sweep draws per
 /// run: every field named `seed` in the resolved scenario, but those an axis or a `--set` fixes.
