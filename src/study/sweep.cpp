@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <optional>
 #include <sstream>
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -252,30 +251,45 @@ std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
   return out;
 }
 
-struct SweepRunner::Shared {
-  explicit Shared(const SweepSpec& given) : spec(given) {
-    // the file read once, not once a run (one that cannot be read: each run's row says so)
-    if (!spec.file.empty()) {
-      if (std::ifstream in(spec.file); in) {
-        std::stringstream text;
-        text << in.rdbuf();
-        spec.text = text.str();
-      }
+namespace {
+
+// the spec with its file's text (none when it cannot be read: each run's row then says so)
+SweepSpec with_file_text(SweepSpec spec) {
+  if (!spec.file.empty()) {
+    if (std::ifstream in(spec.file); in) {
+      std::stringstream text;
+      text << in.rdbuf();
+      spec.text = text.str();
     }
-    seed_paths = sweep_seed_paths(spec);
-    if (spec.latin_hypercube) {
-      for (std::size_t r = 0; r < spec.random.size(); ++r)
-        strata.push_back(latin_strata(r, spec.samples, spec.seed));
-    }
-    readable = spec.file.empty() || !spec.text.empty();
-    parsed.emplace(spec.text, spec.file.empty() ? "<string>" : spec.file);
   }
+  return spec;
+}
+
+std::vector<std::vector<std::size_t>> latin_hypercube_strata(const SweepSpec& spec) {
+  std::vector<std::vector<std::size_t>> strata;
+  if (spec.latin_hypercube) {
+    for (std::size_t r = 0; r < spec.random.size(); ++r)
+      strata.push_back(latin_strata(r, spec.samples, spec.seed));
+  }
+  return strata;
+}
+
+}  // namespace
+
+// the file read once, not once a run
+struct SweepRunner::Shared {
+  explicit Shared(const SweepSpec& given)
+      : spec(with_file_text(given)),
+        seed_paths(sweep_seed_paths(spec)),
+        strata(latin_hypercube_strata(spec)),
+        readable(spec.file.empty() || !spec.text.empty()),
+        parsed(spec.text, spec.file.empty() ? "<string>" : spec.file) {}
   SweepSpec spec;
   std::vector<std::string> seed_paths;
   std::vector<std::vector<std::size_t>> strata;
   bool readable = false;
   // each worker parses the text once, then reads a copy of the document for each of its runs
-  std::optional<oneapi::tbb::enumerable_thread_specific<ParsedScenario>> parsed;
+  oneapi::tbb::enumerable_thread_specific<ParsedScenario> parsed;
 };
 
 SweepRunner::SweepRunner(const SweepSpec& spec) : shared_(std::make_unique<Shared>(spec)) {}
@@ -297,7 +311,7 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed->local() : nullptr, todo[k],
+            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed.local() : nullptr, todo[k],
                                 sh.strata, sh.seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
