@@ -2,6 +2,7 @@
 
 #include <muParser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -86,10 +87,7 @@ std::string Reader::where(const std::string& key) const {
     }
   }
   const YAML::Mark m = n.Mark();
-  std::ostringstream out;
-  out << file_;
-  if (m.line >= 0) out << ":" << m.line + 1;
-  return out.str();
+  return m.line >= 0 ? file_ + ":" + std::to_string(m.line + 1) : file_;
 }
 
 void Reader::fail(const std::string& key, const std::string& value, const std::string& rule) const {
@@ -98,8 +96,9 @@ void Reader::fail(const std::string& key, const std::string& value, const std::s
 
 YAML::Node Reader::at(const std::string& key) const {
   if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  // the keys are plain scalars (check_structure): compared in place, not converted to copies
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.as<std::string>() == key) return it->second;
+    if (it->first.Scalar() == key) return it->second;
   }
   return YAML::Node(YAML::NodeType::Undefined);
 }
@@ -111,16 +110,19 @@ bool Reader::has(const std::string& key) const {
 
 nlohmann::json& Reader::record(const std::string& key) const {
   nlohmann::json* j = resolved_;
-  std::string part;
-  std::istringstream path(field(key));
-  while (std::getline(path, part, '.')) j = &(*j)[part];
+  const std::string path = field(key);
+  for (std::size_t begin = 0; begin <= path.size();) {
+    const std::size_t end = std::min(path.find('.', begin), path.size());
+    if (end > begin) j = &(*j)[path.substr(begin, end - begin)];
+    begin = end + 1;
+  }
   return *j;
 }
 
 void Reader::expect_keys(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string& key = it->first.Scalar();
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (!known) {

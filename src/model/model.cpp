@@ -13,10 +13,12 @@ bool finite(const Vector2& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
 
-std::string str(const Vector2& v) {
-  std::ostringstream out;
-  out << "[" << v.x() << ", " << v.y() << "]";
-  return out.str();
+// a point as a message shows it, "[x, y]", formatted only when a check fails
+struct Shown {
+  const Vector2& v;
+};
+std::ostream& operator<<(std::ostream& out, const Shown& p) {
+  return out << "[" << p.v.x() << ", " << p.v.y() << "]";
 }
 
 }  // namespace
@@ -304,7 +306,7 @@ Model ModelBuilder::build() const {
       check_input(std::isfinite(*b.inertia_vertical) && *b.inertia_vertical >= 0.0,
                   fb + ".inertia_vertical", *b.inertia_vertical, "must be finite and >= 0");
     }
-    check_input(finite(b.com), fb + ".com", str(b.com), "must be finite (m, body frame)");
+    check_input(finite(b.com), fb + ".com", Shown{b.com}, "must be finite (m, body frame)");
     spec_of[b.name] = static_cast<int>(i);
   }
   check_input(!bodies_.empty(), "model.bodies", 0, "a model needs at least one body");
@@ -349,8 +351,9 @@ Model ModelBuilder::build() const {
                 "already has a joint; each body has exactly one");
     check_input(index_of.count(j.parent) == 1, f + ".parent", "'" + j.parent + "'",
                 "must be the base or a body joined earlier (joints are listed parent first)");
-    check_input(finite(j.parent_point), f + ".parent_point", str(j.parent_point), "must be finite");
-    check_input(finite(j.child_point), f + ".child_point", str(j.child_point), "must be finite");
+    check_input(finite(j.parent_point), f + ".parent_point", Shown{j.parent_point},
+                "must be finite");
+    check_input(finite(j.child_point), f + ".child_point", Shown{j.child_point}, "must be finite");
     check_input(std::isfinite(j.angle.offset), f + ".angle_offset", j.angle.offset,
                 "must be finite");
     const BodySpec& spec = bodies_[spec_of[j.child]];
@@ -364,7 +367,7 @@ Model ModelBuilder::build() const {
     const int self = static_cast<int>(m.bodies_.size());
     int ky = -1;  // the joint's own y coordinate, if it has one
     if (j.floating) {
-      check_input(finite(j.fixed), f + ".at", str(j.fixed), "must be finite");
+      check_input(finite(j.fixed), f + ".at", Shown{j.fixed}, "must be finite");
       // a fixed translation is a constant term where the coordinate's would be
       for (const auto& [name, axis, field] :
            {std::tuple{&j.x_name, 0, ".x"}, std::tuple{&j.y_name, 1, ".y"}}) {
@@ -569,7 +572,7 @@ Model ModelBuilder::build() const {
                 "is used by another point; names must be unique");
     check_input(index_of.count(body) == 1, f + ".body", "'" + body + "'",
                 "is not a body of the model (nor the base)");
-    check_input(finite(local), f + ".local", str(local), "must be finite");
+    check_input(finite(local), f + ".local", Shown{local}, "must be finite");
     m.points_.push_back({name, index_of[body], local});
   }
 

@@ -477,7 +477,12 @@ std::string met_stop(const std::vector<StopCondition>& stops,
 
 }  // namespace
 
-void check_simulation_options(const System& system, const SimulationOptions& options) {
+namespace {
+
+// Every check of check_simulation_options but the columns' names, which make_trajectory makes
+// (simulate makes its table next). A message is put together only when its check fails: a sweep
+// checks every run.
+void check_run_options(const System& system, const SimulationOptions& options) {
   check_input(std::isfinite(options.start_time), "simulation.start_time", options.start_time,
               "must be finite (s)");
   check_input(std::isfinite(options.end_time) && options.end_time > options.start_time,
@@ -489,22 +494,28 @@ void check_simulation_options(const System& system, const SimulationOptions& opt
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
   const double count = std::floor((t1 - t0) / dt + 1e-9);
   check_input(count < 9e18, "simulation.output_interval", dt, "gives too many samples");
-  // the columns' names are checked here too (a coordinate named `time` clashes)
-  const std::size_t columns = make_trajectory(system).num_columns();
-  check_input(
-      options.max_samples <= 0.0 || count <= options.max_samples, "simulation.output_interval", dt,
-      "gives " + std::to_string(static_cast<long long>(count)) +
-          " samples over the run, more than the limit of " +
-          std::to_string(static_cast<long long>(options.max_samples)) + " (about " +
-          std::to_string(static_cast<long long>(count * static_cast<double>(columns) * 8e-6)) +
-          " MB in memory); raise the interval or run with --allow-large");
+  const auto fail = [](const char* field, double value, const std::string& rule) {
+    throw InputError(detail::field_message(field, value, rule));
+  };
+  if (options.max_samples > 0.0 && count > options.max_samples) {
+    const std::size_t columns = make_trajectory(system).num_columns();
+    fail("simulation.output_interval", dt,
+         "gives " + std::to_string(static_cast<long long>(count)) +
+             " samples over the run, more than the limit of " +
+             std::to_string(static_cast<long long>(options.max_samples)) + " (about " +
+             std::to_string(static_cast<long long>(count * static_cast<double>(columns) * 8e-6)) +
+             " MB in memory); raise the interval or run with --allow-large");
+  }
   // an interval lost in the start time's rounding would never advance the run
-  check_input(t0 + dt > t0 && t1 - dt < t1, "simulation.output_interval", dt,
-              "is below the resolution of the run's times (start_time " + std::to_string(t0) +
-                  " s): time could not advance");
+  if (!(t0 + dt > t0 && t1 - dt < t1)) {
+    fail("simulation.output_interval", dt,
+         "is below the resolution of the run's times (start_time " + std::to_string(t0) +
+             " s): time could not advance");
+  }
   for (double d : system.controller().delays()) {
-    check_input(d < t1 - t0, "controller.delay", d,
-                "must be shorter than the run (" + std::to_string(t1 - t0) + " s)");
+    if (!(d < t1 - t0))
+      fail("controller.delay", d,
+           "must be shorter than the run (" + std::to_string(t1 - t0) + " s)");
   }
   check_input(options.integrator.kind != IntegratorKind::Rk4 ||
                   (t1 - t0) / options.integrator.fixed_step < 1e12,
@@ -512,18 +523,30 @@ void check_simulation_options(const System& system, const SimulationOptions& opt
               "gives more than 1e12 RK4 steps over the run");
 }
 
+}  // namespace
+
+void check_simulation_options(const System& system, const SimulationOptions& options) {
+  check_run_options(system, options);
+  (void)make_trajectory(system);  // a coordinate named `time` clashes: it throws
+}
+
 SimulationResult simulate(const System& system,
                           const Eigen::VectorXd& x0,
                           const SimulationOptions& options,
                           const ProgressFn& progress) {
-  check_simulation_options(system, options);
-  check_input(x0.size() == system.state_size(), "initial state", x0.size(),
-              "expected " + std::to_string(system.state_size()) + " entries");
+  check_run_options(system, options);  // and make_trajectory, below, the columns' names
+  if (x0.size() != system.state_size()) {
+    throw InputError(
+        detail::field_message("initial state", x0.size(),
+                              "expected " + std::to_string(system.state_size()) + " entries"));
+  }
   for (int i = 0; i < x0.size(); ++i) {
-    check_input(std::isfinite(x0[i]), "initial state", x0[i],
-                "entry " + std::to_string(i) +
-                    " (of the integrated coordinates, rates and "
-                    "integrals) must be finite");
+    if (!std::isfinite(x0[i])) {
+      throw InputError(detail::field_message(
+          "initial state", x0[i],
+          "entry " + std::to_string(i) +
+              " (of the integrated coordinates, rates and integrals) must be finite"));
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   SimulationResult result;
