@@ -49,9 +49,10 @@ void append_events(std::vector<ContactEvent>& events, const std::vector<ContactE
 //   are long enough to pass over a platform's short ramp.
 class Breakpoints {
  public:
+  // inputs sorted, as System::input_breakpoints gives them
   Breakpoints(std::vector<double> delays, std::vector<double> inputs)
       : delays_(std::move(delays)), inputs_(std::move(inputs)) {
-    std::sort(inputs_.begin(), inputs_.end());
+    SEPDYN_DEMAND(std::is_sorted(inputs_.begin(), inputs_.end()));
   }
   // none at all: the solver runs without a stop time
   bool none() const { return delays_.empty() && inputs_.empty(); }
@@ -99,9 +100,45 @@ double along_surface(const Contact& c, const ContactKinematics& k) {
   return c.tangent.dot(c.spec.base_point) + k.along;
 }
 
-// put_balance's columns
-std::size_t balance_columns(const System& system) {
-  return 2 * system.feet().size() + (first_base_contact(system) != nullptr ? 5 : 0);
+// Columns (name, unit) of the groups a run may leave out (SampleGroups), in the order
+// make_trajectory lays them out and append_sample writes them: the one list of each, which
+// sample_groups reads too.
+using Columns = std::vector<std::pair<std::string, std::string>>;
+
+Columns balance_columns(const System& system) {
+  const Model& m = system.model();
+  Columns out;
+  for (const System::Foot& f : system.feet()) {
+    out.emplace_back(m.bodies()[f.body].name + ".cop", "m");
+    out.emplace_back(m.bodies()[f.body].name + ".cop_margin", "m");
+  }
+  if (first_base_contact(system) != nullptr) {
+    for (const char* name : {"com_along", "xcom", "margin_of_stability"})
+      out.emplace_back(name, "m");
+    for (const char* name : {"tipping_ratio", "tipping_margin"}) out.emplace_back(name, "1");
+  }
+  return out;
+}
+
+Columns out_of_plane_columns(const System& system) {
+  if (!system.model().has_spin() || system.contacts().empty()) return {};
+  Columns out;
+  for (const auto& c : system.contacts()) out.emplace_back(c.spec.name + ".lateral", "N");
+  out.emplace_back("lateral_load", "N");
+  out.emplace_back("lateral_moment_radial", "N m");
+  out.emplace_back("lateral_moment_yaw", "N m");
+  return out;
+}
+
+Columns drive_columns(const Model& m) {
+  Columns out;
+  for (const BaseCoordinate& b : m.base_coordinates()) {
+    const std::string prefix = drive_column_prefix(m, b);
+    const char* unit = m.coordinates()[b.index].is_angle ? "N m" : "N";
+    out.emplace_back(prefix + ".drive", unit);
+    if (b.spec.mode == BaseMode::Dynamic) out.emplace_back(prefix + ".reaction", unit);
+  }
+  return out;
 }
 
 // Each foot's centre of pressure and its margin to the foot's ends (its outermost contact
@@ -198,33 +235,16 @@ Trajectory make_trajectory(const System& system) {
   t.add_column("com_x", "m");
   t.add_column("com_y", "m");
   if (!system.contacts().empty()) t.add_column("cop_x", "m");
-  for (const System::Foot& f : system.feet()) {
-    t.add_column(m.bodies()[f.body].name + ".cop", "m");
-    t.add_column(m.bodies()[f.body].name + ".cop_margin", "m");
-  }
-  if (first_base_contact(system) != nullptr) {
-    t.add_column("com_along", "m");
-    t.add_column("xcom", "m");
-    t.add_column("margin_of_stability", "m");
-    t.add_column("tipping_ratio", "1");
-    t.add_column("tipping_margin", "1");
-  }
+  const auto add = [&t](const Columns& columns) {
+    for (const auto& [name, unit] : columns) t.add_column(name, unit);
+  };
+  add(balance_columns(system));
   t.add_column("energy", "J");
   if (m.has_spin()) t.add_column("spin_momentum", "kg m^2/s");
   t.add_column("drift_position", "m");
   t.add_column("drift_velocity", "m/s");
-  if (m.has_spin() && !system.contacts().empty()) {
-    for (const auto& c : system.contacts()) t.add_column(c.spec.name + ".lateral", "N");
-    t.add_column("lateral_load", "N");
-    t.add_column("lateral_moment_radial", "N m");
-    t.add_column("lateral_moment_yaw", "N m");
-  }
-  for (const BaseCoordinate& b : m.base_coordinates()) {
-    const std::string prefix = drive_column_prefix(m, b);
-    const char* unit = m.coordinates()[b.index].is_angle ? "N m" : "N";
-    t.add_column(prefix + ".drive", unit);
-    if (b.spec.mode == BaseMode::Dynamic) t.add_column(prefix + ".reaction", unit);
-  }
+  add(out_of_plane_columns(system));
+  add(drive_columns(m));
   for (const auto& [name, unit] : system.controller().state_columns()) t.add_column(name, unit);
   if (system.account_offset() >= 0) {
     t.add_column("work_actuators", "J");
@@ -346,7 +366,7 @@ void append_sample(const System& system,
   if (groups.balance)
     put_balance(system, ws, put);
   else
-    leave_out(balance_columns(system));
+    leave_out(groups.balance_columns);
   const double energy =
       kinetic_energy(m, ws.data) + potential_energy(m, ws.data) + system.compliant_energy(ws);
   const auto energy_column = static_cast<std::size_t>(out - row);
@@ -354,8 +374,8 @@ void append_sample(const System& system,
   if (m.has_spin()) put(spin_angular_momentum(m, ws.data));
   put(drift_p);
   put(drift_v);
-  if (m.has_spin() && !system.contacts().empty() && !groups.out_of_plane) {
-    leave_out(system.contacts().size() + 3);
+  if (!groups.out_of_plane) {
+    leave_out(groups.out_of_plane_columns);
   } else if (m.has_spin() && !system.contacts().empty()) {
     OutOfPlaneLoads loads;
     out_of_plane_loads(m, ws.data, system.contacts(), ws.modes, cd.contacts, cd.qdd[m.spin_index()],
@@ -365,14 +385,11 @@ void append_sample(const System& system,
     put(loads.moment_radial);
     put(loads.moment_yaw_left);
   }
+  if (!groups.drives) leave_out(groups.drive_columns);
   for (const BaseCoordinate& b : m.base_coordinates()) {
-    const bool dynamic = b.spec.mode == BaseMode::Dynamic;
-    if (!groups.drives) {
-      leave_out(dynamic ? 2 : 1);
-      continue;
-    }
+    if (!groups.drives) break;
     put(system.drive_load(ws, b.index));
-    if (dynamic) put(system.body_reaction(ws, b.index));
+    if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));
   }
   for (int i = 0; i < system.num_controller_states(); ++i) put(x[system.controller_offset() + i]);
   if (const int a = system.account_offset(); a >= 0) {
@@ -404,33 +421,20 @@ void append_sample(const System& system,
 
 SampleGroups sample_groups(const System& system, const std::vector<std::string>& columns) {
   if (columns.empty()) return {};
-  const Model& m = system.model();
-  std::vector<std::string> balance, out_of_plane, drives;
-  for (const System::Foot& f : system.feet()) {
-    balance.push_back(m.bodies()[f.body].name + ".cop");
-    balance.push_back(m.bodies()[f.body].name + ".cop_margin");
-  }
-  if (first_base_contact(system) != nullptr) {
-    for (const char* name :
-         {"com_along", "xcom", "margin_of_stability", "tipping_ratio", "tipping_margin"})
-      balance.emplace_back(name);
-  }
-  for (const auto& c : system.contacts()) out_of_plane.push_back(c.spec.name + ".lateral");
-  for (const char* name : {"lateral_load", "lateral_moment_radial", "lateral_moment_yaw"})
-    out_of_plane.emplace_back(name);
-  for (const BaseCoordinate& b : m.base_coordinates()) {
-    drives.push_back(drive_column_prefix(m, b) + ".drive");
-    drives.push_back(drive_column_prefix(m, b) + ".reaction");
-  }
-  const auto named = [&columns](const std::vector<std::string>& group) {
-    return std::any_of(group.begin(), group.end(), [&columns](const std::string& g) {
-      return std::find(columns.begin(), columns.end(), g) != columns.end();
+  const auto named = [&columns](const Columns& group) {
+    return std::any_of(group.begin(), group.end(), [&columns](const auto& g) {
+      return std::find(columns.begin(), columns.end(), g.first) != columns.end();
     });
   };
+  const Columns balance = balance_columns(system), out_of_plane = out_of_plane_columns(system),
+                drives = drive_columns(system.model());
   SampleGroups groups;
   groups.balance = named(balance);
   groups.out_of_plane = named(out_of_plane);
   groups.drives = named(drives);
+  groups.balance_columns = balance.size();
+  groups.out_of_plane_columns = out_of_plane.size();
+  groups.drive_columns = drives.size();
   return groups;
 }
 

@@ -96,11 +96,13 @@ Trajectory make_trajectory(const System& system);
 std::string drive_column_prefix(const Model& model, const BaseCoordinate& drive);
 
 /// The groups of a sample's columns that cost more than a copy; a group left out holds NaN.
+/// Made by sample_groups, which also counts each group's columns (what a left-out group skips).
 struct SampleGroups {
   bool balance = true;       ///< `<foot>.cop`, `.cop_margin`, com_along, xcom, margin_of_stability,
                              ///< tipping_ratio, tipping_margin
   bool out_of_plane = true;  ///< `<contact>.lateral`, lateral_load, lateral_moment_*
   bool drives = true;        ///< `<prefix>.drive`, `<prefix>.reaction`
+  std::size_t balance_columns = 0, out_of_plane_columns = 0, drive_columns = 0;
 };
 
 /// The groups that hold one of `columns` of the system's samples (make_trajectory); every group
