@@ -85,6 +85,14 @@ endforeach()
 # rewrites the paper's case files into subsystems
 target_link_libraries(platform_subsystem_test PRIVATE yaml-cpp)
 
+# the scenario document, a private part of the readers
+add_executable(scenario_document_test io/scenario_document_test.cpp)
+target_include_directories(scenario_document_test PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+target_link_libraries(scenario_document_test PRIVATE sepdyn_test_support GTest::gtest_main
+                      yaml-cpp)
+target_compile_definitions(scenario_document_test PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(scenario_document_test DISCOVERY_TIMEOUT 60)
+
 # every file of the fuzz corpus ends in a result or an InputError, never an internal error
 add_executable(fuzz_corpus_test io/fuzz_corpus_test.cpp)
 target_link_libraries(fuzz_corpus_test PRIVATE sepdyn_test_support sepdyn_fuzz_input

@@ -22,8 +22,9 @@ std::string scenario_with_linear_feedback(const std::string& text,
                                           const Eigen::MatrixXd& kp,
                                           const Eigen::MatrixXd& kd,
                                           const Eigen::VectorXd& reference) {
-  YAML::Node root = YAML::Load(text);
-  for (const auto& o : overrides) io::apply_override(root, o);
+  io::DocPtr document = io::load_document(text, "<scenario>");
+  for (const auto& o : overrides) document = io::with_override(document, o);
+  YAML::Node root = io::to_yaml(*document);
   YAML::Node feedback;
   feedback["type"] = "linear";
   for (int a = 0; a < model.num_actuators(); ++a) {
@@ -62,33 +63,25 @@ std::string scenario_with_linear_feedback(const std::string& text,
 }
 
 struct ParsedScenario::Document {
-  YAML::Node root;
+  io::DocPtr root;
 };
 
 ParsedScenario::ParsedScenario(std::string text, std::string source)
     : text_(std::move(text)), source_(std::move(source)) {
   try {
-    document_ = std::make_unique<Document>(Document{io::load_one_document(text_, source_)});
+    document_ = std::make_unique<const Document>(Document{io::load_document(text_, source_)});
   } catch (const InputError&) {
     // each build reports it, from the text
   }
 }
 
-ParsedScenario::ParsedScenario(const ParsedScenario& other)
-    : ParsedScenario(other.text_, other.source_) {}
-
 ParsedScenario::~ParsedScenario() = default;
 
 ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides) const {
-  if (document_) {
-    try {
-      ScenarioSpec spec =
-          io::read_scenario_document(YAML::Clone(document_->root), source_, overrides);
-      // the copy has no line numbers: a message or a warning comes from the text below
-      if (spec.warnings.empty()) return build_scenario(std::move(spec));
-    } catch (const InputError&) {
-    }
-  }
+  // the document is shared, not copied: a --set copies the nodes on its path alone, and every
+  // node keeps its line for the messages
+  if (document_)
+    return build_scenario(io::read_scenario_document(document_->root, source_, overrides));
   return parse_scenario(text_, source_, overrides);
 }
 

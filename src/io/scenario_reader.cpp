@@ -151,7 +151,7 @@ PaperBipedParameters parse_paper_biped(const Reader& m,
   if (m.has("body_contacts")) {
     BodyContactFriction friction;
     bool wanted = true;
-    if (m.node()["body_contacts"].IsMap()) {
+    if (m.is_map("body_contacts")) {
       const Reader bc = m.child("body_contacts");
       bc.expect_keys({"friction", "limb_friction"});
       friction.platform = bc.number("friction", friction.platform, non_negative, "must be >= 0");
@@ -318,7 +318,7 @@ void parse_joint(ModelBuilder& b, const Reader& j, ReadContext& ctx) {
   if (type == "floating") {
     if (!j.has("coordinates"))
       j.fail("coordinates", "missing", "[x, y, angle] or {x:, y:, angle:}");
-    if (j.node()["coordinates"].IsMap()) {
+    if (j.is_map("coordinates")) {
       const Reader c = j.child("coordinates");
       c.expect_keys({"x", "y", "angle"});
       x = c.text("x", "");
@@ -683,9 +683,8 @@ ControllerSpec read_sensory(const Reader& r, ReadContext& ctx) {
     spec.torque_feedback.delay = tf->number("delay", 0.0, non_negative, "must be >= 0 (s)");
   }
   if (r.has("deficit")) {
-    const std::vector<std::string> deficits = r.node()["deficit"].IsSequence()
-                                                  ? r.texts("deficit")
-                                                  : std::vector<std::string>{r.text("deficit")};
+    const std::vector<std::string> deficits =
+        r.is_list("deficit") ? r.texts("deficit") : std::vector<std::string>{r.text("deficit")};
     for (const std::string& d : deficits)
       located(r, "deficit", [&] { apply_deficit(d, spec, r.path() + ".deficit"); });
   }
@@ -740,7 +739,7 @@ ControllerSpec read_one_controller(const Reader& r, ReadContext& ctx) {
   if (auto ref = r.optional_child("reference")) {
     // a number holds the coordinate; a profile (a map) moves the reference along it
     for (const auto& [key, value] : ref->entries()) {
-      if (value.node().IsMap()) {
+      if (value.is_map()) {
         c.planned.emplace_back(named(*ref, key, key), read_profile(value, ctx));
       } else {
         c.reference.push_back({named(*ref, key, key), value.as_number()});
@@ -799,7 +798,7 @@ ControllerSpec read_one_controller(const Reader& r, ReadContext& ctx) {
 std::vector<ControllerSpec> read_controllers(const Reader& root, ReadContext& ctx) {
   std::vector<ControllerSpec> out;
   if (!root.has("controller")) return out;
-  if (root.node()["controller"].IsSequence()) {
+  if (root.is_list("controller")) {
     for (const Reader& c : root.list("controller")) out.push_back(read_one_controller(c, ctx));
   } else {
     out.push_back(read_one_controller(root.child("controller"), ctx));
@@ -895,25 +894,23 @@ void FieldSource::fail(const std::string& value, const std::string& rule) const 
 ScenarioSpec read_scenario_spec(const std::string& text,
                                 const std::string& source,
                                 const std::vector<std::string>& overrides) {
-  return io::read_scenario_document(io::load_one_document(text, source), source, overrides);
+  return io::read_scenario_document(io::load_document(text, source), source, overrides);
 }
 
 namespace io {
 
-ScenarioSpec read_scenario_document(YAML::Node root_node,
+ScenarioSpec read_scenario_document(DocPtr root_node,
                                     const std::string& source,
                                     const std::vector<std::string>& overrides) {
-  if (!root_node.IsMap())
+  if (root_node->kind != DocNode::Kind::Map)
     throw InputError(source + ": a scenario file is a YAML map (name:, model:, ...)");
-  auto origins = std::make_shared<io::OverrideOrigins>();
-  for (const auto& o : overrides) io::apply_override(root_node, o, origins.get());
-  io::check_structure(root_node, source);
+  for (const auto& o : overrides) root_node = io::with_override(root_node, o);
 
   ScenarioSpec spec;
   spec.source = source;
   ReadContext ctx;
   ctx.directory = std::filesystem::path(source).parent_path().string();
-  const Reader root(root_node, "", source, &spec.resolved, origins);
+  const Reader root(root_node.get(), "", source, &spec.resolved);
   root.expect_keys({"name", "description", "model", "subsystems", "world", "base", "contacts",
                     "controller", "initial", "simulation", "outputs"});
   spec.name = root.text("name", std::filesystem::path(source).stem().string());

@@ -19,7 +19,7 @@
 namespace sepdyn::io {
 
 // read_scenario_spec of a parsed document (the overrides are applied to it)
-ScenarioSpec read_scenario_document(YAML::Node root,
+ScenarioSpec read_scenario_document(DocPtr root,
                                     const std::string& source,
                                     const std::vector<std::string>& overrides);
 

@@ -63,10 +63,9 @@ bool is_study_text(const std::string& text) {
 }
 
 StudyFile parse_study(const std::string& text, const std::string& path) {
-  const YAML::Node root = io::load_one_document(text, path);
-  io::check_structure(root, path);
+  const io::DocPtr root = io::load_document(text, path);
   nlohmann::json resolved;
-  const io::Reader r(root, "", path, &resolved);
+  const io::Reader r(root.get(), "", path, &resolved);
   r.expect_keys({"study", "description", "scenarios", "variants"});
   StudyFile study;
   study.source = path;

@@ -20,13 +20,6 @@ std::string cut(const std::string& text) {
   return text.size() <= 80 ? text : text.substr(0, 77) + "...";
 }
 
-std::string scalar_text(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "null";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  return "a map";
-}
-
 }  // namespace
 
 double evaluate_expression(const std::string& text, const std::string& field) {
@@ -62,16 +55,35 @@ double evaluate_expression(const std::string& text, const std::string& field) {
   }
 }
 
-Reader::Reader(YAML::Node node,
-               std::string path,
-               std::string file,
-               nlohmann::json* resolved,
-               std::shared_ptr<const OverrideOrigins> overrides)
-    : node_(std::move(node)),
-      path_(std::move(path)),
-      file_(std::move(file)),
-      resolved_(resolved),
-      overrides_(std::move(overrides)) {}
+const DocNode* DocNode::find(const std::string& key) const {
+  if (kind != Kind::Map) return nullptr;
+  for (const auto& [k, v] : map) {
+    if (k == key) return v.get();
+  }
+  return nullptr;
+}
+
+namespace {
+
+bool present(const DocNode* n) {
+  return n != nullptr && n->kind != DocNode::Kind::Null;
+}
+
+std::string scalar_text(const DocNode* n) {
+  if (!present(n)) return "null";
+  if (n->kind == DocNode::Kind::Scalar) return "'" + n->scalar + "'";
+  if (n->kind == DocNode::Kind::List) return "a list";
+  return "a map";
+}
+
+}  // namespace
+
+Reader::Reader(const DocNode* node, std::string path, std::string file, nlohmann::json* resolved)
+    : node_(node), path_(std::move(path)), file_(std::move(file)), resolved_(resolved) {}
+
+Reader Reader::made(const DocNode* node, std::string path) const {
+  return Reader(node, std::move(path), file_, resolved_);
+}
 
 std::string Reader::field(const std::string& key) const {
   if (key.empty()) return path_;
@@ -79,33 +91,32 @@ std::string Reader::field(const std::string& key) const {
 }
 
 std::string Reader::where(const std::string& key) const {
-  YAML::Node n = key.empty() ? node_ : at(key);
-  if (!n.IsDefined()) n = node_;
-  if (overrides_) {
-    for (const auto& [node, text] : *overrides_) {
-      if (node.is(n)) return "--set '" + cut(text) + "'";
-    }
-  }
-  const YAML::Mark m = n.Mark();
-  return m.line >= 0 ? file_ + ":" + std::to_string(m.line + 1) : file_;
+  const DocNode* n = key.empty() ? node_ : at(key);
+  if (n == nullptr) n = node_;
+  if (n->set_by) return "--set '" + cut(*n->set_by) + "'";
+  return n->line >= 0 ? file_ + ":" + std::to_string(n->line + 1) : file_;
 }
 
 void Reader::fail(const std::string& key, const std::string& value, const std::string& rule) const {
   throw InputError(where(key) + ": " + field(key) + " = " + cut(value) + ": " + rule);
 }
 
-YAML::Node Reader::at(const std::string& key) const {
-  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  // the keys are plain scalars (check_structure): compared in place, not converted to copies
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.Scalar() == key) return it->second;
-  }
-  return YAML::Node(YAML::NodeType::Undefined);
+const DocNode* Reader::at(const std::string& key) const {
+  return node_->find(key);
 }
 
 bool Reader::has(const std::string& key) const {
-  const YAML::Node n = at(key);
-  return n.IsDefined() && !n.IsNull();
+  return present(at(key));
+}
+
+bool Reader::is_map(const std::string& key) const {
+  const DocNode* n = key.empty() ? node_ : at(key);
+  return n != nullptr && n->kind == DocNode::Kind::Map;
+}
+
+bool Reader::is_list(const std::string& key) const {
+  const DocNode* n = at(key);
+  return n != nullptr && n->kind == DocNode::Kind::List;
 }
 
 nlohmann::json& Reader::record(const std::string& key) const {
@@ -120,24 +131,23 @@ nlohmann::json& Reader::record(const std::string& key) const {
 }
 
 void Reader::expect_keys(const std::vector<std::string>& allowed) const {
-  if (!node_.IsMap()) return;
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string& key = it->first.Scalar();
+  if (node_->kind != DocNode::Kind::Map) return;
+  for (const auto& [key, value] : node_->map) {
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (!known) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(key, scalar_text(it->second), "unknown key (expected one of: " + list + ")");
+      fail(key, scalar_text(value.get()), "unknown key (expected one of: " + list + ")");
     }
   }
 }
 
 Reader Reader::child(const std::string& key) const {
-  const YAML::Node n = at(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a map is required here");
-  if (!n.IsMap()) fail(key, scalar_text(n), "expected a map");
-  return Reader(n, field(key), file_, resolved_, overrides_);
+  const DocNode* n = at(key);
+  if (!present(n)) fail(key, "missing", "a map is required here");
+  if (n->kind != DocNode::Kind::Map) fail(key, scalar_text(n), "expected a map");
+  return made(n, field(key));
 }
 
 std::optional<Reader> Reader::optional_child(const std::string& key) const {
@@ -146,49 +156,44 @@ std::optional<Reader> Reader::optional_child(const std::string& key) const {
 }
 
 std::vector<Reader> Reader::list(const std::string& key, bool required) const {
-  const YAML::Node n = at(key);
+  const DocNode* n = at(key);
   std::vector<Reader> out;
-  if (!n.IsDefined() || n.IsNull()) {
+  if (!present(n)) {
     if (required) fail(key, "missing", "a list is required here");
     return out;
   }
-  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list");
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    out.emplace_back(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_,
-                     overrides_);
-  }
+  if (n->kind != DocNode::Kind::List) fail(key, scalar_text(n), "expected a list");
+  for (std::size_t i = 0; i < n->list.size(); ++i)
+    out.push_back(made(n->list[i].get(), field(key) + "[" + std::to_string(i) + "]"));
   return out;
 }
 
 std::vector<std::pair<std::string, Reader>> Reader::entries() const {
   std::vector<std::pair<std::string, Reader>> out;
-  if (!node_.IsMap()) return out;
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
-    out.emplace_back(key, Reader(it->second, field(key), file_, resolved_, overrides_));
-  }
+  if (node_->kind != DocNode::Kind::Map) return out;
+  for (const auto& [key, value] : node_->map) out.emplace_back(key, made(value.get(), field(key)));
   return out;
 }
 
 double Reader::as_number() const {
-  if (!node_.IsScalar()) {
+  if (node_->kind != DocNode::Kind::Scalar) {
     throw InputError(where() + ": " + path_ + " = " + scalar_text(node_) + ": expected a number");
   }
   try {
-    return evaluate_expression(node_.Scalar(), path_);
+    return evaluate_expression(node_->scalar, path_);
   } catch (const InputError& e) {
     throw InputError(where() + ": " + e.what());
   }
 }
 
 double Reader::number(const std::string& key, std::optional<double> fallback) const {
-  const YAML::Node n = at(key);
+  const DocNode* n = at(key);
   double v = 0.0;
-  if (!n.IsDefined() || n.IsNull()) {
+  if (!present(n)) {
     if (!fallback) fail(key, "missing", "a number is required here");
     v = *fallback;
   } else {
-    v = Reader(n, field(key), file_, resolved_, overrides_).as_number();
+    v = made(n, field(key)).as_number();
     if (!std::isfinite(v)) fail(key, scalar_text(n), "must be finite");
   }
   record(key) = v;
@@ -210,14 +215,14 @@ double Reader::number(const std::string& key,
 }
 
 std::string Reader::text(const std::string& key, std::optional<std::string> fallback) const {
-  const YAML::Node n = at(key);
+  const DocNode* n = at(key);
   std::string v;
-  if (!n.IsDefined() || n.IsNull()) {
+  if (!present(n)) {
     if (!fallback) fail(key, "missing", "a text value is required here");
     v = *fallback;
   } else {
-    if (!n.IsScalar()) fail(key, scalar_text(n), "expected a text value");
-    v = n.Scalar();
+    if (n->kind != DocNode::Kind::Scalar) fail(key, scalar_text(n), "expected a text value");
+    v = n->scalar;
   }
   record(key) = v;
   return v;
@@ -236,12 +241,12 @@ std::string Reader::choice(const std::string& key,
 }
 
 bool Reader::flag(const std::string& key, bool fallback) const {
-  const YAML::Node n = at(key);
+  const DocNode* n = at(key);
   bool v = fallback;
-  if (n.IsDefined() && !n.IsNull()) {
-    if (!n.IsScalar()) fail(key, scalar_text(n), "expected true or false");
+  if (present(n)) {
+    if (n->kind != DocNode::Kind::Scalar) fail(key, scalar_text(n), "expected true or false");
     try {
-      v = n.as<bool>();
+      v = YAML::Node(n->scalar).as<bool>();  // YAML's spellings: true, yes, on, ...
     } catch (const YAML::Exception&) {
       fail(key, scalar_text(n), "expected true or false");
     }
@@ -251,44 +256,43 @@ bool Reader::flag(const std::string& key, bool fallback) const {
 }
 
 Vector2 Reader::vector2(const std::string& key, std::optional<Vector2> fallback) const {
-  const YAML::Node n = at(key);
+  const DocNode* n = at(key);
   Vector2 v;
-  if (!n.IsDefined() || n.IsNull()) {
+  if (!present(n)) {
     if (!fallback) fail(key, "missing", "a pair [x, y] is required here");
     v = *fallback;
   } else {
-    if (!n.IsSequence() || n.size() != 2) fail(key, scalar_text(n), "expected a pair [x, y]");
-    for (int i = 0; i < 2; ++i) {
-      v[i] = Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_, overrides_)
+    if (n->kind != DocNode::Kind::List || n->list.size() != 2)
+      fail(key, scalar_text(n), "expected a pair [x, y]");
+    for (int i = 0; i < 2; ++i)
+      v[i] = made(n->list[static_cast<std::size_t>(i)].get(),
+                  field(key) + "[" + std::to_string(i) + "]")
                  .as_number();
-    }
   }
   record(key) = {v.x(), v.y()};
   return v;
 }
 
 std::vector<double> Reader::numbers(const std::string& key) const {
-  const YAML::Node n = at(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a list of numbers is required here");
-  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list of numbers");
+  const DocNode* n = at(key);
+  if (!present(n)) fail(key, "missing", "a list of numbers is required here");
+  if (n->kind != DocNode::Kind::List) fail(key, scalar_text(n), "expected a list of numbers");
   std::vector<double> v;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    v.push_back(
-        Reader(n[i], field(key) + "[" + std::to_string(i) + "]", file_, resolved_, overrides_)
-            .as_number());
-  }
+  for (std::size_t i = 0; i < n->list.size(); ++i)
+    v.push_back(made(n->list[i].get(), field(key) + "[" + std::to_string(i) + "]").as_number());
   record(key) = v;
   return v;
 }
 
 std::vector<std::string> Reader::texts(const std::string& key) const {
-  const YAML::Node n = at(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "missing", "a list of names is required here");
-  if (!n.IsSequence()) fail(key, scalar_text(n), "expected a list of names");
+  const DocNode* n = at(key);
+  if (!present(n)) fail(key, "missing", "a list of names is required here");
+  if (n->kind != DocNode::Kind::List) fail(key, scalar_text(n), "expected a list of names");
   std::vector<std::string> v;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) fail(key, scalar_text(n[i]), "expected a list of names");
-    v.push_back(n[i].Scalar());
+  for (const DocPtr& e : n->list) {
+    if (e->kind != DocNode::Kind::Scalar)
+      fail(key, scalar_text(e.get()), "expected a list of names");
+    v.push_back(e->scalar);
   }
   record(key) = v;
   return v;
@@ -424,23 +428,91 @@ void check_structure(const YAML::Node& node, const std::string& file) {
 }
 
 namespace {
-// the node and every node below it
-void add_origins(const YAML::Node& node, const std::string& text, OverrideOrigins& origins) {
-  origins.emplace_back(node, text);
-  if (node.IsSequence()) {
-    for (const YAML::Node& element : node) add_origins(element, text, origins);
+
+// yaml-cpp's (checked) tree as plain nodes; `set_by` marks every node of a --set's value
+DocPtr convert(const YAML::Node& node, const std::shared_ptr<const std::string>& set_by) {
+  auto out = std::make_shared<DocNode>();
+  out->line = set_by ? -1 : node.Mark().line;
+  out->set_by = set_by;
+  if (node.IsScalar()) {
+    out->kind = DocNode::Kind::Scalar;
+    out->scalar = node.Scalar();
+  } else if (node.IsSequence()) {
+    out->kind = DocNode::Kind::List;
+    out->list.reserve(node.size());
+    for (const YAML::Node& element : node) out->list.push_back(convert(element, set_by));
   } else if (node.IsMap()) {
-    for (const auto& entry : node) add_origins(entry.second, text, origins);
+    out->kind = DocNode::Kind::Map;
+    out->map.reserve(node.size());
+    for (const auto& entry : node)
+      out->map.emplace_back(entry.first.Scalar(), convert(entry.second, set_by));
   }
+  return out;
 }
+
+// The node at parts[k..] below `node` (null: absent) replaced by `value`: the nodes on the path
+// are copies, every other node is shared with the document.
+DocPtr replaced(const DocNode* node,
+                const std::vector<std::string>& parts,
+                std::size_t k,
+                const DocPtr& value,
+                const std::string& assignment) {
+  if (k == parts.size()) return value;
+  const std::string& part = parts[k];
+  if (part[0] == '[') {
+    const std::string digits = part.substr(1);
+    // a plain index, short enough to be one (no sign, no letters, no overflow)
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      throw InputError("--set '" + cut(assignment) + "': [" + cut(digits) +
+                       "] is not a list index (expected [0], [1], ...)");
+    }
+    const std::size_t index = std::stoul(digits);
+    const bool is_list = node != nullptr && node->kind == DocNode::Kind::List;
+    if (!is_list || index >= node->list.size()) {
+      std::string list;
+      for (std::size_t i = 0; i < k; ++i)
+        list += (i && parts[i][0] != '[' ? "." : "") + parts[i] + (parts[i][0] == '[' ? "]" : "");
+      throw InputError("--set '" + cut(assignment) + "': " + list + " has no element [" + digits +
+                       "] (" +
+                       (is_list ? "it has " + std::to_string(node->list.size())
+                                : std::string("it is not a list in the file")) +
+                       "; --set changes the elements a list has, write new ones in the file)");
+    }
+    auto copy = std::make_shared<DocNode>(*node);
+    copy->list[index] = replaced(node->list[index].get(), parts, k + 1, value, assignment);
+    return copy;
+  }
+  if (node != nullptr && node->kind != DocNode::Kind::Null && node->kind != DocNode::Kind::Map)
+    throw InputError("--set '" + assignment + "': " + part + " is not inside a map");
+  // an absent or empty node becomes a map, with no line of its own (as yaml-cpp made it)
+  auto copy = node != nullptr && node->kind == DocNode::Kind::Map ? std::make_shared<DocNode>(*node)
+                                                                  : std::make_shared<DocNode>();
+  copy->kind = DocNode::Kind::Map;
+  for (auto& [key, child] : copy->map) {
+    if (key == part) {
+      child = replaced(child.get(), parts, k + 1, value, assignment);
+      return copy;
+    }
+  }
+  copy->map.emplace_back(part, replaced(nullptr, parts, k + 1, value, assignment));
+  return copy;
+}
+
 }  // namespace
 
-void apply_override(YAML::Node& root, const std::string& assignment, OverrideOrigins* origins) {
+DocPtr load_document(const std::string& text, const std::string& file) {
+  const YAML::Node root = load_one_document(text, file);
+  check_structure(root, file);
+  return convert(root, nullptr);
+}
+
+DocPtr with_override(const DocPtr& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set '" + assignment + "': expected key=value, e.g. controller.kp=600");
   }
-  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   // split a.b[2].c into keys and indices
   std::vector<std::string> parts;
   std::string part;
@@ -454,48 +526,38 @@ void apply_override(YAML::Node& root, const std::string& assignment, OverrideOri
     }
   }
   if (!part.empty()) parts.push_back(part);
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    YAML::Node current = chain.back();
-    const bool last = i + 1 == parts.size();
-    YAML::Node next;
-    if (parts[i][0] == '[') {
-      const std::string digits = parts[i].substr(1);
-      // a plain index, short enough to be one (no sign, no letters, no overflow)
-      if (digits.empty() || digits.size() > 9 ||
-          digits.find_first_not_of("0123456789") != std::string::npos) {
-        throw InputError("--set '" + cut(assignment) + "': [" + cut(digits) +
-                         "] is not a list index (expected [0], [1], ...)");
-      }
-      const std::size_t index = std::stoul(digits);
-      if (!current.IsSequence() || index >= current.size()) {
-        std::string list;
-        for (std::size_t k = 0; k < i; ++k)
-          list += (k && parts[k][0] != '[' ? "." : "") + parts[k] + (parts[k][0] == '[' ? "]" : "");
-        throw InputError("--set '" + cut(assignment) + "': " + list + " has no element [" + digits +
-                         "] (" +
-                         (current.IsSequence() ? "it has " + std::to_string(current.size())
-                                               : std::string("it is not a list in the file")) +
-                         "; --set changes the elements a list has, write new ones in the file)");
-      }
-      next = current[index];
-    } else {
-      if (current.IsDefined() && !current.IsNull() && !current.IsMap()) {
-        throw InputError("--set '" + assignment + "': " + parts[i] + " is not inside a map");
-      }
-      next = current[parts[i]];
-    }
-    if (last) {
-      try {
-        next = YAML::Load(value);
-        if (origins) add_origins(next, assignment, *origins);
-      } catch (const YAML::Exception& e) {
-        throw InputError("--set '" + cut(assignment) + "': the value '" + cut(value) +
-                         "' is not valid YAML (" + e.msg + ")");
-      }
-    }
-    chain.push_back(next);
+  if (parts.empty())
+    throw InputError("--set '" + cut(assignment) + "': expected key=value, e.g. controller.kp=600");
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set '" + cut(assignment) + "': the value '" + cut(text) +
+                     "' is not valid YAML (" + e.msg + ")");
   }
+  check_structure(value, "--set '" + cut(assignment) + "'");
+  const DocPtr converted = convert(value, std::make_shared<const std::string>(assignment));
+  return replaced(root.get(), parts, 0, converted, assignment);
+}
+
+YAML::Node to_yaml(const DocNode& node) {
+  switch (node.kind) {
+    case DocNode::Kind::Scalar:
+      return YAML::Node(node.scalar);
+    case DocNode::Kind::List: {
+      YAML::Node out(YAML::NodeType::Sequence);
+      for (const DocPtr& e : node.list) out.push_back(to_yaml(*e));
+      return out;
+    }
+    case DocNode::Kind::Map: {
+      YAML::Node out(YAML::NodeType::Map);
+      for (const auto& [key, value] : node.map) out[key] = to_yaml(*value);
+      return out;
+    }
+    case DocNode::Kind::Null:
+      break;
+  }
+  return YAML::Node(YAML::NodeType::Null);
 }
 
 }  // namespace sepdyn::io

@@ -16,20 +16,45 @@
 
 namespace sepdyn::io {
 
-/// The nodes a `--set` put into the tree (each with every node below it), and its text: an error
-/// in one is reported at the command-line argument, not at a line of the file.
-using OverrideOrigins = std::vector<std::pair<YAML::Node, std::string>>;
+/// One node of a scenario document as read: yaml-cpp's tree converted once into plain, immutable
+/// nodes. A sweep's runs share one document, and a `--set` copies only the nodes on its path
+/// (with_override), where a copy of yaml-cpp's tree cost a run more than its reading. Each node
+/// keeps its line in the file, or the `--set` that put it in: an error in one is reported at the
+/// command-line argument, not at a line of the file.
+struct DocNode;
+using DocPtr = std::shared_ptr<const DocNode>;
+struct DocNode {
+  enum class Kind { Null, Scalar, List, Map };
+  Kind kind = Kind::Null;
+  std::string scalar;                               // Scalar
+  std::vector<DocPtr> list;                         // List
+  std::vector<std::pair<std::string, DocPtr>> map;  // Map, in file order, each key once
+  int line = -1;                                    // 0-based, -1 when none
+  std::shared_ptr<const std::string> set_by;        // the --set's text, or null
+  // the entry `key` of a map, or null
+  const DocNode* find(const std::string& key) const;
+};
+
+/// A scenario text's one document (load_one_document), checked (check_structure) and converted.
+/// Throws InputError "file:line: ...".
+DocPtr load_document(const std::string& text, const std::string& file);
+
+/// The document with one "a.b[2].c=value" override applied (creating map keys that do not exist).
+/// Throws InputError "--set '...': ..." for a path or a value it cannot apply.
+DocPtr with_override(const DocPtr& root, const std::string& assignment);
+
+/// The document as a yaml-cpp tree again (to write it out).
+YAML::Node to_yaml(const DocNode& node);
 
 class Reader {
  public:
-  Reader(YAML::Node node,
-         std::string path,
-         std::string file,
-         nlohmann::json* resolved,
-         std::shared_ptr<const OverrideOrigins> overrides = nullptr);
+  /// `node` (and the document it is in) outlives the reader and the readers made from it.
+  Reader(const DocNode* node, std::string path, std::string file, nlohmann::json* resolved);
 
   const std::string& path() const { return path_; }
-  const YAML::Node& node() const { return node_; }
+  /// Whether this node (or its entry `key`) is a map, or a list.
+  bool is_map(const std::string& key = "") const;
+  bool is_list(const std::string& key) const;
   bool has(const std::string& key) const;
   /// Keys of this map that are not in `allowed` are errors (with the allowed ones listed).
   void expect_keys(const std::vector<std::string>& allowed) const;
@@ -68,13 +93,13 @@ class Reader {
   std::string where(const std::string& key = "") const;
 
  private:
-  YAML::Node at(const std::string& key) const;
+  const DocNode* at(const std::string& key) const;  // null when absent
+  Reader made(const DocNode* node, std::string path) const;
   std::string field(const std::string& key) const;
   nlohmann::json& record(const std::string& key) const;
-  YAML::Node node_;
+  const DocNode* node_;
   std::string path_, file_;
   nlohmann::json* resolved_;
-  std::shared_ptr<const OverrideOrigins> overrides_;
 };
 
 /// Evaluates a numeric expression (muparser: + - * / ^, pi, e, sin, cos, tan, asin, acos, atan,
@@ -87,13 +112,7 @@ YAML::Node load_one_document(const std::string& text, const std::string& file);
 
 /// Rejects what yaml-cpp accepts but a scenario cannot mean: a key given twice in one map (yaml-cpp
 /// keeps one silently), a key that is not a plain scalar (`[a]: 1`), and text that is not UTF-8.
-/// Throws InputError "file:line: ...".
+/// Throws InputError "file:line: ...". load_document applies it.
 void check_structure(const YAML::Node& node, const std::string& file);
-
-/// Applies "a.b[2].c=value" overrides to a YAML tree (creating map keys that do not exist); the
-/// nodes it puts in are added to `origins` if given.
-void apply_override(YAML::Node& root,
-                    const std::string& assignment,
-                    OverrideOrigins* origins = nullptr);
 
 }  // namespace sepdyn::io

@@ -11,7 +11,6 @@
 #include <limits>
 #include <sstream>
 
-#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -288,8 +287,8 @@ struct SweepRunner::Shared {
   std::vector<std::string> seed_paths;
   std::vector<std::vector<std::size_t>> strata;
   bool readable = false;
-  // each worker parses the text once, then reads a copy of the document for each of its runs
-  oneapi::tbb::enumerable_thread_specific<ParsedScenario> parsed;
+  // the text parsed once; every worker reads the one document (immutable) for each of its runs
+  const ParsedScenario parsed;
 };
 
 SweepRunner::SweepRunner(const SweepSpec& spec) : shared_(std::make_unique<Shared>(spec)) {}
@@ -311,8 +310,8 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed.local() : nullptr, todo[k],
-                                sh.strata, sh.seed_paths);
+            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed : nullptr, todo[k], sh.strata,
+                                sh.seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             if (finished_one) finished_one(todo[k]);

@@ -53,22 +53,20 @@ std::string scenario_with_linear_feedback(const std::string& text,
                                           const Eigen::VectorXd& reference);
 
 /// A scenario's text parsed once, for many runs that differ only in their overrides (a
-/// sweep's rows): build(overrides) reads a copy of the parsed document instead of parsing the
-/// text again, and gives what parse_scenario(text, source, overrides) gives. A copy carries no
-/// line numbers (yaml-cpp's Clone drops them), so a run whose input is rejected is read again
-/// from the text, and its message names the file and line as parse_scenario's does. One per
-/// thread: reading a yaml-cpp document is not thread-safe.
+/// sweep's rows): build(overrides) reads the parsed document instead of parsing the text again,
+/// each override copying only the nodes on its path, and gives what parse_scenario(text,
+/// source, overrides) gives, messages and their lines included. The document is immutable:
+/// build may be called from several threads at once.
 class ParsedScenario {
  public:
   ParsedScenario(std::string text, std::string source);
-  ParsedScenario(const ParsedScenario& other);
   ~ParsedScenario();
   ScenarioFile build(const std::vector<std::string>& overrides) const;
 
  private:
   struct Document;
   std::string text_, source_;
-  std::unique_ptr<Document> document_;  // null when the text does not parse
+  std::unique_ptr<const Document> document_;  // null when the text does not parse
 };
 
 /// Reads and parses a scenario file; relative table paths are resolved against its folder.
