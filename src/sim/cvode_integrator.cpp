@@ -45,7 +45,13 @@ class CvodeIntegrator final : public SundialsIntegrator {
       }
       linear_ = make_dense_lu_solver(n_, sun_, structure);
       SEPDYN_DEMAND(CVodeSetLinearSolver(mem_, linear_, matrix_) == CV_SUCCESS);
-      if (ours) SEPDYN_DEMAND(CVodeSetJacFn(mem_, jacobian) == CV_SUCCESS);
+      if (ours) {
+        // sepdyn's Jacobian, kept here; I - gamma J formed for the solver (dense_lu_solver.hpp)
+        jacobian_ = SUNDenseMatrix(n_, n_, sun_);
+        context_.kept_jacobian = jacobian_;
+        context_.linear_solver = linear_;
+        SEPDYN_DEMAND(CVodeSetLinSysFn(mem_, linear_system) == CV_SUCCESS);
+      }
     } else {
       nonlinear_ = SUNNonlinSol_FixedPoint(y_, 0, sun_);
       SEPDYN_DEMAND(CVodeSetNonlinearSolver(mem_, nonlinear_) == CV_SUCCESS);
@@ -56,6 +62,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
     CVodeFree(&mem_);
     if (linear_) SUNLinSolFree(linear_);
     if (matrix_) SUNMatDestroy(matrix_);
+    if (jacobian_) SUNMatDestroy(jacobian_);
     if (nonlinear_) SUNNonlinSolFree(nonlinear_);
   }
 
@@ -90,12 +97,32 @@ class CvodeIntegrator final : public SundialsIntegrator {
   }
 
  private:
-  static int jacobian(
-      double t, N_Vector x, N_Vector fx, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
-    return difference_jacobian(*static_cast<RhsContext*>(user), t, N_VGetArrayPointer(x),
-                               N_VGetArrayPointer(fx), J);
+  // CVODE's linear system I - gamma J, J re-evaluated when CVODE asks (as its own function
+  // would: !jok) and kept
+  static int linear_system(double t,
+                           N_Vector x,
+                           N_Vector fx,
+                           SUNMatrix A,
+                           sunbooleantype jok,
+                           sunbooleantype* jcur,
+                           double gamma,
+                           void* user,
+                           N_Vector,
+                           N_Vector,
+                           N_Vector) {
+    RhsContext& context = *static_cast<RhsContext*>(user);
+    *jcur = jok ? SUNFALSE : SUNTRUE;
+    if (!jok) {
+      SUNMatZero(context.kept_jacobian);
+      const int flag = difference_jacobian(context, t, N_VGetArrayPointer(x),
+                                           N_VGetArrayPointer(fx), context.kept_jacobian);
+      if (flag != 0) return flag;
+    }
+    form_linear_system(context.linear_solver, context.kept_jacobian, !jok, gamma, A);
+    return 0;
   }
   SUNMatrix matrix_ = nullptr;
+  SUNMatrix jacobian_ = nullptr;
   SUNLinearSolver linear_ = nullptr;
   SUNNonlinearSolver nonlinear_ = nullptr;
   void* mem_ = nullptr;

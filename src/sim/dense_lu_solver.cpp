@@ -22,7 +22,8 @@ struct DenseLu {
         rhs(size),
         reduced_lu(size - s.positions - s.quadratures),
         reduced(size - s.positions - s.quadratures, size - s.positions - s.quadratures),
-        reduced_rhs(size - s.positions - s.quadratures) {}
+        reduced_rhs(size - s.positions - s.quadratures),
+        formed(Eigen::MatrixXd::Zero(size, size)) {}
   Eigen::Index n, np, na;                   // size, positions, quadratures
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: set-up and solve allocate nothing
   Eigen::VectorXd rhs;                      // b, kept while x is written
@@ -33,6 +34,13 @@ struct DenseLu {
   double rate_entry = 0.0;  // c = -gamma: M(i, np + i) for every position row i
   bool structured = false;
   long last_flag = 0;
+  // form_linear_system's: the entries of I - gamma J the structured path reads, whether the kept
+  // J has the structure, and whether the next set-up is of `formed` (else of A)
+  Eigen::MatrixXd formed;
+  double formed_rate_entry = 0.0;
+  bool jacobian_structured = false;
+  bool is_formed = false;
+  const double* factored = nullptr;  // the set-up's matrix: A's data, or `formed`
 };
 
 DenseLu& content(SUNLinearSolver S) {
@@ -67,6 +75,29 @@ bool has_structure(const DenseLu& c, const ConstMap& M, double& rate_entry) {
   return true;
 }
 
+// J's rows of p exactly [0, I, 0] and its columns of a zero: I - gamma J has has_structure's
+bool jacobian_has_structure(const DenseLu& c, const ConstMap& J) {
+  if (c.np == 0 && c.na == 0) return false;
+  for (Eigen::Index j = 0; j < c.n; ++j) {
+    for (Eigen::Index i = 0; i < c.np; ++i) {
+      if (J(i, j) != (j == c.np + i ? 1.0 : 0.0)) return false;
+    }
+  }
+  for (Eigen::Index j = c.n - c.na; j < c.n; ++j) {
+    for (Eigen::Index i = 0; i < c.n; ++i) {
+      if (J(i, j) != 0.0) return false;
+    }
+  }
+  return true;
+}
+
+// -gamma J_ij, plus 1 on the diagonal, in SUNMatScaleAddI's order (a product, then the sum)
+inline double scaled_entry(double k, double jacobian, bool diagonal) {
+  double v = k * jacobian;
+  if (diagonal) v += 1.0;
+  return v;
+}
+
 // A zero pivot of a factored LU: LAPACK's info (index + 1), or 0.
 long zero_pivot(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, Eigen::Index offset) {
   for (Eigen::Index i = 0; i < lu.rows(); ++i) {
@@ -83,8 +114,15 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
     return SUNLS_ILL_INPUT;
   }
   // SUNDIALS stores dense matrices by columns, as Eigen does
-  const ConstMap M(SUNDenseMatrix_Data(A), c.n, c.n);
-  c.structured = has_structure(c, M, c.rate_entry);
+  c.factored = c.is_formed ? c.formed.data() : SUNDenseMatrix_Data(A);
+  const ConstMap M(c.factored, c.n, c.n);
+  if (c.is_formed) {
+    c.structured = true;
+    c.rate_entry = c.formed_rate_entry;
+    c.is_formed = false;
+  } else {
+    c.structured = has_structure(c, M, c.rate_entry);
+  }
   if (c.structured) {
     // with dp = r_p - c dv: (M_rr - c M_rp E) dr = r_r - M_rp r_p
     const Eigen::Index m = c.n - c.np - c.na;
@@ -99,7 +137,7 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   return c.last_flag == 0 ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
 }
 
-int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double) {
+int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, double) {
   DenseLu& c = content(S);
   Eigen::Map<Eigen::VectorXd> xv(NV_DATA_S(x), c.n);
   c.rhs = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(b), c.n);  // x may be b
@@ -108,8 +146,8 @@ int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double) {
     c.last_flag = 0;
     return SUNLS_SUCCESS;
   }
-  // A is the matrix of the set-up (CVODE changes it only there)
-  const ConstMap M(SUNDenseMatrix_Data(A), c.n, c.n);
+  // the matrix of the set-up (CVODE changes A only there)
+  const ConstMap M(c.factored, c.n, c.n);
   const Eigen::Index m = c.n - c.np - c.na, a = c.n - c.na;
   c.reduced_rhs = c.rhs.segment(c.np, m);
   c.reduced_rhs.noalias() -= M.block(c.np, 0, m, c.np) * c.rhs.head(c.np);
@@ -146,6 +184,29 @@ SUNLinearSolver make_dense_lu_solver(long n, SUNContext context, StateStructure 
   S->ops->lastflag = last_flag;
   S->ops->free = free_solver;
   return S;
+}
+
+void form_linear_system(
+    SUNLinearSolver solver, SUNMatrix J, bool new_jacobian, double gamma, SUNMatrix A) {
+  DenseLu& c = content(solver);
+  const ConstMap Jm(SUNDenseMatrix_Data(J), c.n, c.n);
+  if (new_jacobian) c.jacobian_structured = jacobian_has_structure(c, Jm);
+  const double k = -gamma;
+  if (c.jacobian_structured) {
+    // the rows of r and a, the columns of p and r: what set-up and solve read
+    const Eigen::Index a = c.n - c.na;
+    for (Eigen::Index j = 0; j < a; ++j) {
+      for (Eigen::Index i = c.np; i < c.n; ++i) c.formed(i, j) = scaled_entry(k, Jm(i, j), i == j);
+    }
+    c.formed_rate_entry = scaled_entry(k, 1.0, false);
+    c.is_formed = true;
+    return;
+  }
+  Eigen::Map<Eigen::MatrixXd> M(SUNDenseMatrix_Data(A), c.n, c.n);
+  for (Eigen::Index j = 0; j < c.n; ++j) {
+    for (Eigen::Index i = 0; i < c.n; ++i) M(i, j) = scaled_entry(k, Jm(i, j), i == j);
+  }
+  c.is_formed = false;
 }
 
 bool dense_lu_solver_reduced(SUNLinearSolver solver) {

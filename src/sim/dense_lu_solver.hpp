@@ -17,6 +17,7 @@
 
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
 
 namespace sepdyn::detail {
 
@@ -32,6 +33,16 @@ struct StateStructure {
 /// its set-up recoverably (SUNLS_LUFACT_FAIL), as SUNLinSol_Dense does: CVODE shrinks the step.
 /// Free with SUNLinSolFree.
 SUNLinearSolver make_dense_lu_solver(long n, SUNContext context, StateStructure structure = {});
+
+/// CVODE's linear-system function for this solver (CVodeSetLinSysFn): A = I - gamma J, from a
+/// Jacobian J the caller keeps (`new_jacobian`: J changed since the last call). When J has the
+/// structure exactly (its rows of p [0, I, 0], its columns of a zero), the entries the solver
+/// reads (the rows of r and a, the columns of p and r: 10 x 10 for paper case 1) are formed in
+/// the solver and A is not written; CVODE's own function copies J into A and scales all n x n
+/// entries at every set-up. Otherwise A is written whole, as CVODE's would. The entries are
+/// CVODE's to the bit: -gamma J_ij, plus 1 on the diagonal. Allocation-free.
+void form_linear_system(
+    SUNLinearSolver solver, SUNMatrix J, bool new_jacobian, double gamma, SUNMatrix A);
 
 /// Whether the last set-up found the structure and factored the reduced block (for tests).
 bool dense_lu_solver_reduced(SUNLinearSolver solver);

@@ -7,6 +7,8 @@
 #include <arkode/arkode_butcher.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
 
 #include "sepdyn/sim/integrator.hpp"
 #include "sepdyn/sim/state_history.hpp"
@@ -72,6 +74,10 @@ struct RhsContext {
   double failed_at = 0.0;
   int failures = 0;     // non-finite evaluations since the last output (reset by advance())
   std::string message;  // last solver or evaluation error
+  // CVODE BDF with sepdyn's Jacobian: the matrix its linear-system function keeps J in, and the
+  // linear solver it forms I - gamma J for (cvode_integrator.cpp)
+  SUNMatrix kept_jacobian = nullptr;
+  SUNLinearSolver linear_solver = nullptr;
 };
 
 /// Evaluates the system at (t, x) into context.workspace and context.scratch, unless that is

@@ -199,5 +199,72 @@ TEST(DenseLuSolverByBlocks, SolvesAsTheWholeMatrixDoesAndAllocatesNothing) {
   SUNContext_Free(&context);
 }
 
+// A Jacobian for [p, r, a], structured as the unit-scaled one is (rows of p [0, I, 0], columns
+// of a zero), or not
+void jacobian_matrix(SUNMatrix J, long np, long na, bool structured, std::mt19937& rng) {
+  const long n = SUNDenseMatrix_Rows(J);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (long j = 0; j < n; ++j) {
+    for (long i = 0; i < n; ++i) {
+      double v = u(rng);
+      if (structured && i < np) v = j == np + i ? 1.0 : 0.0;
+      if (structured && j >= n - na) v = 0.0;
+      SM_ELEMENT_D(J, i, j) = v;
+    }
+  }
+}
+
+// form_linear_system against CVODE's own linear system (J copied, then SUNMatScaleAddI): the same
+// answers to the bit, whether the structured blocks are formed in the solver or A is written
+TEST(DenseLuSolverByBlocks, FormsTheLinearSystemAsCvodeDoes) {
+  SUNContext context = nullptr;
+  SUNContext_Create(nullptr, &context);
+  std::mt19937 rng(11);
+  for (const auto [np, nr, na] : {std::array<long, 3>{5, 5, 5}, {3, 6, 5}, {4, 4, 0}}) {
+    const long n = np + nr + na;
+    SUNMatrix J = SUNDenseMatrix(n, n, context), A = SUNDenseMatrix(n, n, context),
+              cvodes = SUNDenseMatrix(n, n, context);
+    N_Vector x = N_VNew_Serial(n, context), b = N_VNew_Serial(n, context),
+             reference = N_VNew_Serial(n, context);
+    SUNLinearSolver ours = make_dense_lu_solver(n, context, {np, na});
+    SUNLinearSolver cvode_path = make_dense_lu_solver(n, context, {np, na});
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (const bool structured : {true, false}) {
+      jacobian_matrix(J, np, na, structured, rng);
+      bool new_jacobian = true;
+      for (const double gamma : {0.01, 0.5, 10.0}) {  // one J, set-ups at several gammas
+        SUNMatCopy(J, cvodes);
+        SUNMatScaleAddI(-gamma, cvodes);
+        for (long i = 0; i < n * n; ++i) SUNDenseMatrix_Data(A)[i] = -1.0;  // stale entries
+        test::AllocationCounter counter;
+        form_linear_system(ours, J, new_jacobian, gamma, A);
+        new_jacobian = false;
+        ASSERT_EQ(SUNLinSolSetup(ours, A), SUNLS_SUCCESS);
+        EXPECT_EQ(counter.count(), 0);
+        EXPECT_EQ(dense_lu_solver_reduced(ours), structured);
+        if (!structured) {
+          for (long i = 0; i < n * n; ++i)
+            ASSERT_EQ(SUNDenseMatrix_Data(A)[i], SUNDenseMatrix_Data(cvodes)[i]) << i;
+        }
+        ASSERT_EQ(SUNLinSolSetup(cvode_path, cvodes), SUNLS_SUCCESS);
+        for (long i = 0; i < n; ++i) NV_Ith_S(b, i) = u(rng);
+        ASSERT_EQ(SUNLinSolSolve(ours, A, x, b, 0.0), SUNLS_SUCCESS);
+        ASSERT_EQ(SUNLinSolSolve(cvode_path, cvodes, reference, b, 0.0), SUNLS_SUCCESS);
+        for (long i = 0; i < n; ++i)
+          EXPECT_EQ(NV_Ith_S(x, i), NV_Ith_S(reference, i)) << i << " " << gamma;
+      }
+    }
+    SUNLinSolFree(ours);
+    SUNLinSolFree(cvode_path);
+    SUNMatDestroy(J);
+    SUNMatDestroy(A);
+    SUNMatDestroy(cvodes);
+    N_VDestroy(x);
+    N_VDestroy(b);
+    N_VDestroy(reference);
+  }
+  SUNContext_Free(&context);
+}
+
 }  // namespace
 }  // namespace sepdyn::detail
