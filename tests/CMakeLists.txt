@@ -110,6 +110,7 @@ add_executable(recent_derivatives_test sim/recent_derivatives_test.cpp)
 target_include_directories(recent_derivatives_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
 target_link_libraries(recent_derivatives_test PRIVATE sepdyn_test_support GTest::gtest_main
                       SUNDIALS::nvecserial_shared)
+target_compile_definitions(recent_derivatives_test PRIVATE SEPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(recent_derivatives_test DISCOVERY_TIMEOUT 60)
 add_executable(vector_ops_test sim/vector_ops_test.cpp $<TARGET_OBJECTS:sepdyn_alloc_counter>)
 target_include_directories(vector_ops_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)

@@ -140,11 +140,19 @@ void RecentDerivatives::insert(double t,
   count_ = std::min(count_ + 1, kSize);
 }
 
-bool evaluate_at(RhsContext& context, double t, const double* x) {
-  if (context.holds(t, x)) return true;
+bool evaluate_at(RhsContext& context, double t, const double* x, bool account) {
+  const System& system = context.system;
+  if (context.holds(t, x)) {
+    if (account && !context.holds_account_rates && system.account_offset() >= 0) {
+      system.account_rates(context.workspace, context.scratch.data() + system.account_offset());
+      context.holds_account_rates = true;
+    }
+    return true;
+  }
   context.holds_evaluation = false;
-  if (!context.system.derivative(t, x, context.scratch.data(), context.workspace)) return false;
+  if (!system.derivative(t, x, context.scratch.data(), context.workspace, account)) return false;
   context.holds_evaluation = true;
+  context.holds_account_rates = account;
   context.evaluated_t = t;
   context.evaluated_x = Eigen::Map<const Eigen::VectorXd>(x, context.evaluated_x.size());
   return true;
@@ -157,7 +165,7 @@ int evaluate_events(RhsContext& context, double t, const double* x, double* g) {
       return 0;
     }
   }
-  if (!evaluate_at(context, t, x)) {
+  if (!evaluate_at(context, t, x, false)) {
     context.message = describe_failure(context, t);
     return -1;
   }

@@ -65,6 +65,7 @@ struct RhsContext {
   // step's end and then a sample there; RK4's first stage after the events at the step's end)
   // is not evaluated twice. Cleared whenever the modes may change (reset).
   bool holds_evaluation = false;
+  bool holds_account_rates = false;  // scratch has the account's rates (evaluate_at's `account`)
   double evaluated_t = 0.0;
   Eigen::VectorXd evaluated_x;
   Eigen::VectorXd event_values;  // the last evaluation's event functions, for `recent` (or empty)
@@ -82,7 +83,9 @@ struct RhsContext {
 
 /// Evaluates the system at (t, x) into context.workspace and context.scratch, unless that is
 /// the point it holds. False if the evaluation failed (context.workspace.status says why).
-bool evaluate_at(RhsContext& context, double t, const double* x);
+/// Without `account` the scratch may lack the account's rates (the event functions do not read
+/// them); a later call at the point that asks for them adds them from the workspace.
+bool evaluate_at(RhsContext& context, double t, const double* x, bool account = true);
 
 /// Message for a failed right-hand side, from the workspace status.
 std::string describe_failure(const RhsContext& context, double t);

@@ -296,7 +296,8 @@ void record_sample(const System& system,
   }
   SEPDYN_DEMAND(x.size() <= kMaxStateSize);
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStateSize, 1> xdot(x.size());
-  if (!system.derivative(t, x.data(), xdot.data(), ws)) {
+  // the row reads the evaluation's forces; the account is the state's, not its rates
+  if (!system.derivative(t, x.data(), xdot.data(), ws, false)) {
     throw SimulationError("at t = " + std::to_string(t) +
                               " s: the dynamics could not be evaluated (singular or non-finite)",
                           t);

@@ -254,7 +254,8 @@ void System::expand(double t, const double* x, Workspace& ws) const {
   }
 }
 
-bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) const {
+bool System::derivative(
+    double t, const double* x, double* xdot, Workspace& ws, bool with_account) const {
   const int nd = static_cast<int>(dynamic_.size());
   ++ws.evaluations;
   expand(t, x, ws);
@@ -312,7 +313,7 @@ bool System::derivative(double t, const double* x, double* xdot, Workspace& ws) 
     controller_->state_rates(in, ws.signals.data(), rates);
     for (int i = 0; i < num_controller_states_; ++i) ok = ok && std::isfinite(rates[i]);
   }
-  if (options_.energy_accounting) account_rates(ws, xdot + account_offset());
+  if (options_.energy_accounting && with_account) account_rates(ws, xdot + account_offset());
   return ok;
 }
 

@@ -198,8 +198,11 @@ class System {
   void expand(double t, const double* x, Workspace& ws) const;
 
   /// x' = f(t, x). Returns false if the evaluation failed (status in ws.status) or produced a
-  /// non-finite value. Allocation-free.
-  bool derivative(double t, const double* x, double* xdot, Workspace& ws) const;
+  /// non-finite value. Allocation-free. Without `with_account` the account's entries of xdot are
+  /// not written (account_rates gives them from ws later): a sample or an event check reads the
+  /// evaluation's forces, not the account's rates.
+  bool derivative(
+      double t, const double* x, double* xdot, Workspace& ws, bool with_account = true) const;
 
  private:
   void add_compliant_forces(Workspace& ws) const;
