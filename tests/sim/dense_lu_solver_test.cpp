@@ -121,32 +121,77 @@ TEST_P(DenseLuSolver, SetUpAndSolveAllocateNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, DenseLuSolver, ::testing::Values(1, 10, 13, 40));
 
-// I - gamma J for a state [p, r, a] with p' = the first np entries of r exactly and a feeding
-// nothing back (J's columns of a zero), the rest of J random, as CVODE forms it
-void structured_matrix(SUNMatrix M, long np, long na, double gamma, std::mt19937& rng) {
-  const long n = SUNDenseMatrix_Rows(M);
+// A Jacobian for [p, r, a], structured as the unit-scaled one is (rows of p [0, I, 0], columns
+// of a zero), or not
+void jacobian_matrix(SUNMatrix J, long np, long na, bool structured, std::mt19937& rng) {
+  const long n = SUNDenseMatrix_Rows(J);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (long j = 0; j < n; ++j) {
     for (long i = 0; i < n; ++i) {
-      double jacobian = u(rng);
-      if (i < np) jacobian = j == np + i ? 1.0 : 0.0;
-      if (j >= n - na) jacobian = 0.0;
-      SM_ELEMENT_D(M, i, j) = (i == j ? 1.0 : 0.0) - gamma * jacobian;
+      double v = u(rng);
+      if (structured && i < np) v = j == np + i ? 1.0 : 0.0;
+      if (structured && j >= n - na) v = 0.0;
+      SM_ELEMENT_D(J, i, j) = v;
     }
   }
 }
 
-TEST(DenseLuSolverByBlocks, SolvesAsTheWholeMatrixDoesAndAllocatesNothing) {
-  SUNContext context = nullptr;
-  SUNContext_Create(nullptr, &context);
+// I - gamma J for a state [p, r, a] with p' = the first np entries of r exactly and a feeding
+// nothing back (J's columns of a zero), the rest of J random, as CVODE forms it
+void structured_matrix(SUNMatrix M, long np, long na, double gamma, std::mt19937& rng) {
+  jacobian_matrix(M, np, na, true, rng);
+  const long n = SUNDenseMatrix_Rows(M);
+  for (long j = 0; j < n; ++j) {
+    for (long i = 0; i < n; ++i)
+      SM_ELEMENT_D(M, i, j) = (i == j ? 1.0 : 0.0) - gamma * SM_ELEMENT_D(M, i, j);
+  }
+}
+
+// The layouts the block tests run through (paper case 1: 5 coordinates and the account; a
+// controller's states among r; no account), each with its vectors, matrices and our solver, and
+// a second matrix beside A, freed with it
+struct Blocks {
+  Blocks(SUNContext context, const std::array<long, 3>& layout)
+      : np(layout[0]),
+        nr(layout[1]),
+        na(layout[2]),
+        n(layout[0] + layout[1] + layout[2]),
+        A(SUNDenseMatrix(n, n, context)),
+        B(SUNDenseMatrix(n, n, context)),
+        x(N_VNew_Serial(n, context)),
+        b(N_VNew_Serial(n, context)),
+        reference(N_VNew_Serial(n, context)),
+        ours(make_dense_lu_solver(n, context, {np, na})) {}
+  ~Blocks() {
+    SUNLinSolFree(ours);
+    SUNMatDestroy(A);
+    SUNMatDestroy(B);
+    N_VDestroy(x);
+    N_VDestroy(b);
+    N_VDestroy(reference);
+  }
+  Blocks(const Blocks&) = delete;
+  Blocks& operator=(const Blocks&) = delete;
+  long np, nr, na, n;
+  SUNMatrix A, B;
+  N_Vector x, b, reference;
+  SUNLinearSolver ours;
+};
+constexpr std::array<std::array<long, 3>, 3> kLayouts = {{{5, 5, 5}, {3, 6, 5}, {4, 4, 0}}};
+
+class DenseLuSolverByBlocks : public ::testing::Test {
+ protected:
+  void SetUp() override { SUNContext_Create(nullptr, &context_); }
+  void TearDown() override { SUNContext_Free(&context_); }
+  SUNContext context_ = nullptr;
+};
+
+TEST_F(DenseLuSolverByBlocks, SolvesAsTheWholeMatrixDoesAndAllocatesNothing) {
+  SUNContext context = context_;
   std::mt19937 rng(5);
-  // paper case 1 (5 coordinates, the account), a controller's states among r, no account
-  for (const auto [np, nr, na] : {std::array<long, 3>{5, 5, 5}, {3, 6, 5}, {4, 4, 0}}) {
-    const long n = np + nr + na;
-    SUNMatrix A = SUNDenseMatrix(n, n, context), copy = SUNDenseMatrix(n, n, context);
-    N_Vector x = N_VNew_Serial(n, context), b = N_VNew_Serial(n, context),
-             reference = N_VNew_Serial(n, context);
-    SUNLinearSolver ours = make_dense_lu_solver(n, context, {np, na});
+  for (const auto& layout : kLayouts) {
+    Blocks blocks(context, layout);
+    const auto& [np, nr, na, n, A, copy, x, b, reference, ours] = blocks;
     SUNLinearSolver theirs = SUNLinSol_Dense(x, copy, context);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (const double gamma : {0.01, 0.5, 10.0}) {
@@ -188,45 +233,19 @@ TEST(DenseLuSolverByBlocks, SolvesAsTheWholeMatrixDoesAndAllocatesNothing) {
     for (long j = 0; j < n - na; ++j) SM_ELEMENT_D(A, np + nr - 1, j) = 0.0;
     EXPECT_EQ(SUNLinSolSetup(ours, A), SUNLS_LUFACT_FAIL);
     EXPECT_TRUE(dense_lu_solver_reduced(ours));
-    SUNLinSolFree(ours);
     SUNLinSolFree(theirs);
-    SUNMatDestroy(A);
-    SUNMatDestroy(copy);
-    N_VDestroy(x);
-    N_VDestroy(b);
-    N_VDestroy(reference);
-  }
-  SUNContext_Free(&context);
-}
-
-// A Jacobian for [p, r, a], structured as the unit-scaled one is (rows of p [0, I, 0], columns
-// of a zero), or not
-void jacobian_matrix(SUNMatrix J, long np, long na, bool structured, std::mt19937& rng) {
-  const long n = SUNDenseMatrix_Rows(J);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (long j = 0; j < n; ++j) {
-    for (long i = 0; i < n; ++i) {
-      double v = u(rng);
-      if (structured && i < np) v = j == np + i ? 1.0 : 0.0;
-      if (structured && j >= n - na) v = 0.0;
-      SM_ELEMENT_D(J, i, j) = v;
-    }
   }
 }
 
 // form_linear_system against CVODE's own linear system (J copied, then SUNMatScaleAddI): the same
 // answers to the bit, whether the structured blocks are formed in the solver or A is written
-TEST(DenseLuSolverByBlocks, FormsTheLinearSystemAsCvodeDoes) {
-  SUNContext context = nullptr;
-  SUNContext_Create(nullptr, &context);
+TEST_F(DenseLuSolverByBlocks, FormsTheLinearSystemAsCvodeDoes) {
+  SUNContext context = context_;
   std::mt19937 rng(11);
-  for (const auto [np, nr, na] : {std::array<long, 3>{5, 5, 5}, {3, 6, 5}, {4, 4, 0}}) {
-    const long n = np + nr + na;
-    SUNMatrix J = SUNDenseMatrix(n, n, context), A = SUNDenseMatrix(n, n, context),
-              cvodes = SUNDenseMatrix(n, n, context);
-    N_Vector x = N_VNew_Serial(n, context), b = N_VNew_Serial(n, context),
-             reference = N_VNew_Serial(n, context);
-    SUNLinearSolver ours = make_dense_lu_solver(n, context, {np, na});
+  for (const auto& layout : kLayouts) {
+    Blocks blocks(context, layout);
+    const auto& [np, nr, na, n, A, cvodes, x, b, reference, ours] = blocks;
+    SUNMatrix J = SUNDenseMatrix(n, n, context);
     SUNLinearSolver cvode_path = make_dense_lu_solver(n, context, {np, na});
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (const bool structured : {true, false}) {
@@ -254,16 +273,9 @@ TEST(DenseLuSolverByBlocks, FormsTheLinearSystemAsCvodeDoes) {
           EXPECT_EQ(NV_Ith_S(x, i), NV_Ith_S(reference, i)) << i << " " << gamma;
       }
     }
-    SUNLinSolFree(ours);
     SUNLinSolFree(cvode_path);
     SUNMatDestroy(J);
-    SUNMatDestroy(A);
-    SUNMatDestroy(cvodes);
-    N_VDestroy(x);
-    N_VDestroy(b);
-    N_VDestroy(reference);
   }
-  SUNContext_Free(&context);
 }
 
 }  // namespace
