@@ -57,38 +57,28 @@ sunindextype last_flag(SUNLinearSolver S) {
   return content(S).last_flag;
 }
 
-// Rows of p exactly [I, c I, 0] and the columns of a exactly those of I.
-bool has_structure(const DenseLu& c, const ConstMap& M, double& rate_entry) {
+// Rows of p exactly [d I, e I, 0] and the columns of a exactly those of d I: Newton's matrix
+// I - gamma J has d = 1, e = -gamma; the Jacobian J itself d = 0, e = 1.
+bool has_layout(const DenseLu& c, const ConstMap& M, double d, double e) {
   if (c.np == 0 && c.na == 0) return false;
-  rate_entry = c.np > 0 ? M(0, c.np) : 0.0;
   for (Eigen::Index j = 0; j < c.n; ++j) {
     for (Eigen::Index i = 0; i < c.np; ++i) {
-      const double expected = i == j ? 1.0 : j == c.np + i ? rate_entry : 0.0;
+      const double expected = i == j ? d : j == c.np + i ? e : 0.0;
       if (M(i, j) != expected) return false;
     }
   }
   for (Eigen::Index j = c.n - c.na; j < c.n; ++j) {
     for (Eigen::Index i = 0; i < c.n; ++i) {
-      if (M(i, j) != (i == j ? 1.0 : 0.0)) return false;
+      if (M(i, j) != (i == j ? d : 0.0)) return false;
     }
   }
   return true;
 }
 
-// J's rows of p exactly [0, I, 0] and its columns of a zero: I - gamma J has has_structure's
-bool jacobian_has_structure(const DenseLu& c, const ConstMap& J) {
-  if (c.np == 0 && c.na == 0) return false;
-  for (Eigen::Index j = 0; j < c.n; ++j) {
-    for (Eigen::Index i = 0; i < c.np; ++i) {
-      if (J(i, j) != (j == c.np + i ? 1.0 : 0.0)) return false;
-    }
-  }
-  for (Eigen::Index j = c.n - c.na; j < c.n; ++j) {
-    for (Eigen::Index i = 0; i < c.n; ++i) {
-      if (J(i, j) != 0.0) return false;
-    }
-  }
-  return true;
+// Newton's matrix with the structure; its rate entry e = M(0, np)
+bool has_structure(const DenseLu& c, const ConstMap& M, double& rate_entry) {
+  rate_entry = c.np > 0 ? M(0, c.np) : 0.0;
+  return has_layout(c, M, 1.0, rate_entry);
 }
 
 // -gamma J_ij, plus 1 on the diagonal, in SUNMatScaleAddI's order (a product, then the sum)
@@ -190,7 +180,7 @@ void form_linear_system(
     SUNLinearSolver solver, SUNMatrix J, bool new_jacobian, double gamma, SUNMatrix A) {
   DenseLu& c = content(solver);
   const ConstMap Jm(SUNDenseMatrix_Data(J), c.n, c.n);
-  if (new_jacobian) c.jacobian_structured = jacobian_has_structure(c, Jm);
+  if (new_jacobian) c.jacobian_structured = has_layout(c, Jm, 0.0, 1.0);
   const double k = -gamma;
   if (c.jacobian_structured) {
     // the rows of r and a, the columns of p and r: what set-up and solve read
