@@ -140,7 +140,7 @@ std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
       spec.threads > 0 ? spec.threads : oneapi::tbb::info::default_concurrency());
   const std::size_t ranks = static_cast<std::size_t>(world.size());
   const MpiTransport& mpi = world.transport();
-  // what every chunk shares (the text, the seeds' paths, the parsed documents), prepared once
+  // what every chunk shares (the text, the seeds' paths, the parsed document), prepared once
   sepdyn::SweepRunner runner(spec);
   if (world.rank() != 0) {
     for (int k = 0; k < kRequestsInFlight; ++k) mpi.send("[]", 0, kRowsTag);  // the first ones

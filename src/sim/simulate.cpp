@@ -386,11 +386,13 @@ void append_sample(const System& system,
     put(loads.moment_radial);
     put(loads.moment_yaw_left);
   }
-  if (!groups.drives) leave_out(groups.drive_columns);
-  for (const BaseCoordinate& b : m.base_coordinates()) {
-    if (!groups.drives) break;
-    put(system.drive_load(ws, b.index));
-    if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));
+  if (!groups.drives) {
+    leave_out(groups.drive_columns);
+  } else {
+    for (const BaseCoordinate& b : m.base_coordinates()) {
+      put(system.drive_load(ws, b.index));
+      if (b.spec.mode == BaseMode::Dynamic) put(system.body_reaction(ws, b.index));
+    }
   }
   for (int i = 0; i < system.num_controller_states(); ++i) put(x[system.controller_offset() + i]);
   if (const int a = system.account_offset(); a >= 0) {

@@ -155,7 +155,7 @@ SweepRow sweep_run(const SweepSpec& spec,
   row.first_event_time = row.min_normal = row.friction_needed = row.energy_residual = kNone;
   row.metrics.assign(spec.metrics.size(), kNone);
   try {
-    // the text read and parsed once a worker (SweepRunner); a file that cannot be read
+    // the text read and parsed once a sweep (SweepRunner); a file that cannot be read
     // says so in every row
     ScenarioFile file = parsed ? parsed->build(sets) : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;

@@ -80,8 +80,8 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
 
 /// Runs a sweep's runs in batches: all of them at once (run_sweep), or chunk by chunk for a
 /// caller that hands them out itself (the MPI sweep). What every run shares (the file's text, the
-/// seeds' paths, the Latin hypercube's strata, each worker's parsed document) is prepared once, not
-/// once a batch.
+/// seeds' paths, the Latin hypercube's strata, the parsed document every worker reads) is
+/// prepared once, not once a batch.
 class SweepRunner {
  public:
   explicit SweepRunner(const SweepSpec& spec);
