@@ -116,6 +116,23 @@ int scale_add_multi(int nvec, double* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   return 0;
 }
 
+// z = c (CVODE's root finding and history set-up clear vectors each step)
+void set_constant(double c, N_Vector z) {
+  double* zd = data(z);
+  for (sunindextype i = 0, n = size(z); i < n; ++i) zd[i] = c;
+}
+
+// Z_i = c_i X_i (Z_i may be X_i): CVODE rescales its history array when the step changes
+int scale_vector_array(int nvec, double* c, N_Vector* X, N_Vector* Z) {
+  for (int j = 0; j < nvec; ++j) {
+    const double* xd = data(X[j]);
+    double* zd = data(Z[j]);
+    const double cj = c[j];
+    for (sunindextype i = 0, n = size(Z[j]); i < n; ++i) zd[i] = cj * xd[i];
+  }
+  return 0;
+}
+
 }  // namespace
 
 void use_compiled_vector_ops(N_Vector v) {
@@ -129,6 +146,8 @@ void use_compiled_vector_ops(N_Vector v) {
   ops->nvwsqrsumlocal = weighted_square_sum;
   ops->nvlinearcombination = linear_combination;
   ops->nvscaleaddmulti = scale_add_multi;
+  ops->nvconst = set_constant;
+  ops->nvscalevectorarray = scale_vector_array;
 }
 
 }  // namespace sepdyn::detail

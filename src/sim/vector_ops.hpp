@@ -14,7 +14,8 @@
 namespace sepdyn::detail {
 
 /// Replaces v's linear sum, scaling, absolute value, inverse, constant addition, weighted RMS norm
-/// (and its local square sum), fused linear combination and scale-add-multi. Clones of v (all the
+/// (and its local square sum), fused linear combination, scale-add-multi, constant fill and
+/// vector-array scaling. Clones of v (all the
 /// solvers' vectors) inherit the table.
 void use_compiled_vector_ops(N_Vector v);
 

@@ -61,6 +61,8 @@ TEST_P(VectorOps, TheSolversVectorsCarryTheCompiledOperations) {
   EXPECT_NE(clone->ops->nvlinearcombination, &N_VLinearCombination_Serial);
   EXPECT_NE(clone->ops->nvlinearsum, &N_VLinearSum_Serial);
   EXPECT_NE(clone->ops->nvwrmsnorm, &N_VWrmsNorm_Serial);
+  EXPECT_NE(clone->ops->nvconst, &N_VConst_Serial);
+  EXPECT_NE(clone->ops->nvscalevectorarray, &N_VScaleVectorArray_Serial);
 }
 
 TEST_P(VectorOps, ElementwiseOperationsAgreeWithSundials) {
@@ -84,6 +86,22 @@ TEST_P(VectorOps, ElementwiseOperationsAgreeWithSundials) {
   N_VAddConst(x, 1e-3, z);
   N_VAddConst_Serial(x, 1e-3, ref);
   expect_equal(z, ref);
+  N_VConst(-3.5, z);
+  N_VConst_Serial(-3.5, ref);
+  expect_equal(z, ref);
+}
+
+TEST_P(VectorOps, VectorArrayScalingAgreesWithSundials) {
+  // out of place, and in place as CVODE rescales its history (Z_i = X_i)
+  std::vector<N_Vector> X = {random(), random(), random()}, Z = {random(), random(), random()};
+  std::vector<N_Vector> ref = {random(), random(), random()};
+  std::vector<double> c = {0.5, -1.25, 3.0};
+  N_VScaleVectorArray(3, c.data(), X.data(), Z.data());
+  N_VScaleVectorArray_Serial(3, c.data(), X.data(), ref.data());
+  for (int j = 0; j < 3; ++j) expect_equal(Z[j], ref[j]);
+  std::vector<N_Vector> in_place = {copy(X[0]), copy(X[1]), copy(X[2])};
+  N_VScaleVectorArray(3, c.data(), in_place.data(), in_place.data());
+  for (int j = 0; j < 3; ++j) expect_equal(in_place[j], ref[j]);
 }
 
 TEST_P(VectorOps, NormsAgreeWithSundials) {
