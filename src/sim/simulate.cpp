@@ -714,11 +714,13 @@ SimulationResult simulate(const System& system,
       if (const Workspace* held = integrator->evaluation_at(t, x)) {
         append_sample(system, t, x.data(), *held, result.trajectory, groups);
       } else {
-        ws.modes = integrator->workspace().modes;
+        // (ws holds the integrator's modes: they change only at the start and at events, and
+        // ws takes them there)
         record_sample(system, t, x, ws, result.trajectory, groups);
       }
       if (options.on_sample) options.on_sample(result.trajectory);
-      result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
+      if (!options.stop_when.empty())
+        result.stopped_by = met_stop(options.stop_when, stop_at, result.trajectory);
       if (progress) progress(t, t1);
       if (options.interrupt && options.interrupt->load()) {  // between steps (RK4's last one)
         throw SimulationError("interrupted at t = " + std::to_string(t) + " s", t);

@@ -3,6 +3,7 @@
 #include "vector_ops.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace sepdyn::detail {
 namespace {
@@ -60,13 +61,59 @@ double weighted_rms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(size(x)));
 }
 
+// z[k] = scale base[k] + c_0 x_0[k] + ... + c_{M-1} x_{M-1}[k], the terms added in order: one
+// pass over the elements (z is none of the x_i; it may be base). M fixed: the inner sum unrolls.
+template <int M>
+void sum_terms(sunindextype n,
+               double scale,
+               const double* base,
+               const double* const* x,
+               const double* c,
+               double* __restrict z) {
+  for (sunindextype k = 0; k < n; ++k) {
+    double v = scale * base[k];
+#pragma GCC unroll 8
+    for (int i = 0; i < M; ++i) v += c[i] * x[i][k];
+    z[k] = v;
+  }
+}
+
+void sum_terms_any(sunindextype n,
+                   double scale,
+                   const double* base,
+                   int m,
+                   const double* const* x,
+                   const double* c,
+                   double* z) {
+  for (sunindextype k = 0; k < n; ++k) {
+    double v = scale * base[k];
+    for (int i = 0; i < m; ++i) v += c[i] * x[i][k];
+    z[k] = v;
+  }
+}
+
+template <int... M>
+void sum_terms_fixed(sunindextype n,
+                     double scale,
+                     const double* base,
+                     int m,
+                     const double* const* x,
+                     const double* c,
+                     double* z,
+                     std::integer_sequence<int, M...>) {
+  const bool fixed = ((m == M ? (sum_terms<M>(n, scale, base, x, c, z), true) : false) || ...);
+  if (!fixed) sum_terms_any(n, scale, base, m, x, c, z);
+}
+
 // z = sum c_i X_i. The solvers update in place (z is one of the X_i, so far always X_0): the
 // terms in z are applied first, as one scaling, and the others added after. Out of place, a term
 // with coefficient 1 is taken first, then the others in order: ERKStep forms its last stage as
 // y_n + h sum a_sj F_j and the step's solution as h sum b_j F_j + y_n, and with a last row
 // a_s = b (first same as last) this makes the two equal to the bit, so the event functions at
-// the step's end find the stage's evaluation and are not evaluated again.
+// the step's end find the stage's evaluation and are not evaluated again. Each element sees the
+// operations in that order, in one pass (CVODE's interpolation at each sample sums 6 vectors).
 int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
+  constexpr int kMaxTerms = 16;  // beyond: the scaling and the terms pass by pass
   double* zd = data(z);
   const sunindextype n = size(z);
   bool in_place = false;
@@ -78,11 +125,7 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
     }
   }
   int first = -1;  // the term already in z
-  if (in_place) {
-    if (c_z != 1.0) {
-      for (sunindextype k = 0; k < n; ++k) zd[k] *= c_z;
-    }
-  } else {
+  if (!in_place) {
     first = 0;
     for (int i = 0; i < nvec; ++i) {
       if (c[i] == 1.0) {
@@ -90,9 +133,24 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
         break;
       }
     }
-    const double* xd = data(X[first]);
-    const double cf = c[first];
-    for (sunindextype k = 0; k < n; ++k) zd[k] = cf * xd[k];
+  }
+  const double* base = in_place ? zd : data(X[first]);
+  const double scale = in_place ? c_z : c[first];
+  if (nvec <= kMaxTerms) {
+    const double* terms[kMaxTerms];
+    double coefficients[kMaxTerms];
+    int m = 0;
+    for (int i = 0; i < nvec; ++i) {
+      if (i == first || data(X[i]) == zd) continue;
+      terms[m] = data(X[i]);
+      coefficients[m++] = c[i];
+    }
+    sum_terms_fixed(n, scale, base, m, terms, coefficients, zd,
+                    std::make_integer_sequence<int, 9>());
+    return 0;
+  }
+  if (!in_place || c_z != 1.0) {
+    for (sunindextype k = 0; k < n; ++k) zd[k] = scale * base[k];
   }
   for (int i = 0; i < nvec; ++i) {
     const double* xd = data(X[i]);
