@@ -61,48 +61,35 @@ double weighted_rms_norm(N_Vector x, N_Vector w) {
   return std::sqrt(weighted_square_sum(x, w) / static_cast<double>(size(x)));
 }
 
-// z[k] = scale base[k] + c_0 x_0[k] + ... + c_{M-1} x_{M-1}[k], the terms added in order: one
-// pass over the elements (z is none of the x_i; it may be base). M fixed: the inner sum unrolls.
-template <int M>
-void sum_terms(sunindextype n,
-               double scale,
-               const double* base,
-               const double* const* x,
-               const double* c,
-               double* __restrict z) {
-  for (sunindextype k = 0; k < n; ++k) {
-    double v = scale * base[k];
-#pragma GCC unroll 8
-    for (int i = 0; i < M; ++i) v += c[i] * x[i][k];
-    z[k] = v;
-  }
-}
+// z[k] = scale base[k] + c_0 x_0[k] + ... + c_{m-1} x_{m-1}[k] over n elements, the terms added
+// in order, in one pass (z is none of the x_i; it may be base: each element is read before it
+// is written)
+struct Terms {
+  sunindextype n;
+  double scale;
+  const double* base;
+  int m;
+  const double* const* x;
+  const double* c;
+  double* z;
+};
 
-void sum_terms_any(sunindextype n,
-                   double scale,
-                   const double* base,
-                   int m,
-                   const double* const* x,
-                   const double* c,
-                   double* z) {
-  for (sunindextype k = 0; k < n; ++k) {
-    double v = scale * base[k];
-    for (int i = 0; i < m; ++i) v += c[i] * x[i][k];
-    z[k] = v;
+// M >= 0 fixes m at compile time, so that the inner sum unrolls
+template <int M>
+void sum_terms(const Terms& t) {
+  const int m = M >= 0 ? M : t.m;
+  for (sunindextype k = 0; k < t.n; ++k) {
+    double v = t.scale * t.base[k];
+#pragma GCC unroll 8
+    for (int i = 0; i < m; ++i) v += t.c[i] * t.x[i][k];
+    t.z[k] = v;
   }
 }
 
 template <int... M>
-void sum_terms_fixed(sunindextype n,
-                     double scale,
-                     const double* base,
-                     int m,
-                     const double* const* x,
-                     const double* c,
-                     double* z,
-                     std::integer_sequence<int, M...>) {
-  const bool fixed = ((m == M ? (sum_terms<M>(n, scale, base, x, c, z), true) : false) || ...);
-  if (!fixed) sum_terms_any(n, scale, base, m, x, c, z);
+void sum_terms_fixed(const Terms& t, std::integer_sequence<int, M...>) {
+  const bool fixed = ((t.m == M ? (sum_terms<M>(t), true) : false) || ...);
+  if (!fixed) sum_terms<-1>(t);
 }
 
 // z = sum c_i X_i. The solvers update in place (z is one of the X_i, so far always X_0): the
@@ -145,7 +132,7 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
       terms[m] = data(X[i]);
       coefficients[m++] = c[i];
     }
-    sum_terms_fixed(n, scale, base, m, terms, coefficients, zd,
+    sum_terms_fixed({n, scale, base, m, terms, coefficients, zd},
                     std::make_integer_sequence<int, 9>());
     return 0;
   }

@@ -114,7 +114,7 @@ TEST_P(VectorOps, NormsAgreeWithSundials) {
 }
 
 TEST_P(VectorOps, LinearCombinationsAgreeWithSundials) {
-  for (const int nvec : {1, 2, 3, 8, 13}) {
+  for (const int nvec : {1, 2, 3, 8, 13, 20}) {  // 20: beyond the one-pass kernel's 16
     std::vector<N_Vector> X;
     std::vector<double> c;
     for (int i = 0; i < nvec; ++i) {
