@@ -86,6 +86,8 @@ void sum_terms(const Terms& t) {
   }
 }
 
+// the kernel for m terms: unrolled for m <= kUnrolledTerms
+constexpr int kUnrolledTerms = 8;
 template <int... M>
 void sum_terms_fixed(const Terms& t, std::integer_sequence<int, M...>) {
   const bool fixed = ((t.m == M ? (sum_terms<M>(t), true) : false) || ...);
@@ -133,7 +135,7 @@ int linear_combination(int nvec, double* c, N_Vector* X, N_Vector z) {
       coefficients[m++] = c[i];
     }
     sum_terms_fixed({n, scale, base, m, terms, coefficients, zd},
-                    std::make_integer_sequence<int, 9>());
+                    std::make_integer_sequence<int, kUnrolledTerms + 1>());
     return 0;
   }
   if (!in_place || c_z != 1.0) {

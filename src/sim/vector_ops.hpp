@@ -15,8 +15,7 @@ namespace sepdyn::detail {
 
 /// Replaces v's linear sum, scaling, absolute value, inverse, constant addition, weighted RMS norm
 /// (and its local square sum), fused linear combination, scale-add-multi, constant fill and
-/// vector-array scaling. Clones of v (all the
-/// solvers' vectors) inherit the table.
+/// vector-array scaling. Clones of v (all the solvers' vectors) inherit the table.
 void use_compiled_vector_ops(N_Vector v);
 
 }  // namespace sepdyn::detail
