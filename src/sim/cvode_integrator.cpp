@@ -113,7 +113,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
     RhsContext& context = *static_cast<RhsContext*>(user);
     *jcur = jok ? SUNFALSE : SUNTRUE;
     if (!jok) {
-      SUNMatZero(context.kept_jacobian);
+      // (every entry written: no zeroing first)
       const int flag = difference_jacobian(context, t, N_VGetArrayPointer(x),
                                            N_VGetArrayPointer(fx), context.kept_jacobian);
       if (flag != 0) return flag;

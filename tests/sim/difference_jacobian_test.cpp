@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "support/alloc_counter.hpp"
 #include <gtest/gtest.h>
@@ -36,6 +37,8 @@ TEST(DifferenceJacobian, MatchesCentralDifferencesAtRest) {
   SUNContext sun = nullptr;
   ASSERT_EQ(SUNContext_Create(nullptr, &sun), 0);
   SUNMatrix J = SUNDenseMatrix(n, n, sun);
+  // every entry is written (the caller keeps J without clearing it first)
+  std::fill_n(SUNDenseMatrix_Data(J), n * n, std::numeric_limits<double>::quiet_NaN());
   const Eigen::VectorXd x_before = x;
   long during = -1;
   {
@@ -46,6 +49,7 @@ TEST(DifferenceJacobian, MatchesCentralDifferencesAtRest) {
   EXPECT_EQ(during, 0);
   EXPECT_EQ(x, x_before);
   const Eigen::Map<const Eigen::MatrixXd> ours(SUNDenseMatrix_Data(J), n, n);
+  EXPECT_TRUE(ours.allFinite());  // no entry left as it was
 
   // central differences, O(h^2) = 1e-10 truncation, round-off 1e-15 / 1e-5 = 1e-10
   constexpr double h = 1e-5;
