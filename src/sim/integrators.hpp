@@ -154,9 +154,10 @@ class SundialsIntegrator : public Integrator {
 template <typename Step, typename Dky>
 int SundialsIntegrator::step_to(double t, Step&& step, Dky&& dky) {
   constexpr int kIllegalInput = -22;  // CV_ILL_INPUT, ARK_ILL_INPUT
+  constexpr int kStopTimeReturn = 1;  // CV_TSTOP_RETURN, ARK_TSTOP_RETURN
   if (pending_flag_ > 0) {
-    // the last step stopped at a root (or the stop time) beyond the last output: report it
-    // once the output time reaches it; no step is taken in between, so the interpolant holds
+    // the last step stopped at a root beyond the last output: report it once the output time
+    // reaches it; no step is taken in between, so the interpolant holds
     const double at = std::min(t, pending_time_);
     if (dky(at, 0, y_) < 0) return kIllegalInput;
     t_ = at;
@@ -185,7 +186,15 @@ int SundialsIntegrator::step_to(double t, Step&& step, Dky&& dky) {
       history_->record(at, N_VGetArrayPointer(within_), N_VGetArrayPointer(dky_));
     }
     stepped_to_ = t_;
-    if (flag > 0 && t_ > t) {  // a root or the stop time past the output time: that first
+    if (flag == kStopTimeReturn && t_ > t) {
+      // the stop time just past the output time (a breakpoint within rounding of it: 3 x 0.2
+      // is 0.6000000000000001): nothing happens there, so the output is all there is to
+      // report. Held back like a root, it would answer the next output with this state.
+      if (dky(t, 0, y_) < 0) return kIllegalInput;
+      t_ = t;
+      return 0;
+    }
+    if (flag > 0 && t_ > t) {  // a root past the output time: that first
       pending_flag_ = flag;
       pending_time_ = t_;
       if (dky(t, 0, y_) < 0) return kIllegalInput;

@@ -94,6 +94,39 @@ TEST(Integrators, OptionsAreValidated) {
                   "simulation.integrator = 'euler': expected one of cvode-bdf, cvode-adams")));
 }
 
+// A stop time within rounding past an output time (a delay's 3 x 0.2 = 0.6000000000000001
+// against the output 0.6) is reached on the way to that output. The next output is then a
+// step further on, not the stop time's state: each advance lands on its own target, and agrees
+// with a run that had no stop time.
+TEST(Integrators, AStopTimeJustPastAnOutputDoesNotAnswerTheNextOutput) {
+  for (const IntegratorKind kind :
+       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk}) {
+    Scenario s = paper_double_support_case(2);
+    IntegratorOptions o;
+    o.kind = kind;
+    o.relative_tolerance = 1e-10;
+    o.absolute_tolerance = 1e-12;
+    const auto state_at = [&](bool with_stop_time, double output, double next) {
+      auto integrator = make_integrator(*s.system, o);
+      Eigen::VectorXd x = s.initial_state();
+      integrator->reset(0.0, x);
+      if (with_stop_time) integrator->set_stop_time(std::nextafter(output, 1.0));
+      const AdvanceResult first = integrator->advance(output, x);
+      EXPECT_EQ(first.time, output) << to_string(kind);
+      const AdvanceResult second = integrator->advance(next, x);
+      EXPECT_EQ(second.time, next) << to_string(kind);
+      EXPECT_FALSE(second.event) << to_string(kind);
+      return x;
+    };
+    const Eigen::VectorXd plain = state_at(false, 0.6, 0.61);
+    const Eigen::VectorXd stopped = state_at(true, 0.6, 0.61);
+    const Eigen::VectorXd at_output = state_at(false, 0.6, 0.6 + 1e-9);
+    // (case 2 moves: 0.01 s later the state is far from the output's)
+    EXPECT_GT((plain - at_output).norm(), 1e-4) << to_string(kind);
+    EXPECT_LT((stopped - plain).norm(), 1e-8) << to_string(kind);
+  }
+}
+
 // a controller that breaks at t = 0.5 s
 class BreaksAtHalfASecond final : public Controller {
  public:

@@ -72,9 +72,19 @@ std::vector<double> reference(double tau, double th0, double end, double h, doub
 
 TEST(DelayedSimulation, AgreesWithAMethodOfStepsIntegration) {
   const std::vector<double> expected = reference(0.2, 0.02, 5.0, 1e-5, 0.01);
-  for (const char* integrator : {"cvode-bdf", "cvode-adams", "arkode-erk", "rk4"}) {
-    const ScenarioFile f = load_scenario(
-        kFile, {"simulation.end_time=5", std::string("simulation.integrator=") + integrator});
+  // BDF with the unit-scaled Jacobian stops at every discontinuity the delay carries forward;
+  // the third, 3 x 0.2 = 0.6000000000000001, lies within rounding past the output time 0.6
+  const std::vector<std::vector<std::string>> solvers = {
+      {"simulation.integrator=cvode-bdf"},
+      {"simulation.integrator=cvode-bdf", "simulation.jacobian=unit-scaled"},
+      {"simulation.integrator=cvode-adams"},
+      {"simulation.integrator=arkode-erk"},
+      {"simulation.integrator=rk4"}};
+  for (const std::vector<std::string>& solver : solvers) {
+    std::vector<std::string> sets = solver;
+    sets.push_back("simulation.end_time=5");
+    const std::string integrator = solver.back();
+    const ScenarioFile f = load_scenario(kFile, sets);
     const SimulationResult r = run(f.scenario);
     ASSERT_TRUE(r.completed) << integrator << ": " << r.error;
     const Trajectory& tr = r.trajectory;
