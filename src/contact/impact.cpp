@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "schur_solve.hpp"
 #include <Eigen/LU>
 #include <Eigen/QR>
 
@@ -9,7 +10,8 @@ namespace sepdyn {
 
 namespace {
 
-// below this reciprocal condition number the impact's rows are taken as redundant
+// at or below this reciprocal condition number (or smallest pivot against the largest) the
+// impact's rows are taken as redundant
 constexpr double kRedundantImpact = 1e-10;
 
 // one contact's choice in an impact
@@ -127,7 +129,7 @@ SimultaneousImpact solve_simultaneous_impact(const std::vector<Contact>& contact
       const Eigen::MatrixXd minv_wt = llt.solve(Wm.transpose());
       const Eigen::MatrixXd schur = Jm * minv_wt;
       const Eigen::PartialPivLU<Eigen::MatrixXd> lu(schur);
-      if (lu.rcond() > kRedundantImpact) {
+      if (!may_be_singular(lu, kRedundantImpact)) {
         lambda = lu.solve(b);
       } else {
         // redundant rows (a flat foot landing beside its stuck other corner): the least-norm

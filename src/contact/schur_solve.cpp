@@ -296,10 +296,10 @@ SolveStatus solve_dynamic(ConstrainedData& out) {
     // a sliding contact's J M^-1 W^T may be singular or change sign (Painleve): reject it,
     // unless the singular part is stuck contacts holding each other (a box on a box that slides
     // beneath it): then, as above, the least-norm forces split by the normals
-    // (rcond is an estimate: a redundant pair of stuck corners beside a rolling wheel can pass
-    // it with a pivot at round-off, so a non-finite solve takes the redundant path too)
+    // (a redundant pair beside a wheel's rolling resistance can pass the LU's own checks with
+    // a pivot at round-off, so a non-finite solve takes the redundant path too)
     bool solved = false;
-    if (out.schur_lu.rcond() > kRedundantPivot) {
+    if (!may_be_singular(out.schur_lu, kRedundantPivot)) {
       out.lambda = -out.schur_lu.solve(out.rhs);
       // (a non-finite load is the model's fault, not the rows': reported as it is)
       solved = out.lambda.allFinite() || !out.rhs.allFinite();

@@ -22,6 +22,17 @@ inline Vector2 stabilised_bias(const ContactKinematics& k, double anchor, double
   return k.bias + 2.0 * alpha * k.gap_rate + alpha * alpha * gap;
 }
 
+/// Whether a partially pivoted LU may be of a singular matrix: its reciprocal condition
+/// estimate or its smallest pivot against its largest at most `threshold`. The estimate alone
+/// misses singular matrices: a rider's heel and toe stuck on a board held by wheels that resist
+/// rolling gave an exactly zero pivot and an estimate of 0.07. Eigen's substitution skips a zero
+/// pivot's division, so the solve is then finite: one particular solution of many.
+template <typename Lu>
+bool may_be_singular(const Lu& lu, double threshold) {
+  const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+  return !(lu.rcond() > threshold) || !(pivots.minCoeff() > threshold * pivots.maxCoeff());
+}
+
 /// The inputs of Eq. 8 when every contact is stuck (out.contacts already computed).
 struct StuckSystem {
   const MatrixN* mass_matrix;  ///< M (n x n)

@@ -111,6 +111,28 @@ TEST(Pump, TheBoardsTwoWheelsRollTogetherAndTheEnergyAccountCloses) {
   EXPECT_NEAR(tr.at(last, "energy_residual"), 0.0, 1e-6);
 }
 
+// The rider's heel and toe, both stuck on one rigid foot, hold its slip twice: the motion
+// fixes their total shear, not its split. The split follows the normal forces (the same
+// shear-to-normal ratio at both), at every sample. The wheels' rolling resistance makes the
+// solve's matrix unsymmetric, whose LU once missed the redundancy at the start and put every
+// shear on the heel.
+TEST(Pump, TheRidersHeelAndToeShareTheShearAsTheirNormalForces) {
+  const SimulationResult r = run(pump({"simulation.end_time=1"}).scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  const Trajectory& tr = r.trajectory;
+  int both_down = 0;
+  for (std::size_t i = 0; i < tr.num_rows(); ++i) {
+    if (tr.at(i, "heel.mode") != 0 || tr.at(i, "toe.mode") != 0) continue;  // both stuck
+    ++both_down;
+    const double heel = tr.at(i, "heel.shear") / tr.at(i, "heel.normal");
+    const double toe = tr.at(i, "toe.shear") / tr.at(i, "toe.normal");
+    // (to 1e-6 of it: the unsymmetric path finds the null space from S'S, whose condition is
+    // S's squared)
+    EXPECT_NEAR(heel, toe, 1e-6 * std::abs(toe)) << "at " << tr.at(i, 0);
+  }
+  EXPECT_EQ(both_down, static_cast<int>(tr.num_rows()));
+}
+
 TEST(BipedRider, ThePaperBipedRightsItsTorsoAndTheBoardRollsAsMomentumSays) {
   const ScenarioFile file =
       load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/skateboard/biped-rider.yaml");
