@@ -830,7 +830,7 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   o.integrator.erk_method = erk_method_from_string(
       s->choice("erk_method", {"verner-6-5", "dormand-prince-5-4", "fehlberg-7-8"}, "verner-6-5"),
       "");
-  o.integrator.jacobian = s->choice("jacobian", {"cvode", "unit-scaled"}, "cvode") == "cvode"
+  o.integrator.jacobian = s->choice("jacobian", {"cvode", "unit-scaled"}, "unit-scaled") == "cvode"
                               ? BdfJacobian::Cvode
                               : BdfJacobian::UnitScaled;
   o.integrator.max_step = s->number("max_step", 0.0, non_negative, "must be >= 0 (0: no limit)");

@@ -3,7 +3,8 @@
 // with a step of 1e-5 in the state's units; the position rows' rate columns exactly the
 // identity; the work-energy account's columns exactly zero; the state restored; and no heap
 // allocation. And BDF with it through a quiet stretch into a platform's ramp: the run lands on
-// the ramp's breakpoints and agrees with CVODE's own Jacobian at every sample.
+// the ramp's breakpoints and agrees with CVODE's own Jacobian at every sample. And, as the
+// default, its accuracy on a still stance against an independent tight reference.
 
 #include "difference_jacobian.hpp"
 
@@ -98,6 +99,34 @@ TEST(DifferenceJacobian, BdfLandsOnARampAfterAQuietStretch) {
     sway = std::max(sway, std::abs(a.trajectory.at(i, "ankle") - a.trajectory.at(0, "ankle")));
   }
   EXPECT_GT(sway, 0.1);  // the ankle swings through 0.15 rad
+}
+
+// The default. On the deck that tips a person onto the toes (8 s at rest but for a slow tilt),
+// BDF with the default Jacobian follows a tight reference (ARKODE Verner at rtol 1e-11, an
+// independent method) to 2e-5 of each column's range at every sample. With CVODE's own the
+// ankle's rate, a round-off-sized velocity, was 1.8e-4 of its range off.
+TEST(DifferenceJacobian, IsTheDefaultAndFollowsATightReferenceOnAStillStance) {
+  const std::string path = std::string(SEPDYN_SOURCE_DIR) + "/examples/deck/tipping.yaml";
+  const ScenarioFile file = load_scenario(path);
+  ASSERT_EQ(file.scenario.simulation.integrator.kind, IntegratorKind::CvodeBdf);
+  EXPECT_EQ(file.scenario.simulation.integrator.jacobian, BdfJacobian::UnitScaled);
+  const ScenarioFile tight = load_scenario(
+      path, {"simulation.integrator=arkode-erk", "simulation.rtol=1e-11", "simulation.atol=1e-13"});
+  const SimulationResult r = run(file.scenario), reference = run(tight.scenario);
+  ASSERT_TRUE(r.completed) << r.error;
+  ASSERT_TRUE(reference.completed) << reference.error;
+  ASSERT_EQ(r.trajectory.num_rows(), reference.trajectory.num_rows());
+  for (const char* c : {"ankle", "ankled", "thf", "thfd", "toe.normal", "heel.normal"}) {
+    double low = INFINITY, high = -INFINITY, worst = 0.0;
+    for (std::size_t i = 0; i < r.trajectory.num_rows(); ++i) {
+      const double v = reference.trajectory.at(i, c);
+      low = std::min(low, v);
+      high = std::max(high, v);
+      worst = std::max(worst, std::abs(r.trajectory.at(i, c) - v));
+    }
+    ASSERT_GT(high - low, 0.0) << c;
+    EXPECT_LT(worst, 2e-5 * (high - low)) << c;
+  }
 }
 
 }  // namespace

@@ -34,14 +34,23 @@ std::vector<std::string> weights(double vestibular, double proprioceptive, doubl
           "controller.channels.vestibular.noise.psd=1e-300"};
 }
 
-// one channel, on a fixed base, no passive term: the delayed PD of delayed-pendulum.yaml
+// one channel, on a fixed base, no passive term: the delayed PD of delayed-pendulum.yaml. The
+// two runs step differently (BDF lands on the senses' still tilt ramp's breakpoints), so they
+// agree to their integration error: at rtol 1e-10, far below the 1e-9 rad asked.
 TEST(SensoryFeedback, OneChannelOnAFixedBaseIsTheDelayedPd) {
-  const SimulationResult pd = run(load_scenario(kDelayed, {"simulation.end_time=5"}).scenario);
+  const std::vector<std::string> tight = {"simulation.rtol=1e-10", "simulation.atol=1e-12"};
+  std::vector<std::string> pd_sets = tight;
+  pd_sets.push_back("simulation.end_time=5");
+  const SimulationResult pd = run(load_scenario(kDelayed, pd_sets).scenario);
   for (const char* channel : {"vestibular", "proprioceptive", "visual"}) {
-    std::vector<std::string> sets = {
-        "base.tilt.profile.to=0",       "controller.passive.stiffness=0",
-        "controller.passive.damping=0", "initial.q.th=0.02",
-        "simulation.end_time=5",        "controller.channels.vestibular.noise.psd=1e-300"};
+    std::vector<std::string> sets = {"base.tilt.profile.to=0",
+                                     "controller.passive.stiffness=0",
+                                     "controller.passive.damping=0",
+                                     "initial.q.th=0.02",
+                                     "simulation.end_time=5",
+                                     "controller.channels.vestibular.noise.psd=1e-300",
+                                     tight[0],
+                                     tight[1]};
     for (const char* c : {"vestibular", "proprioceptive", "visual"}) {
       sets.push_back(std::string("controller.channels.") + c +
                      ".weight=" + (std::string(c) == channel ? "1" : "0"));

@@ -57,8 +57,8 @@ struct IntegratorOptions {
   double max_step = 0.0;              ///< adaptive methods; 0: no limit, s
   double fixed_step = 1e-3;           ///< RK4 step (shortened to land on output times), s
   long max_steps = 100000;            ///< adaptive methods: steps allowed between two outputs
-  ErkMethod erk_method = ErkMethod::Verner65;  ///< ArkodeErk's table
-  BdfJacobian jacobian = BdfJacobian::Cvode;   ///< CvodeBdf's Jacobian
+  ErkMethod erk_method = ErkMethod::Verner65;      ///< ArkodeErk's table
+  BdfJacobian jacobian = BdfJacobian::UnitScaled;  ///< CvodeBdf's Jacobian
   /// When set and true (a signal handler's flag), the next right-hand side fails and advance()
   /// throws SimulationError("interrupted at t = ..."), at the last step the solver completed.
   const std::atomic<bool>* interrupt = nullptr;
