@@ -10,6 +10,8 @@ namespace sepdyn {
 
 Equilibrium find_equilibrium(const Scenario& scenario, double time) {
   constexpr double kStep = 1e-6;
+  // pivots of the residuals' Jacobian below this fraction of the largest are taken as zero
+  constexpr double kNeutral = 1e-7;
   const System& system = *scenario.system;
   // a dynamic base coordinate that moves (a servo tracking a turning target, a platform given a
   // spin) has no state at rest: the equilibrium would be a relative one, which is not built
@@ -55,6 +57,7 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time) {
     }
     return Eigen::VectorXd(zdot.tail(chart.size() + m));
   };
+  bool left_manifold = false;
   for (int iteration = 0; iteration < 50; ++iteration) {
     // a fresh chart at every iterate: its tangent is exact there
     const MinimalChart chart(scenario, q, time, w);
@@ -70,11 +73,17 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time) {
       const Eigen::VectorXd e = kStep * Eigen::VectorXd::Unit(2 * k + m, j < k ? j : k + j);
       J.col(j) = (residuals(chart, e) - residuals(chart, -e)) / (2 * kStep);
     }
-    const Eigen::VectorXd step = -J.fullPivLu().solve(a);
+    // a direction that nothing restores (a board free to roll, a wheel on a slope) has a
+    // column of difference noise, about 1e-9 of the others: it is no direction to step in (a
+    // neutral one keeps its coordinate; a pushed one leaves a residual, reported below)
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(J);
+    lu.setThreshold(kNeutral);
+    const Eigen::VectorXd step = -lu.solve(a);
     Eigen::VectorXd z = Eigen::VectorXd::Zero(2 * k);
     z.head(k) = step.head(k);
-    if (!chart.state(z, q, qd)) {
-      throw SimulationError("equilibrium: a Newton step left the contact manifold", time);
+    if (!step.allFinite() || !chart.state(z, q, qd)) {
+      left_manifold = true;
+      break;
     }
     qd.setZero();
     w += step.tail(m);
@@ -87,10 +96,12 @@ Equilibrium find_equilibrium(const Scenario& scenario, double time) {
     }
     throw SimulationError(
         "no equilibrium found near the initial state (largest minimal acceleration " +
-            std::to_string(eq.residual) + " 1/s^2 after 50 Newton steps) of the contact mode (" +
+            std::to_string(eq.residual) + " 1/s^2 after " + std::to_string(eq.iterations + 1) +
+            " Newton steps) of the contact mode (" +
             (held.empty() ? std::string("no contacts") : held) +
             "): an equilibrium needs a steady disturbance and a stance the held contacts can "
-            "support",
+            "support" +
+            (left_manifold ? " (the last Newton step left what the contacts can hold)" : ""),
         time);
   }
   eq.q = q;

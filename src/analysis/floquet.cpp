@@ -35,6 +35,7 @@ Floquet floquet(const Scenario& scenario, double period, int settle_periods) {
   f.period = period;
   f.tangent = MinimalChart(scenario, q, t0).tangent();
   const Eigen::Index k = f.tangent.cols();
+  require_free_motion(2 * k, "Floquet", t0);
   // one period's flow from the orbit point perturbed by (xi, xid), in minimal coordinates
   SimulationOptions one = scenario.simulation;
   one.start_time = t0;

@@ -107,6 +107,7 @@ Linearization linearize(const Scenario& scenario,
   lin.tangent = chart.tangent();
   // z = [xi, xid] and the controller's own states' offsets, if it has any
   const Eigen::Index k = chart.size(), n = 2 * k + chart.num_controller_states();
+  require_free_motion(n, "linearisation", time);
   const int nu = system.model().num_actuators();
   Workspace ws = system.make_workspace();
   auto f = [&](const Eigen::VectorXd& z, const Eigen::VectorXd& du) {

@@ -150,4 +150,14 @@ ModeCheck MinimalChart::check_mode(const Workspace& ws) const {
   return check;
 }
 
+void require_free_motion(Eigen::Index dimension, const std::string& analysis, double time) {
+  if (dimension > 0) return;
+  throw SimulationError(analysis +
+                            ": the contact mode leaves nothing free to move (the stuck contacts "
+                            "hold every dynamic coordinate, and the controller has no states): "
+                            "there is nothing to linearise. The contact forces at the "
+                            "equilibrium, and their margins, are what keeps it",
+                        time);
+}
+
 }  // namespace sepdyn

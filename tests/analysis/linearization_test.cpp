@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -81,6 +82,21 @@ TEST(Linearization, SingleSupportIsUnstableWithoutTheAnkleAndStableWithIt) {
   const Stability stable = assess(
       linearize(with_ankle.scenario, find_equilibrium(with_ankle.scenario, 0.0), 0.0).eigenvalues);
   EXPECT_TRUE(stable.stable);
+}
+
+// A box flat on a conveyor belt, both corners stuck: three coordinates, four rows, nothing
+// free. Its equilibrium is found (the corners carry its weight), and the linearisation says
+// there is nothing to linearise instead of decomposing an empty matrix (which crashed).
+TEST(Linearization, AModeThatHoldsEveryCoordinateHasNothingToLinearise) {
+  for (const char* name : {"conveyor", "stack"}) {
+    const ScenarioFile f =
+        load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/bodies/" + name + ".yaml");
+    const Equilibrium eq = find_equilibrium(f.scenario, 0.0);
+    EXPECT_THAT([&] { linearize(f.scenario, eq, 0.0); },
+                ::testing::ThrowsMessage<SimulationError>(
+                    ::testing::HasSubstr("linearisation: the contact mode leaves nothing free")))
+        << name;
+  }
 }
 
 TEST(Stability, NeutralEigenvaluesAreMarginalNeitherStableNorUnstable) {

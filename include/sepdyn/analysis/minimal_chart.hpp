@@ -10,6 +10,8 @@
 /// function of the state and its time derivative is 2 z' P [N' qd, N' qdd] with no chart
 /// correction.
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "sepdyn/sim/scenario.hpp"
@@ -68,6 +70,11 @@ class MinimalChart {
   double time_;
   Eigen::MatrixXd tangent_, normal_;  // N (nd x k) and Np (nd x m)
 };
+
+/// Throws SimulationError (exit 3: nothing to analyse) when a linearisation about a state would
+/// have `dimension` 0: the stuck contacts hold every dynamic coordinate (a box flat on a belt on
+/// two stuck corners) and the controller has no states of its own. `analysis` names the caller.
+void require_free_motion(Eigen::Index dimension, const std::string& analysis, double time);
 
 /// The active constraint rows' Jacobian over the dynamic coordinates at q.
 Eigen::MatrixXd dynamic_constraint_jacobian(const System& system, const Eigen::VectorXd& q);
