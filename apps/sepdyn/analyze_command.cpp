@@ -127,7 +127,16 @@ int analyze_periodic(const sepdyn::ScenarioFile& s,
     std::printf("  %12.6f %+12.6fi   |mu| = %.6f\n", f.multipliers[i].real(),
                 f.multipliers[i].imag(), std::abs(f.multipliers[i]));
   }
-  std::printf("%s\n", f.stable ? "stable" : "UNSTABLE");
+  if (f.stable) {
+    std::printf("stable\n");
+  } else if (f.unstable) {
+    std::printf("UNSTABLE\n");
+  } else {
+    std::printf(
+        "MARGINAL: %d multiplier(s) within %g of the unit circle (a free coordinate such as a "
+        "board free to roll), none outside it\n",
+        f.neutral, sepdyn::kFloquetNeutralBand);
+  }
   return write_analysis(s, out_dir, sepdyn::floquet_json(f), options.quiet);
 }
 

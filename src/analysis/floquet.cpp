@@ -71,10 +71,17 @@ Floquet floquet(const Scenario& scenario, double period, int settle_periods) {
     f.monodromy.col(j) = (flow(e) - flow(-e)) / (2 * kPerturbation);
   }
   f.multipliers = Eigen::EigenSolver<Eigen::MatrixXd>(f.monodromy).eigenvalues();
-  f.stable = true;
-  for (Eigen::Index i = 0; i < f.multipliers.size(); ++i)
-    f.stable = f.stable && std::abs(f.multipliers[i]) < 1.0;
+  for (Eigen::Index i = 0; i < f.multipliers.size(); ++i) {
+    const double modulus = std::abs(f.multipliers[i]);
+    if (modulus > 1.0 + kFloquetNeutralBand) f.unstable = true;
+    if (std::abs(modulus - 1.0) <= kFloquetNeutralBand) ++f.neutral;
+  }
+  f.stable = !f.unstable && f.neutral == 0;
   return f;
+}
+
+const char* verdict(const Floquet& f) {
+  return f.stable ? "stable" : f.unstable ? "unstable" : "marginal";
 }
 
 }  // namespace sepdyn

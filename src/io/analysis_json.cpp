@@ -95,10 +95,9 @@ nlohmann::json floquet_json(const Floquet& f) {
                   {"imag", f.multipliers[i].imag()},
                   {"modulus", std::abs(f.multipliers[i])}});
   }
-  return {{"period_s", f.period},
-          {"floquet_multipliers", mu},
-          {"monodromy", matrix_json(f.monodromy)},
-          {"stable", f.stable}};
+  return {
+      {"period_s", f.period}, {"floquet_multipliers", mu}, {"monodromy", matrix_json(f.monodromy)},
+      {"stable", f.stable},   {"verdict", verdict(f)},     {"neutral_multipliers", f.neutral}};
 }
 
 nlohmann::json lyapunov_json(const LyapunovEstimate& e) {

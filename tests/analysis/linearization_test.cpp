@@ -1,6 +1,7 @@
 // Equilibria and linearisation in the minimal coordinates of the contact mode, against the hand-
 // derived torso dynamics of case 1, the simulated settling, and the nonlinear response.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "sepdyn/analysis/floquet.hpp"
 #include "sepdyn/analysis/lqr.hpp"
 #include "sepdyn/analysis/lyapunov.hpp"
 #include "sepdyn/common/error.hpp"
@@ -213,6 +215,25 @@ TEST(Floquet, ForASteadyDisturbanceTheMultipliersAreTheExponentialsOfTheEigenval
   std::sort(got.begin(), got.end());
   for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-4) << i;
   EXPECT_TRUE(fl.stable);
+}
+
+// A rider pumping on a skateboard with the ankle: the board rolls, and nothing brings it back
+// to where it was. That direction's multiplier is 1 (to the construction's accuracy), the
+// rolling speed's decays through the wheels' rolling resistance: marginal, not unstable.
+TEST(Floquet, ABoardFreeToRollIsMarginalNotUnstable) {
+  const ScenarioFile f =
+      load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/skateboard/pump.yaml");
+  ASSERT_GT(f.disturbance_period, 0.0);
+  const Floquet fl = floquet(f.scenario, f.disturbance_period);
+  ASSERT_EQ(fl.multipliers.size(), 2);  // the board's roll and its rate
+  std::vector<double> moduli = {std::abs(fl.multipliers[0]), std::abs(fl.multipliers[1])};
+  std::sort(moduli.begin(), moduli.end());
+  EXPECT_NEAR(moduli[1], 1.0, kFloquetNeutralBand);
+  EXPECT_LT(moduli[0], 0.9);
+  EXPECT_EQ(fl.neutral, 1);
+  EXPECT_FALSE(fl.stable);
+  EXPECT_FALSE(fl.unstable);
+  EXPECT_STREQ(verdict(fl), "marginal");
 }
 
 TEST(Floquet, Case4IsStableOnItsPeriodicResponse) {
