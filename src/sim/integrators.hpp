@@ -186,17 +186,14 @@ int SundialsIntegrator::step_to(double t, Step&& step, Dky&& dky) {
       history_->record(at, N_VGetArrayPointer(within_), N_VGetArrayPointer(dky_));
     }
     stepped_to_ = t_;
-    if (flag == kStopTimeReturn && t_ > t) {
-      // the stop time just past the output time (a breakpoint within rounding of it: 3 x 0.2
-      // is 0.6000000000000001): nothing happens there, so the output is all there is to
-      // report. Held back like a root, it would answer the next output with this state.
-      if (dky(t, 0, y_) < 0) return kIllegalInput;
-      t_ = t;
-      return 0;
-    }
-    if (flag > 0 && t_ > t) {  // a root past the output time: that first
-      pending_flag_ = flag;
-      pending_time_ = t_;
+    if (flag > 0 && t_ > t) {
+      // a root past the output time: that first, the root at the next call. Not so the stop
+      // time just past it (a breakpoint within rounding of it: 3 x 0.2 is 0.6000000000000001):
+      // nothing happens there, and held back it would answer the next output with this state
+      if (flag != kStopTimeReturn) {
+        pending_flag_ = flag;
+        pending_time_ = t_;
+      }
       if (dky(t, 0, y_) < 0) return kIllegalInput;
       t_ = t;
       return 0;
