@@ -911,6 +911,14 @@ ScenarioSpec read_scenario_document(DocPtr root_node,
   ReadContext ctx;
   ctx.directory = std::filesystem::path(source).parent_path().string();
   const Reader root(root_node.get(), "", source, &spec.resolved);
+  // a study file reaching a command (or Python) that takes one scenario: say what it is, not
+  // that `study` is an unknown key
+  if (root.has("study") && root.has("scenarios")) {
+    root.fail("study", root.text("study"),
+              "a study file (several scenarios on one page): `sepdyn run` and "
+              "`sepdyn check` take it; this command takes one scenario: give one of the files its "
+              "`scenarios` list");
+  }
   root.expect_keys({"name", "description", "model", "subsystems", "world", "base", "contacts",
                     "controller", "initial", "simulation", "outputs"});
   spec.name = root.text("name", std::filesystem::path(source).stem().string());

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "sepdyn/common/error.hpp"
+#include "sepdyn/io/scenario_file.hpp"
 
 namespace sepdyn {
 namespace {
@@ -78,6 +79,15 @@ TEST(StudyFile, MistakesAreNamedAtTheirLine) {
       ThrowsMessage<InputError>(HasSubstr("sets")));
   EXPECT_THAT([&] { parse("study: ../up\nscenarios: [{label: a, file: deficits.yaml}]\n"); },
               ThrowsMessage<InputError>(HasSubstr("plain name")));
+}
+
+// analyze, sweep, compare and Python read one scenario: a study file given to them is named as
+// one, not reported as a scenario with an unknown key `study`
+TEST(StudyFile, GivenWhereOneScenarioIsExpectedItIsNamedAsAStudy) {
+  EXPECT_THAT([] { (void)load_scenario(kFolder + "/strategies.yaml"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("strategies.yaml:7: study = strategies"),
+                                              HasSubstr("a study file"),
+                                              HasSubstr("give one of the files its `scenarios`"))));
 }
 
 }  // namespace
