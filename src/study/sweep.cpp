@@ -174,11 +174,16 @@ SweepRow sweep_run(const SweepSpec& spec,
       row.first_event_time = r.events.front().time;
       row.first_event = r.events.front().contact + " " + to_string(r.events.front().kind);
     }
-    // the row's figures straight from the trajectory: the whole summary only for a kept run
-    for (const Contact& c : file.scenario.system->contacts()) {
+    // the row's figures straight from the trajectory: the whole summary only for a kept run.
+    // The least normal force is the supports' (the contacts on the base), when there are any: a
+    // joint's stop or a hand's grip that never closes would hold it at 0 in every run
+    const auto& contacts = file.scenario.system->contacts();
+    const bool on_base = std::any_of(contacts.begin(), contacts.end(),
+                                     [](const Contact& c) { return c.surface == 0; });
+    for (const Contact& c : contacts) {
       if (tr.num_rows() == 0) break;
       const ContactLoading loading = contact_loading(tr, c.spec.name);
-      if (std::isfinite(loading.min_normal))
+      if (std::isfinite(loading.min_normal) && (!on_base || c.surface == 0))
         row.min_normal = std::isnan(row.min_normal) ? loading.min_normal
                                                     : std::min(row.min_normal, loading.min_normal);
       if (loading.stuck)

@@ -75,6 +75,33 @@ TEST(Sweep, EachRowIsTheRunItsSetReproduces) {
   }
 }
 
+// The least normal force of a row is its supports': the standing person's knee stop (a contact
+// between the shank and the thigh) never closes, and over every contact the column would read 0
+// in every run. Heel and toe are on the base.
+TEST(Sweep, TheLeastNormalForceIsTheSupports) {
+  SweepSpec spec;
+  spec.file = std::string(SEPDYN_SOURCE_DIR) + "/examples/standing/strategy-ankle.yaml";
+  spec.sets = {"simulation.end_time=1"};
+  spec.grid = {parse_parameter_axis("--grid", "simulation.output_interval=0.01:0.02:2")};
+  spec.threads = 1;
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const SweepRow& r : rows) {
+    std::vector<std::string> sets = spec.sets;
+    for (const std::string& s : split_set(r.set)) sets.push_back(s);
+    const SimulationResult direct = run(load_scenario(spec.file, sets).scenario);
+    const Trajectory& tr = direct.trajectory;
+    double least = INFINITY, stop_largest = 0.0;
+    for (std::size_t k = 0; k < tr.num_rows(); ++k) {
+      least = std::min({least, tr.at(k, "heel.normal"), tr.at(k, "toe.normal")});
+      stop_largest = std::max(stop_largest, tr.at(k, "knee_stop.normal"));
+    }
+    EXPECT_EQ(stop_largest, 0.0) << "the stop closed: the test no longer shows the point";
+    EXPECT_GT(least, 100.0);
+    EXPECT_EQ(r.min_normal, least) << r.set;
+  }
+}
+
 TEST(Sweep, TheRowsDoNotDependOnTheNumberOfWorkers) {
   const std::vector<SweepRow> one = run_sweep(case1_grid(1)), two = run_sweep(case1_grid(2));
   ASSERT_EQ(one.size(), two.size());
