@@ -13,13 +13,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "sepdyn/analysis/equilibrium.hpp"
-#include "sepdyn/analysis/linearization.hpp"
-#include "sepdyn/analysis/lyapunov.hpp"
-#include "sepdyn/analysis/minimal_chart.hpp"
-#include "sepdyn/analysis/stability.hpp"
 #include "sepdyn/common/error.hpp"
-#include "sepdyn/io/analysis_json.hpp"
+#include "sepdyn/io/scenario_analysis.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
 #include "sepdyn/sim/simulate.hpp"
@@ -88,30 +83,18 @@ py::tuple run(const std::string& path,
                         result.error);
 }
 
-// analysis.json's text for the equilibrium, its linearisation, stability and (when stable and
-// undelayed) the Lyapunov estimate of the domain of attraction: `sepdyn analyze`'s core
+// analysis.json's text: `sepdyn analyze`'s analysis without its options (the same function)
 std::string analyze(const std::string& path,
                     const std::string& text,
                     const std::vector<std::string>& sets) {
   const py::gil_scoped_release release;
-  const sepdyn::ScenarioFile file = load(path, text, sets);
-  const sepdyn::Scenario& s = file.scenario;
-  const double t = s.simulation.start_time;
-  std::vector<std::string> outputs;
-  for (const auto& c : s.system->contacts()) {
-    outputs.push_back(c.spec.name + ".shear");
-    outputs.push_back(c.spec.name + ".normal");
-  }
-  if (!s.system->contacts().empty()) outputs.push_back("cop_x");
-  const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s, t);
-  const sepdyn::Linearization lin = sepdyn::linearize(s, eq, t, outputs);
-  const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);
-  nlohmann::json json = sepdyn::analysis_json(s, eq, lin, st);
-  if (st.stable && lin.delays.empty()) {
-    const sepdyn::MinimalChart chart(s, eq.q, t, eq.controller_states);
-    json["lyapunov"] = sepdyn::lyapunov_json(sepdyn::estimate_domain_of_attraction(chart, lin.A));
-  }
-  return json.dump();
+  sepdyn::ScenarioAnalysisOptions options;
+  options.with_sets = [&](const std::vector<std::string>& more) {
+    std::vector<std::string> with = sets;
+    with.insert(with.end(), more.begin(), more.end());
+    return load(path, text, with).scenario;
+  };
+  return sepdyn::analyze_scenario(load(path, text, sets), options).json.dump();
 }
 
 // the sweep's table as columns named as sweep.csv names them: run, the axes' values, status,

@@ -94,6 +94,7 @@ add_library(sepdyn_objects OBJECT
   analysis/motion_sickness.cpp
   io/ergonomics.cpp
   io/analysis_json.cpp
+  io/scenario_analysis.cpp
   study/reduction.cpp
   study/sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp

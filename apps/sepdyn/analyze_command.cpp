@@ -16,6 +16,7 @@
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/analysis_json.hpp"
 #include "sepdyn/io/run_outputs.hpp"
+#include "sepdyn/io/scenario_analysis.hpp"
 
 namespace cli {
 namespace {
@@ -114,11 +115,7 @@ int write_analysis(const sepdyn::ScenarioFile& s,
   return kOk;
 }
 
-int analyze_periodic(const sepdyn::ScenarioFile& s,
-                     const std::string& out_dir,
-                     const AnalyzeOptions& options) {
-  // a periodic disturbance has no equilibrium: Floquet multipliers of the periodic response
-  const sepdyn::Floquet f = sepdyn::floquet(s.scenario, s.disturbance_period);
+void print_floquet(const sepdyn::ScenarioFile& s, const sepdyn::Floquet& f) {
   std::printf(
       "%s: periodic disturbance (period %.4f s); Floquet multipliers of the periodic response\n"
       "in %ld minimal coordinates (|mu| < 1: stable):\n",
@@ -137,7 +134,6 @@ int analyze_periodic(const sepdyn::ScenarioFile& s,
         "board free to roll), none outside it\n",
         f.neutral, sepdyn::kFloquetNeutralBand);
   }
-  return write_analysis(s, out_dir, sepdyn::floquet_json(f), options.quiet);
 }
 
 void design(const std::string& file,
@@ -213,37 +209,15 @@ int analyze_along(const std::string& file,
 
 // a skateboard: the critical speed above which the straight run is self-stable, the first
 // stabilising crossing along the speed from standing still (docs/skateboard.md)
-nlohmann::json critical_speed(const std::string& file,
-                              const std::vector<std::string>& sets,
-                              const sepdyn::ScenarioFile& s) {
-  constexpr double kMaxSpeed = 20.0;  // m/s: beyond any board's
-  const sepdyn::ParameterAxis axis = sepdyn::parse_parameter_axis(
-      "critical speed", "model.parameters.speed=0:" + std::to_string(kMaxSpeed) + ":201");
-  const auto scenario_at = [&](double value) {
-    std::vector<std::string> with = sets;
-    char text[64];
-    std::snprintf(text, sizeof text, "model.parameters.speed=%.17g", value);
-    with.emplace_back(text);
-    return load(file, with).scenario;
-  };
-  const sepdyn::StabilityAlong along =
-      sepdyn::stability_along(scenario_at, axis, s.scenario.simulation.start_time);
-  nlohmann::json j;
-  j["searched_m_s"] = {0.0, kMaxSpeed};
-  j["critical_speed_m_s"] = nullptr;
-  for (const sepdyn::StabilityCrossing& c : along.crossings) {
-    if (!c.stabilising) continue;
-    j["critical_speed_m_s"] = c.value;
-    j["kind"] = c.kind;
+void print_critical_speed(const sepdyn::ScenarioAnalysis& a) {
+  if (a.critical_speed) {
     std::printf("critical speed: %.9g m/s (%s); the straight run is self-stable above it\n",
-                c.value, c.kind.c_str());
-    break;
-  }
-  if (j["critical_speed_m_s"].is_null()) {
+                a.critical_speed->value, a.critical_speed->kind.c_str());
+  } else {
     std::printf("critical speed: none in 0 to %g m/s (the straight run is %s throughout)\n",
-                kMaxSpeed, along.leading_real_part.front() > 1e-9 ? "unstable" : "stable");
+                sepdyn::kCriticalSpeedSearchMax,
+                a.along_speed->leading_real_part.front() > 1e-9 ? "unstable" : "stable");
   }
-  return j;
 }
 
 // --chart: the rightmost root over a grid of two fields
@@ -278,38 +252,19 @@ int analyze_chart(const std::string& file,
                         options.quiet);
 }
 
-// delayed feedback: the delay margin, printed and as analysis.json's `delay`
-nlohmann::json analyze_delays(const sepdyn::Linearization& lin, const AnalyzeOptions& options) {
-  const sepdyn::DelayedSystem d = lin.delayed();
-  const double longest = d.longest_delay();
-  const double reach = options.delay_max > 0.0 ? options.delay_max : 5.0 * longest;
-  const sepdyn::DelayMargin m = sepdyn::delay_margin(d, reach / longest);
-  nlohmann::json j;
-  j["delays_s"] = lin.delays;
-  j["A_present"] = sepdyn::matrix_json(lin.A_present);
-  j["A_delayed"] = nlohmann::json::array();
-  for (const auto& a : lin.A_delayed) j["A_delayed"].push_back(sepdyn::matrix_json(a));
-  j["stable_without_delay"] = m.stable_without_delay;
-  j["scanned_to_s"] = m.max_scanned_delay;
+// delayed feedback: the delay margin
+void print_delay_margin(const sepdyn::Linearization& lin, const sepdyn::DelayMargin& m) {
   if (m.found) {
-    j["delay_margin_s"] = m.delay;
-    j["delay_margin_scale"] = m.scale;
-    j["crossing_frequency_rad_s"] = m.frequency;
     std::printf(
         "delayed feedback (delays %s s): delay margin %.6g s (the delays x %.6g), crossing at "
         "%.6g rad/s\n",
         nlohmann::json(lin.delays).dump().c_str(), m.delay, m.scale, m.frequency);
+  } else if (!m.stable_without_delay) {
+    std::printf("delayed feedback: unstable even without the delays: no delay margin\n");
   } else {
-    j["delay_margin_s"] = nullptr;
-    j["crossing_frequency_rad_s"] = nullptr;
-    if (!m.stable_without_delay) {
-      std::printf("delayed feedback: unstable even without the delays: no delay margin\n");
-    } else {
-      std::printf("delayed feedback: stable for every delay up to %.6g s (--delay-max)\n",
-                  m.max_scanned_delay);
-    }
+    std::printf("delayed feedback: stable for every delay up to %.6g s (--delay-max)\n",
+                m.max_scanned_delay);
   }
-  return j;
 }
 
 }  // namespace
@@ -322,34 +277,31 @@ int analyze(const std::string& file,
   const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
   if (!options.along.empty()) return analyze_along(file, sets, s, out_dir, options);
   if (!options.chart.empty()) return analyze_chart(file, sets, s, out_dir, options);
-  if (s.disturbance_period > 0.0) return analyze_periodic(s, out_dir, options);
   const double t = s.scenario.simulation.start_time;
   const sepdyn::System& system = *s.scenario.system;
-  std::vector<std::string> outputs = options.outputs;
-  if (outputs.empty()) {
-    for (const auto& c : system.contacts()) {
-      outputs.push_back(c.spec.name + ".shear");
-      outputs.push_back(c.spec.name + ".normal");
-    }
-    if (!system.contacts().empty()) outputs.push_back("cop_x");
+  sepdyn::ScenarioAnalysisOptions ao;
+  ao.outputs = options.outputs;
+  ao.delay_max = options.delay_max;
+  ao.with_sets = [&](const std::vector<std::string>& more) {
+    std::vector<std::string> with = sets;
+    with.insert(with.end(), more.begin(), more.end());
+    return load(file, with).scenario;
+  };
+  const sepdyn::ScenarioAnalysis a = sepdyn::analyze_scenario(s, ao);
+  if (a.floquet) {
+    print_floquet(s, *a.floquet);
+    return write_analysis(s, out_dir, a.json, options.quiet);
   }
-  const sepdyn::Equilibrium eq = sepdyn::find_equilibrium(s.scenario, t);
-  const sepdyn::Linearization lin = sepdyn::linearize(s.scenario, eq, t, outputs);
-  const sepdyn::Stability st = sepdyn::assess(lin.eigenvalues);
+  const sepdyn::Equilibrium& eq = a.equilibrium;
+  const sepdyn::Linearization& lin = a.linearization;
+  const sepdyn::Stability& st = a.stability;
   print_equilibrium(s, eq);
   print_stability(lin, st);
-  nlohmann::json json = sepdyn::analysis_json(s.scenario, eq, lin, st);
-  if (!lin.delays.empty()) json["delay"] = analyze_delays(lin, options);
-  if (s.resolved.contains("model") &&
-      s.resolved["model"].value("builtin", "") == "skateboard-frontal") {
-    const nlohmann::json speed = critical_speed(file, sets, s);
-    json["critical_speed_m_s"] = speed["critical_speed_m_s"];
-    json["critical_speed"] = speed;
-  }
-  const sepdyn::MinimalChart chart(s.scenario, eq.q, t, eq.controller_states);
-  std::optional<sepdyn::LyapunovEstimate> lyapunov;
-  if (st.stable && lin.delays.empty()) {  // a quadratic form of z(t) alone proves nothing delayed
-    lyapunov = sepdyn::estimate_domain_of_attraction(chart, lin.A);
+  nlohmann::json json = a.json;
+  if (a.delay_margin) print_delay_margin(lin, *a.delay_margin);
+  if (a.along_speed) print_critical_speed(a);
+  const std::optional<sepdyn::LyapunovEstimate>& lyapunov = a.lyapunov;
+  if (lyapunov) {
     std::printf(
         "Lyapunov estimate of the domain of attraction: z'Pz <= %.4g (A'P + PA = -I), bounded "
         "by %s;\n  checked on %d rays and %d samples (%d shrank it); reach along each minimal "
@@ -359,8 +311,8 @@ int analyze(const std::string& file,
     for (Eigen::Index i = 0; i < lyapunov->extent.size(); ++i)
       std::printf(" %.4g", lyapunov->extent[i]);
     std::printf("\n");
-    json["lyapunov"] = sepdyn::lyapunov_json(*lyapunov);
   }
+  const sepdyn::MinimalChart chart(s.scenario, eq.q, t, eq.controller_states);
   if (options.basin && chart.num_controller_states() > 0) {
     // its starts would vary the body's state alone, leaving the filters settled on it
     std::printf(

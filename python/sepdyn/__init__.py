@@ -118,11 +118,21 @@ def run(scenario):
 
 class Analysis(dict):
     """analysis.json as a dict, with NumPy views: `eigenvalues` (complex), `A`, `B`, `C`, `D`,
-    `equilibrium` (a dict) and `lyapunov` (the domain-of-attraction estimate, or None)."""
+    `equilibrium` (a dict) and `lyapunov` (the domain-of-attraction estimate, or None). Under a
+    periodic disturbance there is no equilibrium: `multipliers` (complex) and `monodromy` hold
+    the Floquet analysis instead, and the equilibrium's views are None."""
 
     def __init__(self, text):
         import numpy
         super().__init__(json.loads(text))
+        self.multipliers = self.monodromy = None
+        self.eigenvalues = self.A = self.B = self.C = self.D = None
+        self.equilibrium = self.lyapunov = None
+        if "floquet_multipliers" in self:
+            self.multipliers = numpy.array(
+                [complex(m["real"], m["imag"]) for m in self["floquet_multipliers"]])
+            self.monodromy = numpy.array(self["monodromy"], dtype=float)
+            return
         lin = self["linearization"]
         self.eigenvalues = numpy.array([complex(e["real"], e["imag"]) for e in self["eigenvalues"]])
         for name in ("A", "B", "C", "D"):  # B and D have no columns without actuators
@@ -133,8 +143,9 @@ class Analysis(dict):
 
 
 def analyze(scenario):
-    """The equilibrium, its linearisation (A, B, C, D), the eigenvalues and the Lyapunov estimate
-    of the domain of attraction: `sepdyn analyze` without its options."""
+    """`sepdyn analyze` without its options: the equilibrium, its linearisation (A, B, C, D), the
+    eigenvalues, the delay margin of delayed feedback and the Lyapunov estimate of the domain of
+    attraction; under a periodic disturbance, the Floquet multipliers."""
     s = _scenario(scenario)
     return Analysis(_sepdyn.analyze(s._path, s._text, s._sets))
 

@@ -74,6 +74,38 @@ def test_analyze_matches_the_command_line(tmp_path):
     assert a.B.shape == (2, 3) and a.C.shape[1] == 2
 
 
+def cli_analysis(tmp_path, scenario):
+    out = tmp_path / "an"
+    subprocess.run([CLI, "analyze", scenario, "-q", "-o", str(out), "--no-basin"], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(out / "analysis.json") as f:
+        return json.load(f)
+
+
+def test_analyze_a_periodic_disturbance_as_the_command_line_does(tmp_path):
+    # case 2's platform spins at betad = sin(pi t): no equilibrium, the Floquet multipliers of
+    # the periodic response (an equilibrium frozen at t = 0 would call it stable for the wrong
+    # reason)
+    a = sepdyn.analyze(CASE2)
+    cli = cli_analysis(tmp_path, CASE2)
+    assert a.eigenvalues is None and a.equilibrium is None
+    numpy.testing.assert_array_equal(
+        a.multipliers, [complex(m["real"], m["imag"]) for m in cli["floquet_multipliers"]])
+    numpy.testing.assert_array_equal(a.monodromy, numpy.array(cli["monodromy"]))
+    # the multipliers are the monodromy matrix's eigenvalues
+    numpy.testing.assert_allclose(sorted(numpy.abs(numpy.linalg.eigvals(a.monodromy))),
+                                  sorted(numpy.abs(a.multipliers)), rtol=1e-9)
+    assert a["verdict"] == cli["verdict"] == "stable" and a["period_s"] == 2.0
+
+
+def test_analyze_gives_the_delay_margin_as_the_command_line_does(tmp_path):
+    scenario = os.path.join(SOURCE, "examples", "standing", "delayed-pendulum.yaml")
+    a = sepdyn.analyze(scenario)
+    cli = cli_analysis(tmp_path, scenario)
+    assert a["delay"]["delay_margin_s"] == cli["delay"]["delay_margin_s"] > 0
+    assert a.lyapunov is None  # a quadratic form of the present state proves nothing delayed
+
+
 def test_sweep_matches_the_command_line(tmp_path):
     table = sepdyn.sweep(CASE1, grid={"controller.kp": (400, 800, 3)}, threads=2)
     out = tmp_path / "sw"
