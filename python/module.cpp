@@ -52,7 +52,7 @@ py::dict columns_of(const sepdyn::Trajectory& tr) {
   return out;
 }
 
-// (timeseries, units, summary JSON, events, completed, error)
+// (timeseries, units, summary JSON, completed, error); the events are the summary's
 py::tuple run(const std::string& path,
               const std::string& text,
               const std::vector<std::string>& sets) {
@@ -67,19 +67,7 @@ py::tuple run(const std::string& path,
   py::dict units;
   for (std::size_t c = 0; c < result.trajectory.num_columns(); ++c)
     units[py::str(result.trajectory.names()[c])] = result.trajectory.units()[c];
-  py::list events;
-  for (const sepdyn::ContactEvent& e : result.events) {
-    py::dict d;
-    d["time"] = e.time;
-    d["contact"] = e.contact;
-    d["kind"] = std::string(to_string(e.kind));
-    d["from"] = std::string(to_string(e.from));
-    d["to"] = std::string(to_string(e.to));
-    d["impulse_Ns"] = py::make_tuple(e.impulse[0], e.impulse[1]);
-    d["energy_lost_J"] = e.energy_lost;
-    events.append(d);
-  }
-  return py::make_tuple(columns_of(result.trajectory), units, summary, events, result.completed,
+  return py::make_tuple(columns_of(result.trajectory), units, summary, result.completed,
                         result.error);
 }
 

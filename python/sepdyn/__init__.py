@@ -89,12 +89,13 @@ def load(path_or_text):
 
 class Result:
     """One run: `timeseries` (a dict of NumPy arrays, one per column of timeseries.csv), `units`,
-    `summary` (summary.json as a dict), `events` (a list of dicts), `completed`, `error`."""
+    `summary` (summary.json as a dict), `events` (summary.json's events, a list of dicts), `completed`, `error`."""
 
-    def __init__(self, timeseries, units, summary, events, completed, error):
+    def __init__(self, timeseries, units, summary, completed, error):
         self.timeseries, self.units = timeseries, units
         self.summary = json.loads(summary)
-        self.events, self.completed, self.error = events, completed, error
+        self.events = self.summary["events"]  # summary.json's, entry for entry
+        self.completed, self.error = completed, error
 
     def to_pandas(self):
         """The time series as a pandas DataFrame indexed by time (pandas must be installed)."""

@@ -56,6 +56,22 @@ def test_case1_physics(tmp_path):
     numpy.testing.assert_allclose(numpy.gradient(ts["beta"], ts["time"])[5:-5], 1.0, rtol=1e-6)
 
 
+def test_events_are_the_command_lines(tmp_path):
+    # the heaving platform throws the biped up: lift-offs, then touchdowns with impulses
+    hop = os.path.join(SOURCE, "examples", "separation", "hop.yaml")
+    r = sepdyn.run(hop)
+    out = tmp_path / "hop"
+    subprocess.run([CLI, "run", hop, "-q", "-o", str(out)], check=True, stdout=subprocess.DEVNULL)
+    with open(out / "summary.json") as f:
+        cli = json.load(f)["events"]
+    assert r.events == cli
+    kinds = {e["kind"] for e in r.events}
+    assert {"lift-off", "touchdown"} <= kinds
+    # a touchdown's impulse is compressive and its force entry is there
+    down = next(e for e in r.events if e["kind"] == "touchdown")
+    assert down["impulse_Ns"][1] > 0 and len(down["force_N"]) == 2
+
+
 def test_analyze_matches_the_command_line(tmp_path):
     a = sepdyn.analyze(CASE1)
     out = tmp_path / "an"
