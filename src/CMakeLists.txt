@@ -97,6 +97,7 @@ add_library(sepdyn_objects OBJECT
   io/scenario_analysis.cpp
   study/reduction.cpp
   study/sweep.cpp
+  study/sweep_csv.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
 set(SEPDYN_SHARED_DEPS SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared

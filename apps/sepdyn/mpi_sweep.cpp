@@ -130,10 +130,12 @@ void MpiWorld::share_verdict(const std::string& message_on_root) const {
   if (!message.empty()) throw sepdyn::InputError(message);
 }
 
-std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
-                                        const sepdyn::SweepSpec& spec,
-                                        const std::vector<std::size_t>& todo,
-                                        const std::function<void(std::size_t)>& progress) {
+std::vector<sepdyn::SweepRow> mpi_sweep(
+    const MpiWorld& world,
+    const sepdyn::SweepSpec& spec,
+    const std::vector<std::size_t>& todo,
+    const std::function<void(std::size_t)>& progress,
+    const std::function<void(const sepdyn::SweepRow&)>& arrived) {
   // a chunk is a few runs per worker of the asking pool, fewer towards the end so that the ranks
   // finish together; rank 0's replies (it polls) then cost little against the runs
   const std::size_t pool = static_cast<std::size_t>(
@@ -175,7 +177,10 @@ std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
     if (more.empty()) return;  // a worker's first request
     const std::lock_guard hold(lock);
     done += more.size();
-    for (sepdyn::SweepRow& r : more) rows.push_back(std::move(r));
+    for (sepdyn::SweepRow& r : more) {
+      if (arrived) arrived(r);
+      rows.push_back(std::move(r));
+    }
     if (progress) progress(done);
   };
   // rank 0 works too, on a thread of its own (only this thread calls MPI)

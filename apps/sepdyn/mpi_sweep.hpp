@@ -50,11 +50,14 @@ class MpiWorld {
 };
 
 /// The sweep's `todo` runs over the world. On rank 0: every row finished, in run order; on the
-/// others: empty. `progress(done)` is called on rank 0 as rows arrive.
-std::vector<sepdyn::SweepRow> mpi_sweep(const MpiWorld& world,
-                                        const sepdyn::SweepSpec& spec,
-                                        const std::vector<std::size_t>& todo,
-                                        const std::function<void(std::size_t)>& progress);
+/// others: empty. On rank 0, as rows arrive, `arrived(row)` is called with each (one at a time)
+/// and then `progress(done)`.
+std::vector<sepdyn::SweepRow> mpi_sweep(
+    const MpiWorld& world,
+    const sepdyn::SweepSpec& spec,
+    const std::vector<std::size_t>& todo,
+    const std::function<void(std::size_t)>& progress,
+    const std::function<void(const sepdyn::SweepRow&)>& arrived);
 
 #ifndef SEPDYN_WITH_MPI
 // built without MPI: never launched as ranks, and no world is ever made

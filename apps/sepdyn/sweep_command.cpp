@@ -170,23 +170,43 @@ int sweep(const std::string& file,
                    eta);
     }
   };
+  // each row on disk as its run finishes (a sweep killed outright keeps them), in run order at
+  // the end (docs/sweeps.md)
+  std::unique_ptr<sepdyn::SweepCsv> table;
+  if (root) table = std::make_unique<sepdyn::SweepCsv>(spec, csv, options.resume);
+  const auto add_row = [&](const sepdyn::SweepRow& r) { table->add(r); };
   std::vector<sepdyn::SweepRow> rows;
-  if (world) {
+  try {
+    if (world) {
 #ifdef SEPDYN_WITH_MPI
-    sepdyn::check_sweep(spec);
-    std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < total; ++i)
-      if (!done.count(i)) todo.push_back(i);
-    rows = mpi_sweep(*world, spec, todo, [&](std::size_t n) { progress(n + done.size(), total); });
-    if (!root) return kOk;  // rank 0 writes the table
-    sepdyn::check_not_all_invalid(rows, todo.size());
+      sepdyn::check_sweep(spec);
+      std::vector<std::size_t> todo;
+      for (std::size_t i = 0; i < total; ++i)
+        if (!done.count(i)) todo.push_back(i);
+      rows = mpi_sweep(
+          *world, spec, todo, [&](std::size_t n) { progress(n + done.size(), total); }, add_row);
+      if (!root) return kOk;  // rank 0 writes the table
+      sepdyn::check_not_all_invalid(rows, todo.size());
 #endif
-  } else {
-    rows = sepdyn::run_sweep(spec, done, progress);
+    } else {
+      rows = sepdyn::run_sweep(spec, done, progress, add_row);
+    }
+  } catch (const sepdyn::InputError&) {
+    // the sweep itself is bad input (every run invalid): no table of it, so that the corrected
+    // sweep may use the folder; a resumed table keeps the rows it had
+    if (table && done.empty()) {
+      table.reset();
+      std::filesystem::remove(csv);
+    } else if (table) {
+      table->put_in_run_order();
+    }
+    throw;
+  } catch (...) {
+    if (table) table->put_in_run_order();  // what finished stays, in order
+    throw;
   }
   if (terminal && !options.quiet && done.size() + rows.size() < total) std::fprintf(stderr, "\n");
-  const bool append = options.resume && !done.empty();
-  sepdyn::write_sweep_csv(spec, rows, csv, append);
+  table->put_in_run_order();
   sepdyn::write_sweep_report(out_dir);  // from the whole table, resumed parts included
   std::size_t failed = 0;
   for (const auto& r : rows) failed += r.status == "failed" || r.status == "invalid";

@@ -11,6 +11,7 @@
 #include <limits>
 #include <sstream>
 
+#include "number_text.hpp"
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -42,11 +43,7 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
-std::string number_text(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
+using detail::number_text;
 
 // the grid's values of run `index` (row-major: the last axis fastest; the samples faster
 // still), then the random axes' for its sample
@@ -225,10 +222,6 @@ SweepRow sweep_run(const SweepSpec& spec,
   return row;
 }
 
-std::string field_text(double v) {
-  return std::isnan(v) ? "" : number_text(v);
-}
-
 }  // namespace
 
 std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
@@ -301,7 +294,7 @@ SweepRunner::SweepRunner(const SweepSpec& spec) : shared_(std::make_unique<Share
 SweepRunner::~SweepRunner() = default;
 
 std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
-                                       const std::function<void(std::size_t)>& finished_one) {
+                                       const std::function<void(const SweepRow&)>& finished_one) {
   Shared& sh = *shared_;
   const SweepSpec& spec = sh.spec;
   std::vector<SweepRow> rows(todo.size());
@@ -319,7 +312,7 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
                                 sh.seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
-            if (finished_one) finished_one(todo[k]);
+            if (finished_one) finished_one(rows[k]);
           }
         },
         oneapi::tbb::simple_partitioner());
@@ -372,62 +365,21 @@ void check_not_all_invalid(const std::vector<SweepRow>& rows, std::size_t expect
 
 std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done,
-                                const std::function<void(std::size_t, std::size_t)>& progress) {
+                                const std::function<void(std::size_t, std::size_t)>& progress,
+                                const std::function<void(const SweepRow&)>& finished) {
   check_sweep(spec);
   const std::size_t total = sweep_size(spec);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < total; ++i)
     if (!done.count(i)) todo.push_back(i);
   std::atomic<std::size_t> count{0};
-  std::vector<SweepRow> out = SweepRunner(spec).run(todo, [&](std::size_t) {
+  std::vector<SweepRow> out = SweepRunner(spec).run(todo, [&](const SweepRow& row) {
+    if (finished) finished(row);
     const std::size_t n = ++count;
     if (progress) progress(n + done.size(), total);
   });
   check_not_all_invalid(out, todo.size());
   return out;
-}
-
-void write_sweep_csv(const SweepSpec& spec,
-                     const std::vector<SweepRow>& rows,
-                     const std::string& path,
-                     bool append) {
-  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
-  if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  if (!append) {
-    out << "run";
-    for (const ParameterAxis& a : spec.grid) out << ',' << csv_quoted(a.path);
-    for (const RandomAxis& a : spec.random) out << ',' << csv_quoted(a.path);
-    out << ",status,end_time_s,first_event_time_s,first_event,min_normal_N,friction_needed,"
-           "energy_residual_J,wall_time_s";
-    for (const SweepMetric& m : spec.metrics) out << ',' << csv_quoted(m.name());
-    out << ",message,set\n";
-  }
-  for (const SweepRow& r : rows) {
-    out << r.run;
-    for (const double v : r.values) out << ',' << number_text(v);
-    out << ',' << r.status << ',' << field_text(r.end_time) << ',' << field_text(r.first_event_time)
-        << ',' << csv_quoted(r.first_event) << ',' << field_text(r.min_normal) << ','
-        << field_text(r.friction_needed) << ',' << field_text(r.energy_residual) << ','
-        << field_text(r.wall_time);
-    for (const double v : r.metrics) out << ',' << field_text(v);
-    out << ',' << csv_quoted(r.message.substr(0, 200)) << ',' << csv_quoted(r.set) << '\n';
-  }
-  if (!out) throw InputError("output file '" + path + "': write failed");
-}
-
-std::set<std::size_t> runs_in_sweep_csv(const std::string& path) {
-  std::set<std::size_t> runs;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return runs;  // no file, or only a header
-  while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    if (comma == 0 || comma == std::string::npos) continue;
-    const std::string index = line.substr(0, comma);
-    if (index.find_first_not_of("0123456789") != std::string::npos) continue;
-    runs.insert(static_cast<std::size_t>(std::stoull(index)));
-  }
-  return runs;
 }
 
 }  // namespace sepdyn

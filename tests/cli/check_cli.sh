@@ -185,7 +185,22 @@ rows=$(($(wc -l < "$work/sweep/sweep.csv") - 1))
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
   --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1 || fail "resume"
 [ "$(($(wc -l < "$work/sweep/sweep.csv") - 1))" = 400 ] || fail "a resumed sweep must end with every run"
-[ "$(cut -d, -f1 "$work/sweep/sweep.csv" | tail -n +2 | sort -n | uniq | wc -l)" = 400 ] || fail "each run once"
+[ "$(cut -d, -f1 "$work/sweep/sweep.csv" | tail -n +2 | tr '\n' ' ')" = "$(seq 0 399 | tr '\n' ' ')" ] \
+  || fail "a resumed sweep must hold each run once, in run order"
+# killed outright (no handler runs): the rows finished are on disk, and --resume completes them
+"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep-killed" --threads 2 \
+  --set simulation.end_time=40 --grid controller.kp=300:500:400 > /dev/null 2>&1 &
+pid=$!
+sleep 1.5
+kill -KILL $pid
+{ wait $pid; } 2> /dev/null
+rows=$(($(wc -l < "$work/sweep-killed/sweep.csv") - 1))
+[ "$rows" -gt 0 ] && [ "$rows" -lt 400 ] || fail "a killed sweep must keep its finished runs ($rows)"
+"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep-killed" --threads 2 \
+  --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1 \
+  || fail "resume after a kill"
+[ "$(cut -d, -f1-9,11- "$work/sweep-killed/sweep.csv")" = "$(cut -d, -f1-9,11- "$work/sweep/sweep.csv")" ] \
+  || fail "a killed and resumed sweep must end with the table of an interrupted and resumed one"
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
   > /dev/null 2>&1
 [ $? = 2 ] || fail "a folder with a sweep must be refused without --resume or --force"

@@ -188,6 +188,37 @@ SweepSpec sea_twice() {
   return spec;
 }
 
+// sweep.csv as the command writes it: a row on disk as each run finishes (in whatever order the
+// workers finish), a last line a kill cut short dropped on resume, and the table in run order at
+// the end, equal to one written whole
+TEST(Sweep, TheTableOnDiskKeepsEveryFinishedRunAndEndsInRunOrder) {
+  const SweepSpec spec = case1_grid(2);
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 6u);
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_sweep_csv_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string whole = (dir / "whole.csv").string(), part = (dir / "part.csv").string();
+  write_sweep_csv(spec, rows, whole, false);
+  const auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  {
+    SweepCsv table(spec, part, false);
+    for (const std::size_t k : {4, 1, 5}) table.add(rows[k]);
+    // killed here: three rows on disk, and half of a fourth
+  }
+  { std::ofstream(part, std::ios::app) << "2,400,20,compl"; }
+  EXPECT_EQ(runs_in_sweep_csv(part), (std::set<std::size_t>{1, 4, 5}));
+  SweepCsv resumed(spec, part, true);
+  for (const std::size_t k : {3, 0, 2}) resumed.add(rows[k]);
+  resumed.put_in_run_order();
+  EXPECT_EQ(text(part), text(whole));
+  EXPECT_FALSE(std::filesystem::exists(part + ".sorting"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sweep, EachRunDrawsItsOwnSeasAndNoiseFromTheSweepsSeed) {
   const SweepSpec spec = sea_twice();
   EXPECT_EQ(sweep_seed_paths(spec), std::vector<std::string>{"base.y.profile.seed"});

@@ -5,8 +5,10 @@
 /// a row, not the end of the sweep.
 
 #include <atomic>
+#include <fstream>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -63,7 +65,7 @@ struct SweepRow {
   double end_time = 0.0;          ///< s, the last sample's time
   double first_event_time = 0.0;  ///< s (NaN: none)
   std::string first_event;        ///< "<contact> <kind>"
-  double min_normal = 0.0;        ///< N, over every contact (NaN: none)
+  double min_normal = 0.0;        ///< N, the supports' (every contact's if none): NaN if none
   double friction_needed = 0.0;   ///< the largest over every contact (NaN: none)
   double energy_residual = 0.0;   ///< J, the largest |residual| of the work-energy balance
   double wall_time = 0.0;         ///< s
@@ -74,9 +76,11 @@ struct SweepRow {
 /// left out. `progress(done, total)` is called after each run, from the worker that finished it.
 /// Throws InputError when every run is invalid (a grid path that does not exist, an unknown
 /// metric column), with the first run's message.
+/// `finished(row)` is called with each row as its run finishes, from its worker.
 std::vector<SweepRow> run_sweep(const SweepSpec& spec,
                                 const std::set<std::size_t>& done = {},
-                                const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                const std::function<void(const SweepRow&)>& finished = {});
 
 /// Runs a sweep's runs in batches: all of them at once (run_sweep), or chunk by chunk for a
 /// caller that hands them out itself (the MPI sweep). What every run shares (the file's text, the
@@ -89,10 +93,10 @@ class SweepRunner {
   SweepRunner(const SweepRunner&) = delete;
   SweepRunner& operator=(const SweepRunner&) = delete;
   /// The given runs (indices below sweep_size) on the worker pool, in the order given; runs an
-  /// interrupt stopped are left out. `finished_one(run)` is called after each, from its worker.
+  /// interrupt stopped are left out. `finished_one(row)` is called after each, from its worker.
   /// One batch at a time.
   std::vector<SweepRow> run(const std::vector<std::size_t>& runs,
-                            const std::function<void(std::size_t)>& finished_one = {});
+                            const std::function<void(const SweepRow&)>& finished_one = {});
 
  private:
   struct Shared;
@@ -129,7 +133,26 @@ void write_sweep_csv(const SweepSpec& spec,
                      const std::string& path,
                      bool append);
 
-/// The run indices an earlier sweep.csv holds (for --resume); empty if it does not exist.
+/// The run indices an earlier sweep.csv holds (for --resume); empty if it does not exist. A last
+/// line without its line break (a sweep killed while writing it) is not a row.
 std::set<std::size_t> runs_in_sweep_csv(const std::string& path);
+
+/// sweep.csv as a sweep writes it: each row appended and flushed as its run finishes, so that a
+/// sweep killed outright (not only interrupted) keeps every run it finished, then the table put
+/// in run order at the end. Rows may be added from several threads.
+class SweepCsv {
+ public:
+  /// A new table with its header; with `resume`, the rows an earlier sweep.csv at `path` holds
+  /// (less a last line cut short), or a new table if there is none.
+  SweepCsv(const SweepSpec& spec, std::string path, bool resume);
+  void add(const SweepRow& row);
+  /// Sorts the rows by run (their text unchanged), through a file beside the table.
+  void put_in_run_order();
+
+ private:
+  std::string path_;
+  std::ofstream file_;
+  std::mutex lock_;
+};
 
 }  // namespace sepdyn
