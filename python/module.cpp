@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "interruptible.hpp"
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -56,14 +57,12 @@ py::dict columns_of(const sepdyn::Trajectory& tr) {
 py::tuple run(const std::string& path,
               const std::string& text,
               const std::vector<std::string>& sets) {
-  sepdyn::SimulationResult result;
-  std::string summary;
-  {
-    const py::gil_scoped_release release;
-    const sepdyn::ScenarioFile file = load(path, text, sets);
-    result = sepdyn::run(file.scenario);
-    summary = sepdyn::make_summary(file, result).dump();
-  }
+  auto [result, summary] = sepdyn_python::interruptible([&](const std::atomic<bool>* interrupt) {
+    sepdyn::ScenarioFile file = load(path, text, sets);
+    file.scenario.simulation.interrupt = interrupt;
+    sepdyn::SimulationResult r = sepdyn::run(file.scenario);
+    return std::make_pair(std::move(r), sepdyn::make_summary(file, r).dump());
+  });
   py::dict units;
   for (std::size_t c = 0; c < result.trajectory.num_columns(); ++c)
     units[py::str(result.trajectory.names()[c])] = result.trajectory.units()[c];
@@ -134,11 +133,11 @@ py::dict sweep(const std::string& path,
     for (std::size_t i = 0; i < total; ++i)
       if (!wanted.count(i)) done.insert(i);
   }
-  std::vector<sepdyn::SweepRow> rows;
-  {
-    const py::gil_scoped_release release;
-    rows = sepdyn::run_sweep(spec, done);
-  }
+  const std::vector<sepdyn::SweepRow> rows =
+      sepdyn_python::interruptible([&](const std::atomic<bool>* interrupt) {
+        spec.interrupt = interrupt;
+        return sepdyn::run_sweep(spec, done);
+      });
   const auto n = static_cast<py::ssize_t>(rows.size());
   const auto numbers = [&](auto value) {
     py::array_t<double> a(n);

@@ -122,6 +122,26 @@ def test_analyze_gives_the_delay_margin_as_the_command_line_does(tmp_path):
     assert a.lyapunov is None  # a quadratic form of the present state proves nothing delayed
 
 
+def test_ctrl_c_stops_a_long_sweep_and_a_long_run():
+    # Python runs signal handlers in the main thread only, between bytecodes: while the engine
+    # held the main thread, Ctrl-C waited for the whole call. 100 000 runs of case 1 take over a
+    # minute here, 100 000 s of case 2 about 50 s; each stops within a few steps
+    import signal
+    for call in (lambda: sepdyn.sweep(CASE1, grid={"controller.kp": (300, 700, 100000)},
+                                      threads=2),
+                 lambda: sepdyn.run(sepdyn.load(CASE2).set("simulation.end_time", 100000)
+                                    .set("simulation.output_interval", 1))):
+        timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+        timer.start()
+        start = time.monotonic()
+        with pytest.raises(KeyboardInterrupt):
+            call()
+        timer.join()
+        assert time.monotonic() - start < 5.0
+    # and the next call runs as usual
+    assert sepdyn.run(CASE1).completed
+
+
 def test_sweep_matches_the_command_line(tmp_path):
     table = sepdyn.sweep(CASE1, grid={"controller.kp": (400, 800, 3)}, threads=2)
     out = tmp_path / "sw"
