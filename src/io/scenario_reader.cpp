@@ -954,6 +954,8 @@ ScenarioSpec read_scenario_document(DocPtr root_node,
 
 ScenarioSpec load_scenario_spec(const std::string& path,
                                 const std::vector<std::string>& overrides) {
+  if (std::error_code ec; std::filesystem::is_directory(path, ec))
+    throw InputError("scenario file '" + path + "': is a folder (expected a scenario's YAML file)");
   std::ifstream in(path);
   if (!in) throw InputError("scenario file '" + path + "': cannot be opened");
   std::stringstream text;

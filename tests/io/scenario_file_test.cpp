@@ -116,6 +116,17 @@ TEST(ScenarioFileErrors, UnknownKey) {
   expect_error(with("name: t", "nmae: t"), "case.yaml:1: nmae = 't': unknown key");
 }
 
+// a path that is not a readable file says which it is: missing, or a folder (a folder opens as a
+// stream on Linux and read as an empty document, "not a YAML map")
+TEST(ScenarioFileErrors, AMissingFileOrAFolder) {
+  EXPECT_THAT([] { (void)load_scenario("no-such-scenario.yaml"); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("scenario file 'no-such-scenario.yaml': cannot be opened")));
+  const std::string folder = std::string(SEPDYN_SOURCE_DIR) + "/examples";
+  EXPECT_THAT([&] { (void)load_scenario(folder); },
+              ThrowsMessage<InputError>(HasSubstr("'" + folder + "': is a folder")));
+}
+
 TEST(ScenarioFileErrors, WrongType) {
   expect_error(with("end_time: 1", "end_time: soon"),
                "case.yaml:14: simulation.end_time = 'soon': expected a number or an expression");
