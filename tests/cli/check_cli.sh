@@ -172,33 +172,34 @@ kill -KILL $pid 2> /dev/null && {
 }
 # a sweep: Ctrl-C writes the runs finished (exit 130), --resume runs the rest, a folder that
 # holds a sweep is refused without --resume or --force
-"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 1 \
-  --set simulation.end_time=40 --grid controller.kp=300:500:400 > /dev/null 2>&1 &
-pid=$!
-sleep 1.5
-kill -INT $pid
-{ wait $pid; } 2> /dev/null
-code=$?
+# case 2's sweep into folder $1 on $2 threads with the further arguments, stopped by signal $3
+# after 1.5 s; sets `code` (its exit code) and `rows` (the rows its sweep.csv then holds)
+sweep_stopped() {
+  local dir=$1 threads=$2 signal=$3
+  "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$dir" --threads "$threads" \
+    --set simulation.end_time=40 --grid controller.kp=300:500:400 > /dev/null 2>&1 &
+  local pid=$!
+  sleep 1.5
+  kill "-$signal" $pid
+  { wait $pid; } 2> /dev/null
+  code=$?
+  rows=$(($(wc -l < "$dir/sweep.csv") - 1))
+}
+resume_sweep() {
+  "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$1" --threads 2 \
+    --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1
+}
+sweep_stopped "$work/sweep" 1 INT
 [ "$code" = 130 ] || fail "an interrupted sweep must exit 130, got $code"
-rows=$(($(wc -l < "$work/sweep/sweep.csv") - 1))
 [ "$rows" -gt 0 ] && [ "$rows" -lt 400 ] || fail "the interrupted sweep must keep its finished runs ($rows)"
-"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
-  --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1 || fail "resume"
+resume_sweep "$work/sweep" || fail "resume"
 [ "$(($(wc -l < "$work/sweep/sweep.csv") - 1))" = 400 ] || fail "a resumed sweep must end with every run"
 [ "$(cut -d, -f1 "$work/sweep/sweep.csv" | tail -n +2 | tr '\n' ' ')" = "$(seq 0 399 | tr '\n' ' ')" ] \
   || fail "a resumed sweep must hold each run once, in run order"
 # killed outright (no handler runs): the rows finished are on disk, and --resume completes them
-"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep-killed" --threads 2 \
-  --set simulation.end_time=40 --grid controller.kp=300:500:400 > /dev/null 2>&1 &
-pid=$!
-sleep 1.5
-kill -KILL $pid
-{ wait $pid; } 2> /dev/null
-rows=$(($(wc -l < "$work/sweep-killed/sweep.csv") - 1))
+sweep_stopped "$work/sweep-killed" 2 KILL
 [ "$rows" -gt 0 ] && [ "$rows" -lt 400 ] || fail "a killed sweep must keep its finished runs ($rows)"
-"$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep-killed" --threads 2 \
-  --set simulation.end_time=40 --grid controller.kp=300:500:400 --resume > /dev/null 2>&1 \
-  || fail "resume after a kill"
+resume_sweep "$work/sweep-killed" || fail "resume after a kill"
 [ "$(cut -d, -f1-9,11- "$work/sweep-killed/sweep.csv")" = "$(cut -d, -f1-9,11- "$work/sweep/sweep.csv")" ] \
   || fail "a killed and resumed sweep must end with the table of an interrupted and resumed one"
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
