@@ -25,6 +25,7 @@ set(SEPDYN_TESTS
   contact/compliant_contact_test.cpp
   sim/integrator_test.cpp
   sim/allocation_test.cpp
+  sim/base_profile_cache_test.cpp
   reference/pendulum_test.cpp
   reference/conservation_test.cpp
   reference/double_support_test.cpp

@@ -49,6 +49,7 @@ const char* to_string(EventKind kind) {
 Workspace System::make_workspace() const {
   Workspace ws(model_, contacts_.size());
   ws.modes = initial_modes_;
+  ws.profiles.resize(prescribed_.size() + servos_.size());
   ws.signals.assign(signals_.size(), 0.0);
   return ws;
 }
@@ -238,6 +239,18 @@ Eigen::VectorXd System::make_state(const Eigen::VectorXd& q, const Eigen::Vector
   return x;
 }
 
+const ProfileSample* System::base_profiles_at(double t, Workspace& ws) const {
+  ProfileSample* out = ws.profiles.data();  // sized by make_workspace
+  if (ws.profiles_of == this && ws.profiles_time == t) return out;
+  const std::size_t np = prescribed_.size();
+  for (std::size_t i = 0; i < np; ++i) out[i] = prescribed_[i]->spec.profile.sample(t);
+  for (std::size_t i = 0; i < servos_.size(); ++i)
+    out[np + i] = servos_[i].base->spec.profile.sample(t);
+  ws.profiles_time = t;
+  ws.profiles_of = this;
+  return out;
+}
+
 void System::expand(double t, const double* x, Workspace& ws) const {
   const int nd = static_cast<int>(dynamic_.size());
   double* q = ws.data.q.data();
@@ -246,11 +259,13 @@ void System::expand(double t, const double* x, Workspace& ws) const {
     q[dynamic_[i]] = x[i];
     qd[dynamic_[i]] = x[nd + i];
   }
-  for (const BaseCoordinate* b : prescribed_) {
-    const ProfileSample s = b->spec.profile.sample(t);
-    q[b->index] = s.value;
-    qd[b->index] = s.rate;
-    ws.qdd_prescribed[b->index] = s.acceleration;
+  if (prescribed_.empty()) return;
+  const ProfileSample* profiles = base_profiles_at(t, ws);
+  for (std::size_t i = 0; i < prescribed_.size(); ++i) {
+    const BaseCoordinate* b = prescribed_[i];
+    q[b->index] = profiles[i].value;
+    qd[b->index] = profiles[i].rate;
+    ws.qdd_prescribed[b->index] = profiles[i].acceleration;
   }
 }
 
@@ -268,8 +283,10 @@ bool System::derivative(
   ws.tau.setZero();
   for (const MapEntry& e : actuator_map_) ws.tau[e.coordinate] += e.gain * ws.u[e.actuator];
   // base servos: nu_2 = gain (kp e + ki int e + kd de/dt), e = target - coordinate
+  const ProfileSample* servo_targets =
+      servos_.empty() ? nullptr : base_profiles_at(t, ws) + prescribed_.size();
   for (const Servo& s : servos_) {
-    const ProfileSample target = s.base->spec.profile.sample(t);
+    const ProfileSample& target = servo_targets[&s - servos_.data()];
     const ServoSpec& g = s.base->spec.servo;
     const double e = target.value - ws.data.q[s.coordinate];
     const double ed = target.rate - ws.data.qd[s.coordinate];

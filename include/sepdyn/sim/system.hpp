@@ -82,6 +82,13 @@ struct Workspace {
   std::vector<double> signals;
   SolveStatus status = SolveStatus::Ok;
   long evaluations = 0;  ///< System::derivative calls made on this workspace
+  /// The prescribed and then the servoed base profiles at `profiles_time`, sampled by
+  /// `profiles_of` (System::base_profiles_at). A solver evaluates one time over and over (each
+  /// Newton iteration, each difference-Jacobian column, the event check at a step's end), and a
+  /// sea's profile is hundreds of harmonics: each time is sampled once.
+  std::vector<ProfileSample> profiles;
+  double profiles_time = 0.0;
+  const void* profiles_of = nullptr;
 };
 
 /// What an event function watches. Each contact has kEventsPerContact functions; an event is a
@@ -223,6 +230,8 @@ class System {
   std::vector<int> dynamic_;
   std::vector<const BaseCoordinate*> prescribed_;
   std::vector<Servo> servos_;
+  /// ws.profiles at t: prescribed_'s profiles, then servos_'s (Workspace::profiles)
+  const ProfileSample* base_profiles_at(double t, Workspace& ws) const;
   std::vector<int> loaded_;  // dynamic coordinates with a constant load and no servo
   int num_controller_states_ = 0;
   std::vector<SolvedSignal> signals_;  // the controller's, a CentreOfPressure's index a foot's
