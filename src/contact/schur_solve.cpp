@@ -200,12 +200,12 @@ int null_dimension(const ConstrainedData& out) {
 // corner, T / N, and a box on a tilting plane slips as a whole, at tan(phi) = mu, not corner by
 // corner. Returns false when a null direction would move the system (not internal forces: the
 // motion itself is not unique). The null space is the one the least-norm solve left in
-// schur_eigen (of S when symmetric, else of S'S, the same right null space).
+// null_basis (of S when symmetric, else of S'S, the same right null space).
 bool split_shear_by_normals(ConstrainedData& out) {
   const int rows = out.num_rows;
-  const int k = null_dimension(out);
+  const auto k = out.null_basis.cols();
   if (k == 0) return true;
-  const auto null = out.schur_eigen.eigenvectors().leftCols(k);
+  const MatrixC& null = out.null_basis;
   // internal forces only: W' z = 0, so M^-1 W' z = 0 (to round-off against the forces' effect)
   const double moved = (out.minv_jt * null).cwiseAbs().maxCoeff();
   if (moved > 1e-8 * std::max(1.0, out.minv_jt.cwiseAbs().maxCoeff())) return false;
@@ -232,14 +232,42 @@ bool split_shear_by_normals(ConstrainedData& out) {
   return true;
 }
 
+// lambda = -S^+ rhs from the last solve's null basis N, if it still spans S's null space: with
+// c = max |S_ij|, S + c N N' is then positive definite and its inverse is S^+ + N N' / c. False
+// (nothing written but `shifted`) when N no longer fits: S N is not 0 to kRedundantPivot, or S
+// has gained a null direction (a pivot of S + c N N' at round-off). A stance's redundancy (two
+// stuck points of one flat foot) lasts for as long as its mode, so this is the usual case.
+bool least_norm_from_kept_null_basis(ConstrainedData& out) {
+  const MatrixC& null = out.null_basis;
+  if (null.rows() != out.num_rows || null.cols() == 0) return false;
+  const double scale = out.schur.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return false;
+  out.shifted.noalias() = out.schur * null;
+  if (!(out.shifted.cwiseAbs().maxCoeff() <= kRedundantPivot * scale)) return false;
+  out.shifted = out.schur;
+  out.shifted.noalias() += scale * (null * null.transpose());
+  out.shifted_llt.compute(out.shifted);
+  if (out.shifted_llt.info() != Eigen::Success) return false;
+  const auto& l = out.shifted_llt.matrixLLT();
+  for (int i = 0; i < out.num_rows; ++i)
+    if (!(l(i, i) * l(i, i) > kRedundantPivot * out.shifted(i, i))) return false;
+  out.lambda = out.shifted_llt.solve(out.rhs);
+  out.lambda.noalias() -= null * ((null.transpose() * out.rhs) / scale);
+  out.lambda = -out.lambda;
+  return out.lambda.allFinite();
+}
+
 // lambda = -S^+ rhs for the symmetric positive semi-definite S, its eigenvalues below
-// kRedundantPivot of the largest taken as 0. False when S is 0 (or not decomposed).
+// kRedundantPivot of the largest taken as 0; the null space kept in null_basis. False when S is
+// 0 (or not decomposed).
 bool least_norm_symmetric(ConstrainedData& out) {
+  if (least_norm_from_kept_null_basis(out)) return true;
   out.schur_eigen.compute(out.schur);
   if (out.schur_eigen.info() != Eigen::Success) return false;
   const auto& values = out.schur_eigen.eigenvalues();
   const double largest = values.cwiseAbs().maxCoeff();
   if (!(largest > 0.0)) return false;
+  out.null_basis = out.schur_eigen.eigenvectors().leftCols(null_dimension(out));
   VectorC coefficients = out.schur_eigen.eigenvectors().transpose() * out.rhs;
   for (int i = 0; i < out.num_rows; ++i)
     coefficients[i] =
@@ -256,7 +284,8 @@ bool least_norm_general(ConstrainedData& out) {
   out.lambda = -out.schur_full_lu.solve(out.rhs);
   out.schur_eigen.compute(out.schur.transpose() * out.schur);
   if (out.schur_eigen.info() != Eigen::Success) return false;
-  const auto null = out.schur_eigen.eigenvectors().leftCols(null_dimension(out));
+  out.null_basis = out.schur_eigen.eigenvectors().leftCols(null_dimension(out));
+  const MatrixC& null = out.null_basis;
   out.lambda -= null * (null.transpose() * out.lambda);
   return out.lambda.allFinite();
 }

@@ -172,5 +172,47 @@ TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsFo
   EXPECT_EQ(both.contact_force[1], Vector2::Zero());
 }
 
+// A redundant solve keeps the null space it found: the next one, at another state of the same
+// stance, takes the least-norm forces from S + c N N' without an eigendecomposition, and gives
+// what a fresh solve gives (to round-off). A solve with other rows in between (a contact
+// separated) and the stance again still agree.
+TEST(ConstrainedDynamics, TheKeptNullSpaceGivesTheFreshSolvesForces) {
+  const Model model = test::feature_model();
+  auto specs = tip_contact();
+  ContactSpec dup = specs[0];
+  dup.name = "again";
+  specs.push_back(dup);
+  const auto two = compile_contacts(model, specs);
+  const int n = model.num_coordinates();
+  ConstrainedData kept(model, 2);
+  const ModeSet stance = {ContactMode::Stuck, ContactMode::Stuck};
+  const ModeSet one_off = {ContactMode::Stuck, ContactMode::Separated};
+  int seed = 60;
+  for (const ModeSet* modes : {&stance, &stance, &one_off, &stance}) {
+    Data data(model);
+    forward_kinematics(model, data, test::random_vector(n, seed), test::random_vector(n, seed + 1));
+    const VectorN tau = test::random_vector(n, seed + 2);
+    seed += 3;
+    ConstrainedData fresh(model, 2);
+    const Eigen::VectorXd before = kept.schur_eigen.eigenvalues();
+    ASSERT_EQ(constrained_dynamics(model, data, two, *modes, tau, VectorN::Zero(n), 0.0, kept),
+              SolveStatus::Ok);
+    ASSERT_EQ(constrained_dynamics(model, data, two, *modes, tau, VectorN::Zero(n), 0.0, fresh),
+              SolveStatus::Ok);
+    EXPECT_EQ(kept.redundant, modes == &stance);
+    const double scale = fresh.qdd.cwiseAbs().maxCoeff();
+    EXPECT_TRUE(test::MatrixNear(kept.qdd, fresh.qdd, 1e-12 * scale));
+    for (std::size_t c = 0; c < 2; ++c) {
+      EXPECT_TRUE(test::MatrixNear(kept.contact_force[c], fresh.contact_force[c],
+                                   1e-12 * fresh.contact_force[0].norm()));
+    }
+    if (modes == &stance && before.size() == 4) {
+      // the kept basis answered: the eigensolver still holds the earlier stance's S
+      EXPECT_TRUE(test::MatrixNear(kept.schur_eigen.eigenvalues(), before, 0.0));
+      EXPECT_FALSE(test::MatrixNear(fresh.schur_eigen.eigenvalues(), before, 1e-9));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sepdyn

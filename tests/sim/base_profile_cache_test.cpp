@@ -1,7 +1,10 @@
 // The base profiles are sampled once per time on a workspace (System::base_profiles_at): a
 // workspace that evaluates one time over and over, another time in between, and then the first
-// again gives, bit for bit, what a fresh workspace gives at each point. On a prescribed sea heave
-// (hundreds of harmonics) and on a servo tracking a heave (the servo's target is a profile too).
+// again holds, bit for bit, the base's coordinates, rates and accelerations a fresh workspace
+// holds at each point, and the same derivative (to round-off: the sea heave's stance is
+// redundant, and a workspace keeps the null space of its last redundant solve). On a
+// prescribed sea heave (hundreds of harmonics) and on a servo tracking a heave (the servo's
+// target is a profile too).
 
 #include <gtest/gtest.h>
 
@@ -27,8 +30,9 @@ void expect_same_as_fresh(const std::string& example) {
     ASSERT_TRUE(system.derivative(p.t, x.data(), cached.data(), shared));
     Workspace once = system.make_workspace();
     ASSERT_TRUE(system.derivative(p.t, x.data(), fresh.data(), once));
+    const double scale = fresh.cwiseAbs().maxCoeff();
     for (Eigen::Index i = 0; i < x.size(); ++i)
-      EXPECT_EQ(cached[i], fresh[i]) << example << " at t = " << p.t << ", entry " << i;
+      EXPECT_NEAR(cached[i], fresh[i], 1e-12 * scale) << example << " at t = " << p.t << ", " << i;
     EXPECT_EQ(shared.data.q, once.data.q) << example << " at t = " << p.t;
     EXPECT_EQ(shared.qdd_prescribed, once.qdd_prescribed) << example << " at t = " << p.t;
   }

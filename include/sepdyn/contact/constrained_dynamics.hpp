@@ -66,6 +66,12 @@ struct ConstrainedData {
   /// The forces that leave the motion unchanged (the schur's null space), for the split that
   /// follows the normal forces (schur_solve.cpp).
   Eigen::SelfAdjointEigenSolver<MatrixC> schur_eigen;
+  /// Orthonormal columns spanning the schur's null space at the last redundant solve. Kept:
+  /// while they still span it (S N = 0 and S + c N N' positive definite), the next symmetric
+  /// solve needs no eigendecomposition (schur_solve.cpp, least_norm_symmetric).
+  MatrixC null_basis;
+  MatrixC shifted;  ///< S + c N N'
+  Eigen::LLT<MatrixC> shifted_llt;
   bool redundant = false;     ///< the last solve took the least-norm forces
   VectorN free_force;         ///< f_d
   VectorN free_acceleration;  ///< M_dd^-1 f_d
