@@ -140,14 +140,19 @@ TEST(ConstrainedDynamics, TheSmallKernelAndTheGeneralAssemblyAgree) {
 // two stuck contacts on one point duplicate their rows: J M^-1 J^T is singular, the motion is
 // still determined (the one contact's), and the forces are not; the solve takes the least-norm
 // ones, an equal share of the single contact's force each
+// the tip contact and a second one on the same point
+std::vector<ContactSpec> tip_contact_twice() {
+  auto specs = tip_contact();
+  ContactSpec again = specs[0];
+  again.name = "again";
+  specs.push_back(again);
+  return specs;
+}
+
 TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsForce) {
   const Model model = test::feature_model();
-  auto specs = tip_contact();
-  ContactSpec dup = specs[0];
-  dup.name = "again";
-  specs.push_back(dup);
   const auto one = compile_contacts(model, tip_contact());
-  const auto two = compile_contacts(model, specs);
+  const auto two = compile_contacts(model, tip_contact_twice());
   const int n = model.num_coordinates();
   Data data(model);
   ConstrainedData single(model, 1), both(model, 2);
@@ -178,11 +183,7 @@ TEST(ConstrainedDynamics, RedundantContactsGiveTheOneContactsMotionAndShareItsFo
 // separated) and the stance again still agree.
 TEST(ConstrainedDynamics, TheKeptNullSpaceGivesTheFreshSolvesForces) {
   const Model model = test::feature_model();
-  auto specs = tip_contact();
-  ContactSpec dup = specs[0];
-  dup.name = "again";
-  specs.push_back(dup);
-  const auto two = compile_contacts(model, specs);
+  const auto two = compile_contacts(model, tip_contact_twice());
   const int n = model.num_coordinates();
   ConstrainedData kept(model, 2);
   const ModeSet stance = {ContactMode::Stuck, ContactMode::Stuck};
