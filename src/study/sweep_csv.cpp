@@ -69,11 +69,10 @@ std::vector<std::string> whole_lines(const std::string& path) {
 
 void write_sweep_csv(const SweepSpec& spec,
                      const std::vector<SweepRow>& rows,
-                     const std::string& path,
-                     bool append) {
-  std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
+                     const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
   if (!out) throw InputError("output file '" + path + "': cannot be opened for writing");
-  if (!append) out << header_line(spec);
+  out << header_line(spec);
   for (const SweepRow& r : rows) out << row_line(r);
   if (!out) throw InputError("output file '" + path + "': write failed");
 }

@@ -139,14 +139,20 @@ TEST(Sweep, AResumedSweepEndsWithTheWholeSweepsTable) {
   std::filesystem::create_directories(dir);
   const std::string whole = (dir / "whole.csv").string(), part = (dir / "part.csv").string();
   const std::vector<SweepRow> rows = run_sweep(spec);
-  write_sweep_csv(spec, rows, whole, false);
-  // an interrupted sweep: its first four rows
-  write_sweep_csv(spec, {rows.begin(), rows.begin() + 4}, part, false);
+  write_sweep_csv(spec, rows, whole);
+  {
+    // an interrupted sweep: its first four rows, as the command writes them
+    SweepCsv table(spec, part, false);
+    for (std::size_t k = 0; k < 4; ++k) table.add(rows[k]);
+    table.put_in_run_order();
+  }
   const std::set<std::size_t> done = runs_in_sweep_csv(part);
   EXPECT_EQ(done, (std::set<std::size_t>{0, 1, 2, 3}));
   const std::vector<SweepRow> rest = run_sweep(spec, done);
   ASSERT_EQ(rest.size(), 2u);
-  write_sweep_csv(spec, rest, part, true);
+  SweepCsv resumed(spec, part, true);
+  for (const SweepRow& r : rest) resumed.add(r);
+  resumed.put_in_run_order();
   const auto text = [](const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;
@@ -199,7 +205,7 @@ TEST(Sweep, TheTableOnDiskKeepsEveryFinishedRunAndEndsInRunOrder) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string whole = (dir / "whole.csv").string(), part = (dir / "part.csv").string();
-  write_sweep_csv(spec, rows, whole, false);
+  write_sweep_csv(spec, rows, whole);
   const auto text = [](const std::string& path) {
     std::ifstream in(path);
     return std::string(std::istreambuf_iterator<char>(in), {});

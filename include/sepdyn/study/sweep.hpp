@@ -126,12 +126,11 @@ void check_not_all_invalid(const std::vector<SweepRow>& rows, std::size_t expect
 /// Number of runs: the grid's points times the samples.
 std::size_t sweep_size(const SweepSpec& spec);
 
-/// Writes sweep.csv: run, the grid's paths, status and the metrics, the message and the set.
-/// `append` adds the rows after an existing file's (its header kept).
+/// Writes a whole sweep.csv at once: run, the grid's paths, status and the metrics, the message
+/// and the set. (A sweep itself writes its table row by row: SweepCsv.)
 void write_sweep_csv(const SweepSpec& spec,
                      const std::vector<SweepRow>& rows,
-                     const std::string& path,
-                     bool append);
+                     const std::string& path);
 
 /// The run indices an earlier sweep.csv holds (for --resume); empty if it does not exist. A last
 /// line without its line break (a sweep killed while writing it) is not a row.
