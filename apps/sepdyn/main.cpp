@@ -121,7 +121,10 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--lhs", sw.lhs,
                       "Latin hypercube: each random axis's draws one in each of its equal-"
                       "probability strata");
-  sweep_cmd->add_option("--metrics", sw.metrics, "extra columns: COLUMN:min|max|final")
+  sweep_cmd
+      ->add_option(
+          "--metrics", sw.metrics,
+          "columns besides the standard figures: COLUMN:min|max|final|peak|excursion|settle")
       ->delimiter(',');
   sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)")
       ->check(CLI::NonNegativeNumber);

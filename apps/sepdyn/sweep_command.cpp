@@ -90,6 +90,7 @@ int sweep(const std::string& file,
     throw sepdyn::InputError("--lhs: it stratifies the --random axes, and none is given");
   for (const std::string& m : options.metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("--metrics", m));
+  sepdyn::add_standard_metrics(spec);
   sepdyn::check_sweep(spec);
   const sepdyn::ScenarioFile scenario = load(file, sets);
   // under mpirun or srun: every rank has built the same spec; rank 0 alone owns the folder
@@ -120,6 +121,7 @@ int sweep(const std::string& file,
   try {
     if (root && options.resume) {
       std::filesystem::create_directories(out_dir);
+      sepdyn::check_resumable(spec, csv);
       done = sepdyn::runs_in_sweep_csv(csv);
     } else if (root) {
       folder.path = out_dir;

@@ -32,4 +32,17 @@ double largest_energy_residual(const Trajectory& tr) {
   return residual;
 }
 
+double peak_value(const std::vector<double>& series) {
+  double peak = 0.0;
+  for (const double x : series)
+    if (std::abs(x) > std::abs(peak)) peak = x;
+  return peak;
+}
+
+double largest_excursion(const std::vector<double>& series) {
+  double most = 0.0;
+  for (const double x : series) most = std::max(most, std::abs(x - series.front()));
+  return most;
+}
+
 }  // namespace sepdyn

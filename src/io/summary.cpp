@@ -160,6 +160,14 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     settle[c.name] = number_or_null(settle_time(time, tr.series(c.name), file.disturbance_period));
   }
   s["settle_time_s"] = settle;
+  // how far each angle went from where it started (a sweep's `excursion` figure)
+  nlohmann::json excursion;
+  excursion["definition"] = "the largest |angle(t) - angle(0)| over the samples";
+  for (int k = 0; k < model.num_body_coordinates(); ++k) {
+    const Coordinate& c = model.coordinates()[k];
+    if (c.is_angle) excursion[c.name] = number_or_null(largest_excursion(tr.series(c.name)));
+  }
+  s["max_excursion_rad"] = excursion;
   // contact loading
   nlohmann::json contacts;
   for (const Contact& c : system.contacts()) {
@@ -219,11 +227,9 @@ nlohmann::json make_summary(const ScenarioFile& file, const SimulationResult& re
     const std::string& name = model.coordinates()[b.index].name;
     const auto load = tr.series(drive_column_prefix(model, b) + ".drive");
     const auto rate = tr.series(name + "d");
-    double peak_load = 0.0, peak_power = 0.0;
-    for (std::size_t r = 0; r < load.size(); ++r) {
-      if (std::abs(load[r]) > std::abs(peak_load)) peak_load = load[r];
-      if (std::abs(load[r] * rate[r]) > std::abs(peak_power)) peak_power = load[r] * rate[r];
-    }
+    std::vector<double> power(load.size());
+    for (std::size_t r = 0; r < load.size(); ++r) power[r] = load[r] * rate[r];
+    const double peak_load = peak_value(load), peak_power = peak_value(power);
     (model.coordinates()[b.index].is_base ? base : drives)[name] = {
         {"peak_drive", peak_load}, {"peak_drive_power_W", peak_power}};
   }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "number_text.hpp"
@@ -20,15 +21,19 @@
 #include "sepdyn/io/run_metrics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
 #include "sepdyn/io/summary.hpp"
+#include "sepdyn/sim/simulate.hpp"
 
 namespace sepdyn {
 
 SweepMetric parse_sweep_metric(const std::string& field, const std::string& text) {
   const auto colon = text.rfind(':');
   const std::string statistic = colon == std::string::npos ? "" : text.substr(colon + 1);
-  if (colon == std::string::npos || colon == 0 ||
-      (statistic != "min" && statistic != "max" && statistic != "final")) {
-    throw InputError(field + " = " + text + ": expected COLUMN:min, COLUMN:max or COLUMN:final");
+  const bool known = statistic == "min" || statistic == "max" || statistic == "final" ||
+                     statistic == "peak" || statistic == "excursion" || statistic == "settle";
+  if (colon == std::string::npos || colon == 0 || !known) {
+    throw InputError(field + " = " + text +
+                     ": expected COLUMN:STATISTIC, the statistic min, max, final, peak, "
+                     "excursion or settle");
   }
   return {text.substr(0, colon), statistic};
 }
@@ -118,6 +123,20 @@ void collect_seed_paths(const nlohmann::json& j,
   }
 }
 
+// a figure of a column, as summary.json has it where it has it (the settle times, the excursions,
+// the final values, the peak drive loads)
+double metric_value(const SweepMetric& metric, const Trajectory& tr, double period) {
+  const std::vector<double> x = tr.series(metric.column);
+  const std::string& stat = metric.statistic;
+  if (stat == "settle") return settle_time(tr.series("time"), x, period);
+  if (stat == "excursion") return largest_excursion(x);
+  if (stat == "peak") return peak_value(x);
+  if (stat == "final") return x.back();
+  double v = x.front();
+  for (const double e : x) v = stat == "min" ? std::min(v, e) : std::max(v, e);
+  return v;
+}
+
 // the columns a row reads: the contacts' loading, the energy balance, the metrics
 std::vector<std::string> row_columns(const SweepSpec& spec, const System& system) {
   std::vector<std::string> columns = {"time"};
@@ -190,14 +209,8 @@ SweepRow sweep_run(const SweepSpec& spec,
     }
     if (file.scenario.system->account_offset() >= 0 && tr.num_rows() > 0)
       row.energy_residual = largest_energy_residual(tr);
-    for (std::size_t m = 0; m < spec.metrics.size() && tr.num_rows() > 0; ++m) {
-      const std::vector<double> series = tr.series(spec.metrics[m].column);
-      const std::string& stat = spec.metrics[m].statistic;
-      double v = stat == "final" ? series.back() : series.front();
-      for (const double x : series)
-        v = stat == "min" ? std::min(v, x) : stat == "max" ? std::max(v, x) : v;
-      row.metrics[m] = v;
-    }
+    for (std::size_t m = 0; m < spec.metrics.size() && tr.num_rows() > 0; ++m)
+      row.metrics[m] = metric_value(spec.metrics[m], tr, file.disturbance_period);
     // its time series kept, when asked for
     const bool keep =
         index < spec.keep_first ||
@@ -224,16 +237,53 @@ SweepRow sweep_run(const SweepSpec& spec,
 
 }  // namespace
 
+namespace {
+
+// the scenario as the sweep's own --set builds it, before any axis; none when it does not load
+// (every run then reports the scenario's error itself)
+std::optional<ScenarioFile> sweep_scenario(const SweepSpec& spec) {
+  try {
+    return spec.file.empty() ? parse_scenario(spec.text, "<string>", spec.sets)
+                             : load_scenario(spec.file, spec.sets);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec) {
+  const std::optional<ScenarioFile> file = sweep_scenario(spec);
+  if (!file) return {};
+  const Model& model = file->scenario.system->model();
+  std::vector<SweepMetric> out;
+  for (int k = 0; k < model.num_body_coordinates(); ++k) {
+    const Coordinate& c = model.coordinates()[static_cast<std::size_t>(k)];
+    if (!c.is_angle) continue;
+    for (const char* stat : {"settle", "excursion", "final"}) out.push_back({c.name, stat});
+  }
+  for (const BaseCoordinate& b : model.base_coordinates())
+    out.push_back({drive_column_prefix(model, b) + ".drive", "peak"});
+  return out;
+}
+
+void add_standard_metrics(SweepSpec& spec) {
+  std::vector<SweepMetric> all = standard_sweep_metrics(spec);
+  const auto listed = [&](const SweepMetric& m) {
+    return std::any_of(all.begin(), all.end(),
+                       [&](const SweepMetric& a) { return a.name() == m.name(); });
+  };
+  for (const SweepMetric& m : spec.metrics)
+    if (!listed(m)) all.push_back(m);
+  spec.metrics = std::move(all);
+}
+
 std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
   if (spec.fixed_seeds) return {};
   std::vector<std::string> found, out;
-  try {
-    const ScenarioFile file = spec.file.empty() ? parse_scenario(spec.text, "<string>", spec.sets)
-                                                : load_scenario(spec.file, spec.sets);
-    collect_seed_paths(file.resolved, "", found);
-  } catch (const InputError&) {
-    return {};  // every run reports the scenario's error itself
-  }
+  const std::optional<ScenarioFile> file = sweep_scenario(spec);
+  if (!file) return {};
+  collect_seed_paths(file->resolved, "", found);
   const auto fixed = [&](const std::string& path) {
     for (const auto& a : spec.grid)
       if (a.path == path) return true;

@@ -77,6 +77,18 @@ void write_sweep_csv(const SweepSpec& spec,
   if (!out) throw InputError("output file '" + path + "': write failed");
 }
 
+void check_resumable(const SweepSpec& spec, const std::string& path) {
+  const std::vector<std::string> lines = whole_lines(path);
+  if (lines.empty()) return;
+  std::string header = header_line(spec);
+  header.pop_back();  // its line break
+  if (lines.front() != header)
+    throw InputError("output file '" + path + "': holds another sweep's table (its columns: " +
+                     lines.front() + "; this sweep's: " + header +
+                     "); resume it with the same axes and --metrics, or pass --force to "
+                     "replace it");
+}
+
 std::set<std::size_t> runs_in_sweep_csv(const std::string& path) {
   std::set<std::size_t> runs;
   const std::vector<std::string> lines = whole_lines(path);

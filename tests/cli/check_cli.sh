@@ -205,6 +205,11 @@ resume_sweep "$work/sweep-killed" || fail "resume after a kill"
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
   > /dev/null 2>&1
 [ $? = 2 ] || fail "a folder with a sweep must be refused without --resume or --force"
+# --resume continues the same sweep only: another metric would shift the table's columns
+resumed=$("$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
+  --set simulation.end_time=40 --grid controller.kp=300:500:400 --metrics th1:max --resume 2>&1)
+[ $? = 2 ] && grep -q "holds another sweep's table" <<< "$resumed" \
+  || fail "resuming another sweep's table must be refused: $resumed"
 # --keep and --keep-if keep the time series of exactly the runs they name (case 1: kp = 100 lets
 # foot3 slip, so its least normal force is far below the others'); --force clears them
 "$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep" --grid controller.kp=100:700:4 \

@@ -149,6 +149,9 @@ def test_sweep_matches_the_command_line(tmp_path):
                     str(out)], check=True, stdout=subprocess.DEVNULL)
     with open(out / "sweep.csv") as f:
         rows = list(csv.DictReader(f))
+    # the same columns, the standard figures among them
+    assert list(rows[0].keys()) == list(table.keys())
+    assert "th1:settle" in table and "base.beta.drive:peak" in table
     assert [int(r["run"]) for r in rows] == list(table["run"])
     assert [r["status"] for r in rows] == table["status"]
     # every column but the wall time, to the last bit (sweep.csv writes 17 digits)

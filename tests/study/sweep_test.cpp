@@ -5,6 +5,7 @@
 #include "sepdyn/study/sweep.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -12,6 +13,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sepdyn/common/error.hpp"
 #include "sepdyn/io/scenario_file.hpp"
@@ -20,6 +22,7 @@
 namespace sepdyn {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -102,6 +105,93 @@ TEST(Sweep, TheLeastNormalForceIsTheSupports) {
   }
 }
 
+// one column of a kept timeseries.csv (its numbers read back to the run's doubles exactly)
+std::vector<double> csv_column(const std::filesystem::path& path, const std::string& name) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::size_t index = 0;
+  std::istringstream header(line);
+  for (std::string field; std::getline(header, field, ',') && field != name;) ++index;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string field;
+    for (std::size_t k = 0; k <= index; ++k) std::getline(row, field, ',');
+    out.push_back(std::strtod(field.c_str(), nullptr));
+  }
+  return out;
+}
+
+// A row's standard figures are the numbers summary.json gives for its run, and they read as the
+// physics says: a stiffer hip holds the torso nearer upright (a smaller excursion and final lean),
+// the platform's drive works only through its peak, and the legs, held upright by the stance, do
+// not move at all.
+TEST(Sweep, TheStandardFiguresAreTheSummarysSettleTimesExcursionsFinalValuesAndPeakDrive) {
+  SweepSpec spec;
+  spec.file = kCase1;
+  spec.grid = {parse_parameter_axis("--grid", "controller.kp=300:700:3")};
+  spec.metrics = {parse_sweep_metric("--metrics", "th1:final"),
+                  parse_sweep_metric("--metrics", "foot2.normal:min")};
+  spec.threads = 2;
+  add_standard_metrics(spec);
+  std::vector<std::string> names;
+  for (const SweepMetric& m : spec.metrics) names.push_back(m.name());
+  // th1:final asked for is the standard one, kept once in its place
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"th1:settle", "th1:excursion", "th1:final", "th2:settle",
+                                      "th2:excursion", "th2:final", "th3:settle", "th3:excursion",
+                                      "th3:final", "base.beta.drive:peak", "foot2.normal:min"}));
+  const auto dir = std::filesystem::temp_directory_path() / "sepdyn_sweep_standard";
+  std::filesystem::remove_all(dir);
+  spec.keep_first = 3;
+  spec.keep_folder = dir.string();
+  const std::vector<SweepRow> rows = run_sweep(spec);
+  ASSERT_EQ(rows.size(), 3u);
+  for (const SweepRow& r : rows) {
+    const auto run_dir = dir / ("run-" + std::to_string(r.run));
+    std::ifstream in(run_dir / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    for (const char* angle : {"th1", "th2", "th3"}) {
+      const std::size_t k = static_cast<std::size_t>(angle[2] - '1') * 3;
+      const nlohmann::json& settle = summary["settle_time_s"][angle];
+      if (settle.is_null()) {
+        EXPECT_TRUE(std::isnan(r.metrics[k])) << angle;
+      } else {
+        EXPECT_EQ(r.metrics[k], settle.get<double>()) << angle;
+      }
+      EXPECT_EQ(r.metrics[k + 1], summary["max_excursion_rad"][angle].get<double>()) << angle;
+      EXPECT_EQ(r.metrics[k + 2], summary["final"][angle].get<double>()) << angle;
+    }
+    EXPECT_EQ(r.metrics[9], summary["base"]["beta"]["peak_drive"].get<double>());
+    // the figures from the kept time series, independently
+    const std::vector<double> th1 = csv_column(run_dir / "timeseries.csv", "th1"),
+                              drive = csv_column(run_dir / "timeseries.csv", "base.beta.drive");
+    ASSERT_EQ(th1.size(), 1001u);
+    double excursion = 0.0, peak = 0.0;
+    for (std::size_t i = 0; i < th1.size(); ++i) {
+      excursion = std::max(excursion, std::abs(th1[i] - th1.front()));
+      if (std::abs(drive[i]) > std::abs(peak)) peak = drive[i];
+    }
+    EXPECT_EQ(r.metrics[1], excursion);
+    EXPECT_EQ(r.metrics[9], peak);
+    // the drive's work at 1 rad/s is the time integral of its load, within the peak's bound
+    EXPECT_LE(std::abs(summary["energy"]["work_drive_J"].get<double>()), std::abs(peak) * 10.0);
+    // the legs stay where the stance holds them (to round-off), and do not settle: nothing moved
+    EXPECT_LT(r.metrics[4], 1e-14);
+    EXPECT_LT(r.metrics[7], 1e-14);
+    EXPECT_TRUE(std::isnan(r.metrics[3]) && std::isnan(r.metrics[6]));
+    EXPECT_GT(r.metrics[0], 0.3);  // the torso's lean settles, within the 10 s
+    EXPECT_LT(r.metrics[0], 2.0);
+  }
+  // a stiffer hip: less lean on the way and at the end
+  EXPECT_GT(rows[0].metrics[1], rows[1].metrics[1]);
+  EXPECT_GT(rows[1].metrics[1], rows[2].metrics[1]);
+  EXPECT_GT(rows[0].metrics[2], rows[1].metrics[2]);
+  EXPECT_GT(rows[1].metrics[2], rows[2].metrics[2]);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sweep, TheRowsDoNotDependOnTheNumberOfWorkers) {
   const std::vector<SweepRow> one = run_sweep(case1_grid(1)), two = run_sweep(case1_grid(2));
   ASSERT_EQ(one.size(), two.size());
@@ -130,7 +220,8 @@ TEST(Sweep, AFailingOrInvalidRunIsARowAndTheSweepGoesOn) {
   EXPECT_THAT([&] { run_sweep(spec); },
               ThrowsMessage<InputError>(HasSubstr("every run of the sweep is invalid")));
   EXPECT_THAT([] { parse_sweep_metric("--metrics", "th1:median"); },
-              ThrowsMessage<InputError>(HasSubstr("expected COLUMN:min, COLUMN:max")));
+              ThrowsMessage<InputError>(HasSubstr(
+                  "th1:median: expected COLUMN:STATISTIC, the statistic min, max, final, peak")));
 }
 
 TEST(Sweep, AResumedSweepEndsWithTheWholeSweepsTable) {
@@ -148,6 +239,15 @@ TEST(Sweep, AResumedSweepEndsWithTheWholeSweepsTable) {
   }
   const std::set<std::size_t> done = runs_in_sweep_csv(part);
   EXPECT_EQ(done, (std::set<std::size_t>{0, 1, 2, 3}));
+  // only the same sweep continues the table: other metrics would shift every later column
+  EXPECT_NO_THROW(check_resumable(spec, part));
+  EXPECT_NO_THROW(check_resumable(spec, (dir / "none.csv").string()));
+  SweepSpec other = spec;
+  other.metrics.pop_back();
+  EXPECT_THAT([&] { check_resumable(other, part); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("part.csv': holds another sweep's table"),
+                                              HasSubstr("th1:max,foot2.normal:min,message"),
+                                              HasSubstr("--force"))));
   const std::vector<SweepRow> rest = run_sweep(spec, done);
   ASSERT_EQ(rest.size(), 2u);
   SweepCsv resumed(spec, part, true);

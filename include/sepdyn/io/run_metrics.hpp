@@ -5,6 +5,7 @@
 /// summary.
 
 #include <string>
+#include <vector>
 
 #include "sepdyn/sim/trajectory.hpp"
 
@@ -24,5 +25,11 @@ ContactLoading contact_loading(const Trajectory& trajectory, const std::string& 
 
 /// The largest |energy_residual| over the run (J): the work-energy balance's worst error.
 double largest_energy_residual(const Trajectory& trajectory);
+
+/// The value of largest magnitude, with its sign (0 for none): a drive's peak load.
+double peak_value(const std::vector<double>& series);
+
+/// The largest |x(t) - x(0)| (0 for none): how far an angle went from where it started.
+double largest_excursion(const std::vector<double>& series);
 
 }  // namespace sepdyn

@@ -18,14 +18,18 @@
 
 namespace sepdyn {
 
-/// A column of a run's time series to report: its `min`, `max` or `final` value
-/// (`--metrics th1:max,foot2.normal:min`).
+/// A figure of one column of a run's time series (`--metrics th1:max,foot2.normal:min`):
+/// - `min`, `max`, `final`: its least, greatest and last value;
+/// - `peak`: its value of largest magnitude, with its sign (summary.json's `peak_drive`);
+/// - `excursion`: its largest distance from its first value, max |x(t) - x(0)|;
+/// - `settle`: its settle time in s (summary.json's `settle_time_s`; NaN when it does not move
+///   or does not settle within the run).
 struct SweepMetric {
   std::string column, statistic;
   std::string name() const { return column + ":" + statistic; }
 };
 
-/// Parses `COLUMN:min|max|final`; throws InputError naming `field`.
+/// Parses `COLUMN:min|max|final|peak|excursion|settle`; throws InputError naming `field`.
 SweepMetric parse_sweep_metric(const std::string& field, const std::string& text);
 
 struct SweepSpec {
@@ -44,7 +48,8 @@ struct SweepSpec {
   /// it, each run's seeds are drawn from `seed` and the run's index (run_seed), and its `set`
   /// records them.
   bool fixed_seeds = false;
-  std::vector<SweepMetric> metrics;  ///< extra columns
+  std::vector<SweepMetric> metrics;  ///< the figures' columns (add_standard_metrics puts the
+                                     ///< standard ones first)
   /// Time series kept (timeseries.csv and summary.json in `keep_folder`/run-<index>/): the
   /// runs with index below `keep_first`, and those whose row makes `keep_if` non-zero (a
   /// muparser expression over sweep_keep_variables, e.g. `failed || min_normal_N < 50`).
@@ -71,6 +76,16 @@ struct SweepRow {
   double wall_time = 0.0;         ///< s
   std::vector<double> metrics;    ///< SweepSpec::metrics, in order (NaN: not recorded)
 };
+
+/// A row's standard figures, for the scenario as `spec.sets` builds it: each body angle's settle
+/// time, largest excursion and final value (`th1:settle`, `th1:excursion`, `th1:final`), then
+/// each driven coordinate's peak drive load (`base.beta.drive:peak`), all as summary.json gives
+/// them. None when the scenario does not load (every row then says why).
+std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec);
+
+/// Puts the standard figures before `spec.metrics` (a metric asked for that is one of them is
+/// kept once, in the standard's place). The command line and Python do this before a sweep.
+void add_standard_metrics(SweepSpec& spec);
 
 /// Rows in grid order; runs in `done` (indices) are skipped, and runs an interrupt stopped are
 /// left out. `progress(done, total)` is called after each run, from the worker that finished it.
@@ -131,6 +146,11 @@ std::size_t sweep_size(const SweepSpec& spec);
 void write_sweep_csv(const SweepSpec& spec,
                      const std::vector<SweepRow>& rows,
                      const std::string& path);
+
+/// Throws InputError when an earlier sweep.csv at `path` has other columns than `spec`'s table
+/// (another sweep's: other axes or metrics), naming both headers. Nothing to check when there is
+/// none.
+void check_resumable(const SweepSpec& spec, const std::string& path);
 
 /// The run indices an earlier sweep.csv holds (for --resume); empty if it does not exist. A last
 /// line without its line break (a sweep killed while writing it) is not a row.
