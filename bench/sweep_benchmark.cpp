@@ -28,6 +28,7 @@ void BM_SweepRuns(benchmark::State& state) {
   spec.file = kCase1;
   spec.grid.push_back(parse_parameter_axis("grid", "controller.kp=300:700:64"));
   spec.threads = static_cast<int>(state.range(0));
+  add_standard_metrics(spec);  // the row the command writes
   std::size_t runs = 0;
   for (auto _ : state) runs += run_sweep(spec).size();
   state.counters["runs_per_s"] =

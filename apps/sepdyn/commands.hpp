@@ -48,14 +48,14 @@ int analyze(const std::string& file,
 struct SweepOptions {
   std::vector<std::string> grid;    // PATH=FROM:TO:COUNT, one per axis
   std::vector<std::string> random;  // PATH=DIST, one per random axis
-  std::size_t samples = 0;          // draws of the random axes (0: 1, or 100 with --random)
+  long long samples = 0;            // draws of the random axes (0: 1, or 100 with --random)
   std::uint64_t seed = 1;
   bool lhs = false;
   std::vector<std::string> metrics;  // COLUMN:min|max|final
   int threads = 0;                   // 0: every core
   bool resume = false, quiet = false;
   bool fixed_seeds = false;  // keep the scenario's noise and sea seeds in every run
-  std::size_t keep = 0;      // time series of the first runs, into <folder>/runs/run-<i>/
+  long long keep = 0;        // time series of the first runs, into <folder>/runs/run-<i>/
   std::string keep_if;       // and of the runs whose row makes this non-zero
 };
 

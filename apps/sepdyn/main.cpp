@@ -1,5 +1,6 @@
 // The sepdyn command line: run, check, list, compare and analyze scenarios.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string_view>
@@ -18,6 +19,13 @@ int main(int argc, char** argv) {
   cli::prefer_huge_heap_pages(/*one_heap=*/subcommand != "sweep" && subcommand != "analyze");
   CLI::App app{"sepdyn: dynamics of separable coupled rigid-body systems"};
   app.require_subcommand(1);
+  // a usage error reads as sepdyn's other errors do (subcommands inherit this)
+  app.failure_message([](const CLI::App* command, const CLI::Error& e) {
+    const auto chosen = command->get_subcommands();
+    return "sepdyn: error: " + std::string(e.what()) + "\nRun 'sepdyn " +
+           (chosen.empty() ? "" : chosen.front()->get_name() + " ") +
+           "--help' for more information.\n";
+  });
   std::string file;
   cli::OutputFolder output;
   std::vector<std::string> sets;
@@ -81,10 +89,9 @@ int main(int argc, char** argv) {
                           "the freest coordinate)");
   analyze_cmd->add_option("--basin-y", an.basin_y,
                           "basin map axis (default: that coordinate's rate)");
-  analyze_cmd
-      ->add_option("--basin-horizon", an.basin_horizon,
-                   "simulated time per basin start, s (default: twice the predicted settling time)")
-      ->check(CLI::NonNegativeNumber);
+  analyze_cmd->add_option(
+      "--basin-horizon", an.basin_horizon,
+      "simulated time per basin start, s (default: twice the predicted settling time)");
   analyze_cmd->add_flag("!--no-basin", an.basin, "skip the simulated basin map");
   analyze_cmd->add_option("--along", an.along,
                           "stability along a parameter, PATH=FROM:TO:COUNT (any --set path): "
@@ -93,13 +100,10 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--chart", an.chart,
                           "a stability chart over two fields, PATH=FROM:TO:COUNT given twice (x, "
                           "then y): the rightmost root at every grid point");
-  analyze_cmd
-      ->add_option("--delay-max", an.delay_max,
-                   "delayed feedback: the longest delay the delay margin's scan reaches, s "
-                   "(default: 5 times the scenario's)")
-      ->check(CLI::PositiveNumber);
-  analyze_cmd->add_option("--threads", an.threads, "basin map workers (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+  analyze_cmd->add_option("--delay-max", an.delay_max,
+                          "delayed feedback: the longest delay the delay margin's scan reaches, s "
+                          "(default: 5 times the scenario's)");
+  analyze_cmd->add_option("--threads", an.threads, "basin map workers (default: every core)");
   analyze_cmd->add_flag("-q,--quiet", an.quiet, "no progress");
   auto* sweep_cmd = app.add_subcommand(
       "sweep", "run a scenario over a grid of field values; one row of sweep.csv per run");
@@ -115,9 +119,16 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--random", sw.random,
                         "a random axis, PATH=uniform:A:B, normal:MEAN:SD, lognormal:MU:SIGMA or "
                         "list:V1,V2,... (repeatable; drawn --samples times at every grid point)");
-  sweep_cmd->add_option("--samples", sw.samples, "draws of the random axes (default 100)")
-      ->check(CLI::PositiveNumber);
-  sweep_cmd->add_option("--seed", sw.seed, "the random axes' seed (default 1)");
+  sweep_cmd->add_option("--samples", sw.samples, "draws of the random axes (default 100)");
+  sweep_cmd->add_option("--seed", sw.seed, "the random axes' seed (default 1)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            // CLI11 would wrap a negative number around into the unsigned seed
+            return text.find('-') == std::string::npos
+                       ? std::string()
+                       : "must be a whole number from 0 to 2^64 - 1, not " + text;
+          },
+          "SEED"));
   sweep_cmd->add_flag("--lhs", sw.lhs,
                       "Latin hypercube: each random axis's draws one in each of its equal-"
                       "probability strata");
@@ -126,8 +137,7 @@ int main(int argc, char** argv) {
           "--metrics", sw.metrics,
           "columns besides the standard figures: COLUMN:min|max|final|peak|excursion|settle")
       ->delimiter(',');
-  sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--threads", sw.threads, "workers (default: every core)");
   sweep_cmd->add_option("--keep", sw.keep,
                         "keep the time series of the first N runs (in <folder>/runs/run-<i>/)");
   sweep_cmd->add_option("--keep-if", sw.keep_if,
@@ -206,10 +216,33 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version are successes; every usage error is invalid input (exit 2), not
     // CLI11's own codes
+    if (app.get_subcommands().empty() && !subcommand.empty() && subcommand[0] != '-') {
+      // CLI11 would say only that a subcommand is required
+      std::cerr << "sepdyn: error: '" << subcommand << "' is not a command (expected run, check, "
+                << "list, compare, analyze, sweep or report)\nRun 'sepdyn --help' for more "
+                << "information.\n";
+      return cli::kInputError;
+    }
     const int code = app.exit(e);
     return code == 0 ? cli::kOk : cli::kInputError;
   }
   try {
+    // ranges, in sepdyn's words (CLI11's own checks print their bounds as 300-digit numbers)
+    if (*analyze_cmd) {
+      sepdyn::check_input(std::isfinite(an.basin_horizon) && an.basin_horizon >= 0.0,
+                          "--basin-horizon", an.basin_horizon,
+                          "must be >= 0 s (0: twice the predicted settling time)");
+      sepdyn::check_input(
+          !analyze_cmd->count("--delay-max") || (std::isfinite(an.delay_max) && an.delay_max > 0.0),
+          "--delay-max", an.delay_max, "must be > 0 s");
+      sepdyn::check_input(an.threads >= 0, "--threads", an.threads, "must be >= 0 (0: every core)");
+    }
+    if (*sweep_cmd) {
+      sepdyn::check_input(!sweep_cmd->count("--samples") || sw.samples >= 1, "--samples",
+                          sw.samples, "must be at least 1");
+      sepdyn::check_input(sw.threads >= 0, "--threads", sw.threads, "must be >= 0 (0: every core)");
+      sepdyn::check_input(sw.keep >= 0, "--keep", sw.keep, "must be >= 0 (runs kept)");
+    }
     if (*list_cmd) {
       std::printf(
           "built-in models (model: {builtin: NAME}):\n"

@@ -80,11 +80,11 @@ int sweep(const std::string& file,
   if (options.samples > 0 && spec.random.empty())
     throw sepdyn::InputError("--samples = " + std::to_string(options.samples) +
                              ": it draws the --random axes, and none is given");
-  spec.samples = options.samples > 0 ? options.samples : 100;
+  spec.samples = options.samples > 0 ? static_cast<std::size_t>(options.samples) : 100;
   spec.seed = options.seed;
   spec.latin_hypercube = options.lhs;
   spec.fixed_seeds = options.fixed_seeds;
-  spec.keep_first = options.keep;
+  spec.keep_first = static_cast<std::size_t>(options.keep);
   spec.keep_if = options.keep_if;
   if (options.lhs && spec.random.empty())
     throw sepdyn::InputError("--lhs: it stratifies the --random axes, and none is given");

@@ -181,6 +181,12 @@ def sweep(scenario, grid=None, random=None, samples=1, seed=1, lhs=False, metric
     s = _scenario(scenario)
     if samples < 1:
         raise InputError(f"samples = {samples}: must be at least 1")
+    if threads < 0:
+        raise InputError(f"threads = {threads}: must be >= 0 (0: every core)")
+    if keep < 0:
+        raise InputError(f"keep = {keep}: must be >= 0 (runs kept)")
+    if not 0 <= seed < 2**64:
+        raise InputError(f"seed = {seed}: must be a whole number from 0 to 2**64 - 1")
     return _sepdyn.sweep(s._path, s._text, s._sets, _axes(grid, "grid"), _axes(random, "random"),
                          int(samples), int(seed), bool(lhs), bool(fixed_seeds), list(metrics),
                          int(threads), None if runs is None else [int(r) for r in runs],

@@ -240,6 +240,31 @@ for args in "run --bogus" "frob" "" "analyze --design nope" "check" "run -o"; do
   [ "$code" = 2 ] || fail "usage error '$args' must exit 2, got $code"
 done
 "$sepdyn" run --help > /dev/null || fail "--help must exit 0"
+# a usage error or a number out of range is named in sepdyn's words: the option, the value, the
+# rule (CLI11's own range checks printed their bounds as 300-digit numbers, and let a negative
+# count wrap around into a huge one)
+case1="$src/examples/paper/case1.yaml"
+grid="--grid controller.kp=300:400:2"
+while IFS='|' read -r args expected; do
+  message=$("$sepdyn" $args -q -o "$work/usage" 2>&1)
+  code=$?
+  [ "$code" = 2 ] && [ "$(head -c 15 <<< "$message")" = "sepdyn: error: " ] \
+    && grep -qF -- "$expected" <<< "$message" && ! grep -qE '[0-9]{30}' <<< "$message" \
+    || fail "'$args' must exit 2 with '$expected', got $code: $message"
+done <<EOF2
+sweep $case1 --random controller.kp=uniform:300:400 --samples 0|--samples = 0: must be at least 1
+sweep $case1 --random controller.kp=uniform:300:400 --samples -3|--samples = -3: must be at least 1
+sweep $case1 $grid --threads -1|--threads = -1: must be >= 0
+sweep $case1 $grid --keep -1|--keep = -1: must be >= 0
+sweep $case1 $grid --seed -1|--seed: must be a whole number from 0 to 2^64 - 1, not -1
+sweep $case1 $grid --threads abc|Could not convert: --threads = abc
+analyze $case1 --delay-max -1|--delay-max = -1: must be > 0 s
+analyze $case1 --basin-horizon -1|--basin-horizon = -1: must be >= 0 s
+analyze $case1 --threads -2|--threads = -2: must be >= 0
+run --bogus|Run 'sepdyn run --help'
+frob|'frob' is not a command
+EOF2
+[ ! -e "$work/usage" ] || fail "a refused command must not make its folder"
 # a subcommand's help shows its own examples, not every command's
 for cmd in run check compare analyze sweep report list; do
   help=$("$sepdyn" $cmd --help)

@@ -180,6 +180,15 @@ def test_errors_name_the_field():
         sepdyn.sweep(s, random={"controller.kp": "uniform:400:800"}, samples=0)
     with pytest.raises(sepdyn.InputError, match="grid"):
         sepdyn.sweep(s, grid={"controller.kp": (800, 400, 0)})
+    grid = {"controller.kp": (400, 800, 2)}
+    with pytest.raises(sepdyn.InputError, match=r"threads = -1: must be >= 0"):
+        sepdyn.sweep(s, grid=grid, threads=-1)
+    with pytest.raises(sepdyn.InputError, match=r"keep = -1: must be >= 0"):
+        sepdyn.sweep(s, grid=grid, keep=-1)
+    with pytest.raises(sepdyn.InputError, match=r"seed = -1: must be a whole number"):
+        sepdyn.sweep(s, grid=grid, seed=-1)
+    with pytest.raises(sepdyn.InputError, match="metrics = th1:median: expected COLUMN:STATISTIC"):
+        sepdyn.sweep(s, grid=grid, metrics=["th1:median"])
     with pytest.raises(sepdyn.InputError, match="lognormal"):
         sepdyn.sweep(s, random={"controller.kp": "lognormal:1:-2"}, samples=2)
     with pytest.raises(sepdyn.InputError, match="nothing = a map: unknown key"):
