@@ -113,7 +113,7 @@ py::dict sweep(const std::string& path,
   spec.fixed_seeds = fixed_seeds;
   for (const std::string& m : metrics)
     spec.metrics.push_back(sepdyn::parse_sweep_metric("metrics", m));
-  sepdyn::add_standard_metrics(spec);
+  sepdyn::add_standard_metrics(spec, "metrics");
   spec.threads = threads;
   spec.keep_first = keep;
   spec.keep_if = keep_if;

@@ -252,10 +252,9 @@ std::optional<ScenarioFile> sweep_scenario(const SweepSpec& spec) {
 
 }  // namespace
 
-std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec) {
-  const std::optional<ScenarioFile> file = sweep_scenario(spec);
-  if (!file) return {};
-  const Model& model = file->scenario.system->model();
+namespace {
+
+std::vector<SweepMetric> standard_metrics(const Model& model) {
   std::vector<SweepMetric> out;
   for (int k = 0; k < model.num_body_coordinates(); ++k) {
     const Coordinate& c = model.coordinates()[static_cast<std::size_t>(k)];
@@ -267,8 +266,26 @@ std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec) {
   return out;
 }
 
-void add_standard_metrics(SweepSpec& spec) {
-  std::vector<SweepMetric> all = standard_sweep_metrics(spec);
+}  // namespace
+
+std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec) {
+  const std::optional<ScenarioFile> file = sweep_scenario(spec);
+  return file ? standard_metrics(file->scenario.system->model()) : std::vector<SweepMetric>{};
+}
+
+void add_standard_metrics(SweepSpec& spec, const std::string& field) {
+  const std::optional<ScenarioFile> file = sweep_scenario(spec);
+  if (!file) return;
+  const Trajectory columns = make_trajectory(*file->scenario.system);
+  const std::vector<std::string>& names = columns.names();
+  for (const SweepMetric& m : spec.metrics) {
+    if (std::find(names.begin(), names.end(), m.column) != names.end()) continue;
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(field + " = " + m.name() + ": '" + m.column +
+                     "' is no column of the runs' time series (expected one of: " + list + ")");
+  }
+  std::vector<SweepMetric> all = standard_metrics(file->scenario.system->model());
   const auto listed = [&](const SweepMetric& m) {
     return std::any_of(all.begin(), all.end(),
                        [&](const SweepMetric& a) { return a.name() == m.name(); });

@@ -189,6 +189,8 @@ def test_errors_name_the_field():
         sepdyn.sweep(s, grid=grid, seed=-1)
     with pytest.raises(sepdyn.InputError, match="metrics = th1:median: expected COLUMN:STATISTIC"):
         sepdyn.sweep(s, grid=grid, metrics=["th1:median"])
+    with pytest.raises(sepdyn.InputError, match="metrics = th9:max: 'th9' is no column"):
+        sepdyn.sweep(s, grid=grid, metrics=["th9:max"])
     with pytest.raises(sepdyn.InputError, match="lognormal"):
         sepdyn.sweep(s, random={"controller.kp": "lognormal:1:-2"}, samples=2)
     with pytest.raises(sepdyn.InputError, match="nothing = a map: unknown key"):

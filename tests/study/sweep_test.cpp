@@ -142,6 +142,13 @@ TEST(Sweep, TheStandardFiguresAreTheSummarysSettleTimesExcursionsFinalValuesAndP
             (std::vector<std::string>{"th1:settle", "th1:excursion", "th1:final", "th2:settle",
                                       "th2:excursion", "th2:final", "th3:settle", "th3:excursion",
                                       "th3:final", "base.beta.drive:peak", "foot2.normal:min"}));
+  // a column the runs do not record is refused before any run, naming the ones there are
+  SweepSpec unknown = spec;
+  unknown.metrics = {parse_sweep_metric("--metrics", "th9:max")};
+  EXPECT_THAT([&] { add_standard_metrics(unknown); },
+              ThrowsMessage<InputError>(AllOf(
+                  HasSubstr("--metrics = th9:max: 'th9' is no column of the runs' time series"),
+                  HasSubstr("th1, th2, th3"))));
   const auto dir = std::filesystem::temp_directory_path() / "sepdyn_sweep_standard";
   std::filesystem::remove_all(dir);
   spec.keep_first = 3;

@@ -84,8 +84,10 @@ struct SweepRow {
 std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec);
 
 /// Puts the standard figures before `spec.metrics` (a metric asked for that is one of them is
-/// kept once, in the standard's place). The command line and Python do this before a sweep.
-void add_standard_metrics(SweepSpec& spec);
+/// kept once, in the standard's place), and throws InputError, naming `field` and the columns
+/// there are, for a metric of a column the runs do not record. The command line and Python do
+/// this before a sweep. (A scenario that does not load is not checked: every row says why.)
+void add_standard_metrics(SweepSpec& spec, const std::string& field = "--metrics");
 
 /// Rows in grid order; runs in `done` (indices) are skipped, and runs an interrupt stopped are
 /// left out. `progress(done, total)` is called after each run, from the worker that finished it.
