@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,11 +24,23 @@
 namespace cli {
 namespace {
 
+// the scenario file's text as a 64-bit FNV-1a hash, so that a resumed sweep knows it runs the
+// same scenario (a file edited between the two would mix two scenarios' rows in one table)
+std::string text_digest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;
+  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 // sweep.json: the sweep as resolved, written before its first run
-void write_sweep_json(const sepdyn::SweepSpec& spec, const std::string& path, int ranks) {
+nlohmann::json sweep_json(const sepdyn::SweepSpec& spec, int ranks) {
   nlohmann::json j;
   j["sepdyn"] = SEPDYN_VERSION_TEXT;
   j["file"] = spec.file;
+  j["file_digest"] = text_digest(spec.file);
   j["sets"] = spec.sets;
   j["grid"] = nlohmann::json::array();
   for (const auto& a : spec.grid)
@@ -54,9 +67,43 @@ void write_sweep_json(const sepdyn::SweepSpec& spec, const std::string& path, in
   j["runs"] = sepdyn::sweep_size(spec);
   j["threads_per_rank"] = spec.threads;
   j["ranks"] = ranks;
+  return j;
+}
+
+void write_sweep_json(const nlohmann::json& j, const std::string& path) {
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   if (!out) throw sepdyn::InputError("output file '" + path + "': cannot be written");
+}
+
+// --resume continues the folder's sweep only: the fields of its sweep.json that decide which runs
+// there are and what each computes must be this sweep's (what is kept, the threads and the ranks
+// may differ). Nothing to check without one.
+void check_resumes_same_sweep(const nlohmann::json& now, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return;
+  nlohmann::json before;
+  try {
+    before = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw sepdyn::InputError("output file '" + path +
+                             "': is not a sweep.json; pass --force to replace the folder's sweep");
+  }
+  for (const char* field :
+       {"file_digest", "sets", "grid", "random", "samples", "seed", "latin_hypercube",
+        "fixed_seeds", "seeds_drawn_per_run", "metrics", "runs"}) {
+    const nlohmann::json was = before.contains(field) ? before[field] : nlohmann::json();
+    if (was == now[field]) continue;
+    const std::string what = std::string(field) == "file_digest"
+                                 ? std::string("it ran another text of the scenario file")
+                                 : "its " + std::string(field) + " is " + was.dump() +
+                                       ", this one's " + now[field].dump();
+    throw sepdyn::InputError("output folder '" +
+                             std::filesystem::path(path).parent_path().string() +
+                             "': holds another sweep (" + what +
+                             "); resume it with the same scenario and arguments, or pass --force "
+                             "to replace it");
+  }
 }
 
 }  // namespace
@@ -121,6 +168,8 @@ int sweep(const std::string& file,
   try {
     if (root && options.resume) {
       std::filesystem::create_directories(out_dir);
+      check_resumes_same_sweep(sweep_json(spec, world ? world->size() : 1),
+                               out_dir + "/sweep.json");
       sepdyn::check_resumable(spec, csv);
       done = sepdyn::runs_in_sweep_csv(csv);
     } else if (root) {
@@ -149,7 +198,7 @@ int sweep(const std::string& file,
     out_dir = world->broadcast(out_dir);
   }
   spec.keep_folder = out_dir + "/runs";
-  if (root) write_sweep_json(spec, out_dir + "/sweep.json", world ? world->size() : 1);
+  if (root) write_sweep_json(sweep_json(spec, world ? world->size() : 1), out_dir + "/sweep.json");
   spec.interrupt = &handle_interrupts();
   const std::size_t total = sepdyn::sweep_size(spec);
   const auto start = std::chrono::steady_clock::now();

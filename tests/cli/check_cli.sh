@@ -205,10 +205,26 @@ resume_sweep "$work/sweep-killed" || fail "resume after a kill"
 "$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --grid controller.kp=1:2:2 \
   > /dev/null 2>&1
 [ $? = 2 ] || fail "a folder with a sweep must be refused without --resume or --force"
-# --resume continues the same sweep only: another metric would shift the table's columns
+# --resume continues the same sweep only: another grid, or the scenario file edited, would mix two
+# sweeps' rows in one table (same columns, other runs)
+resumed=$("$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
+  --set simulation.end_time=40 --grid controller.kp=300:600:400 --resume 2>&1)
+[ $? = 2 ] && grep -q 'holds another sweep (its grid is .*"to":500.0.*, this one.s .*"to":600.0' <<< "$resumed" \
+  || fail "resuming with another grid must be refused: $resumed"
+sed 's/kp: 400/kp: 401/' "$src/examples/paper/case2.yaml" > "$work/case2-edited.yaml"
+grep -q "kp: 401" "$work/case2-edited.yaml" || fail "the edited copy of case 2 must differ"
+cp "$src/examples/paper/case2.yaml" "$work/case2-copy.yaml"
+"$sepdyn" sweep "$work/case2-copy.yaml" -q -o "$work/sweep-copy" --grid controller.kp=1:2:2 \
+  --set simulation.end_time=0.1 > /dev/null || fail "a sweep of the copy of case 2"
+cp "$work/case2-edited.yaml" "$work/case2-copy.yaml"
+resumed=$("$sepdyn" sweep "$work/case2-copy.yaml" -q -o "$work/sweep-copy" --grid controller.kp=1:2:2 \
+  --set simulation.end_time=0.1 --resume 2>&1)
+[ $? = 2 ] && grep -q "it ran another text of the scenario file" <<< "$resumed" \
+  || fail "resuming after the scenario file was edited must be refused: $resumed"
+# another metric would shift the table's columns
 resumed=$("$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" --threads 2 \
   --set simulation.end_time=40 --grid controller.kp=300:500:400 --metrics th1:max --resume 2>&1)
-[ $? = 2 ] && grep -q "holds another sweep's table" <<< "$resumed" \
+[ $? = 2 ] && grep -q 'holds another sweep (its metrics is .*"th1:max"' <<< "$resumed" \
   || fail "resuming another sweep's table must be refused: $resumed"
 # --keep and --keep-if keep the time series of exactly the runs they name (case 1: kp = 100 lets
 # foot3 slip, so its least normal force is far below the others'); --force clears them
