@@ -51,7 +51,7 @@ struct SweepOptions {
   long long samples = 0;            // draws of the random axes (0: 1, or 100 with --random)
   std::uint64_t seed = 1;
   bool lhs = false;
-  std::vector<std::string> metrics;  // COLUMN:min|max|final
+  std::vector<std::string> metrics;  // COLUMN:STATISTIC, besides the standard figures
   int threads = 0;                   // 0: every core
   bool resume = false, quiet = false;
   bool fixed_seeds = false;  // keep the scenario's noise and sea seeds in every run

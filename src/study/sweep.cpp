@@ -268,11 +268,6 @@ std::vector<SweepMetric> standard_metrics(const Model& model) {
 
 }  // namespace
 
-std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec) {
-  const std::optional<ScenarioFile> file = sweep_scenario(spec);
-  return file ? standard_metrics(file->scenario.system->model()) : std::vector<SweepMetric>{};
-}
-
 void add_standard_metrics(SweepSpec& spec, const std::string& field) {
   const std::optional<ScenarioFile> file = sweep_scenario(spec);
   if (!file) return;

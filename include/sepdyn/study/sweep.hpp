@@ -77,14 +77,11 @@ struct SweepRow {
   std::vector<double> metrics;    ///< SweepSpec::metrics, in order (NaN: not recorded)
 };
 
-/// A row's standard figures, for the scenario as `spec.sets` builds it: each body angle's settle
-/// time, largest excursion and final value (`th1:settle`, `th1:excursion`, `th1:final`), then
-/// each driven coordinate's peak drive load (`base.beta.drive:peak`), all as summary.json gives
-/// them. None when the scenario does not load (every row then says why).
-std::vector<SweepMetric> standard_sweep_metrics(const SweepSpec& spec);
-
-/// Puts the standard figures before `spec.metrics` (a metric asked for that is one of them is
-/// kept once, in the standard's place), and throws InputError, naming `field` and the columns
+/// Puts a row's standard figures before `spec.metrics`, for the scenario as `spec.sets` builds
+/// it: each body angle's settle time, largest excursion and final value (`th1:settle`,
+/// `th1:excursion`, `th1:final`), then each driven coordinate's peak drive load
+/// (`base.beta.drive:peak`), all as summary.json gives them. A metric asked for that is one of
+/// them is kept once, in the standard's place. Throws InputError, naming `field` and the columns
 /// there are, for a metric of a column the runs do not record. The command line and Python do
 /// this before a sweep. (A scenario that does not load is not checked: every row says why.)
 void add_standard_metrics(SweepSpec& spec, const std::string& field = "--metrics");
