@@ -233,7 +233,8 @@ def test_the_gil_is_released():
         sys.setswitchinterval(interval)
     assert seen_running == [True], "the main thread ran only after sepdyn.run returned"
 
-    # and so two threads run faster than one (best of three: the machine may be busy)
+    # and so two threads run faster than one (the best of up to ten rounds: another process may
+    # hold a core for a while, as a build beside the tests does)
     n = 12
 
     def work():
@@ -244,7 +245,7 @@ def test_the_gil_is_released():
         pytest.skip("one core: threads cannot run side by side")
     work()  # warm
     ratios = []
-    for _ in range(3):
+    for _ in range(10):
         start = time.perf_counter()
         work()
         work()
