@@ -401,6 +401,26 @@ void check_sweep(const SweepSpec& spec) {
   check_input(!spec.grid.empty() || !spec.random.empty(), "--grid", "none",
               "give at least one PATH=FROM:TO:COUNT (or a --random axis)");
   check_input(spec.samples >= 1, "--samples", spec.samples, "must be at least 1");
+  // a field swept twice, or swept and set, would be reported with values its runs did not use:
+  // the last of them is the one each run takes
+  std::vector<std::pair<std::string, const char*>> axes;  // path, how it is swept
+  for (const ParameterAxis& a : spec.grid) axes.emplace_back(a.path, "--grid");
+  for (const RandomAxis& a : spec.random) axes.emplace_back(a.path, "--random");
+  for (std::size_t j = 0; j < axes.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      check_input(axes[i].first != axes[j].first, axes[j].second, axes[j].first,
+                  "is already an axis of the sweep (" + std::string(axes[i].second) +
+                      "); give each field one axis");
+    }
+  }
+  for (const std::string& set : spec.sets) {
+    const std::string path = set.substr(0, set.find('='));
+    for (const auto& [axis, kind] : axes) {
+      check_input(path != axis, "--set", set,
+                  axis + " is an axis of the sweep (" + kind +
+                      "), which sets it in every run; leave out the --set");
+    }
+  }
   if (spec.keep_if.empty()) return;
   try {
     SweepRow probe;

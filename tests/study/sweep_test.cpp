@@ -222,6 +222,25 @@ TEST(Sweep, AFailingOrInvalidRunIsARowAndTheSweepGoesOn) {
     EXPECT_EQ(r.status, "failed");
     EXPECT_THAT(r.message, HasSubstr("steps"));
   }
+  // a field swept twice, or swept and set, is refused: the table would show values its runs did
+  // not use (the last of them wins)
+  SweepSpec twice = case1_grid(1);
+  twice.grid = {parse_parameter_axis("--grid", "controller.kp=300:400:2"),
+                parse_parameter_axis("--grid", "controller.kp=500:600:2")};
+  EXPECT_THAT([&] { run_sweep(twice); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("--grid = controller.kp: is already an axis of the sweep (--grid)")));
+  twice.grid.pop_back();
+  twice.random = {parse_random_axis("--random", "controller.kp=uniform:1:2")};
+  EXPECT_THAT([&] { run_sweep(twice); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("--random = controller.kp: is already an axis of the sweep (--grid)")));
+  twice.random.clear();
+  twice.sets.push_back("controller.kp=100");
+  EXPECT_THAT([&] { run_sweep(twice); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("--set = controller.kp=100: controller.kp is an axis of the sweep "
+                            "(--grid), which sets it in every run")));
   // a path that does not exist makes every run invalid: the sweep's own input error
   spec.grid = {parse_parameter_axis("--grid", "controller.kpp=1:2:2")};
   EXPECT_THAT([&] { run_sweep(spec); },
