@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <utility>
 
 #include "command_support.hpp"
 #include "commands.hpp"
@@ -220,25 +221,34 @@ void print_critical_speed(const sepdyn::ScenarioAnalysis& a) {
   }
 }
 
-// --chart: the rightmost root over a grid of two fields
-int analyze_chart(const std::string& file,
-                  const std::vector<std::string>& sets,
-                  const sepdyn::ScenarioFile& s,
-                  const std::string& out_dir,
-                  const AnalyzeOptions& options) {
+// --chart's two axes, x then y
+std::pair<sepdyn::ParameterAxis, sepdyn::ParameterAxis> chart_axes(const AnalyzeOptions& options) {
   if (options.chart.size() != 2) {
     throw sepdyn::InputError("--chart: given " + std::to_string(options.chart.size()) +
                              " times; give it twice, PATH=FROM:TO:COUNT for x and then for y");
   }
   const sepdyn::ParameterAxis x = sepdyn::parse_parameter_axis("--chart", options.chart[0]);
   const sepdyn::ParameterAxis y = sepdyn::parse_parameter_axis("--chart", options.chart[1]);
+  // one field on both axes would chart the y value alone, drawn as if over two
+  sepdyn::check_input(x.path != y.path, "--chart", y.path,
+                      "is the x axis's field too; give two different fields");
+  return {x, y};
+}
+
+// --chart: the rightmost root over a grid of two fields
+int analyze_chart(const std::string& file,
+                  const std::vector<std::string>& sets,
+                  const sepdyn::ScenarioFile& s,
+                  const std::string& out_dir,
+                  const AnalyzeOptions& options) {
+  const auto [x, y] = chart_axes(options);
   const auto scenario_at = [&](double vx, double vy) {
     std::vector<std::string> with = sets;
-    char text[96];
-    std::snprintf(text, sizeof text, "%s=%.17g", x.path.c_str(), vx);
-    with.emplace_back(text);
-    std::snprintf(text, sizeof text, "%s=%.17g", y.path.c_str(), vy);
-    with.emplace_back(text);
+    for (const auto& [path, v] : {std::pair{&x.path, vx}, std::pair{&y.path, vy}}) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", v);
+      with.push_back(*path + "=" + number);
+    }
     return load(file, with).scenario;
   };
   scenario_at(x.from, y.from);  // a path that does not exist is an input error before the work
@@ -274,6 +284,9 @@ int analyze(const std::string& file,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options) {
   const sepdyn::ScenarioFile s = load(file, sets);
+  // the axes' text refused before there is a folder
+  if (!options.along.empty()) (void)sepdyn::parse_parameter_axis("--along", options.along);
+  if (!options.chart.empty()) (void)chart_axes(options);
   const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
   if (!options.along.empty()) return analyze_along(file, sets, s, out_dir, options);
   if (!options.chart.empty()) return analyze_chart(file, sets, s, out_dir, options);

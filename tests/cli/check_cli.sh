@@ -277,6 +277,11 @@ sweep $case1 $grid --threads abc|Could not convert: --threads = abc
 analyze $case1 --delay-max -1|--delay-max = -1: must be > 0 s
 analyze $case1 --basin-horizon -1|--basin-horizon = -1: must be >= 0 s
 analyze $case1 --threads -2|--threads = -2: must be >= 0
+analyze $case1 --chart controller.kp=300:400:2 --chart controller.kp=1:2:2|--chart = controller.kp: is the x axis's field too
+sweep $case1 $grid --grid controller.kp=500:600:2|--grid = controller.kp: is already an axis of the sweep (--grid)
+sweep $case1 $grid --set controller.kp=100|--set = controller.kp=100: controller.kp is an axis of the sweep
+analyze $case1 --chart controller.kp=300:400:2|--chart: given 1 times
+analyze $case1 --along controller.kp=3:1:2|--along = controller.kp=3:1:2: the range must be
 run --bogus|Run 'sepdyn run --help'
 frob|'frob' is not a command
 EOF2
