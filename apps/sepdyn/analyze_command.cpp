@@ -284,9 +284,23 @@ int analyze(const std::string& file,
             const std::vector<std::string>& sets,
             const AnalyzeOptions& options) {
   const sepdyn::ScenarioFile s = load(file, sets);
-  // the axes' text refused before there is a folder
-  if (!options.along.empty()) (void)sepdyn::parse_parameter_axis("--along", options.along);
-  if (!options.chart.empty()) (void)chart_axes(options);
+  // the axes refused before there is a folder; a --set of an axis's field would be replaced at
+  // every point
+  std::vector<std::pair<std::string, const char*>> swept;
+  if (!options.along.empty())
+    swept.emplace_back(sepdyn::parse_parameter_axis("--along", options.along).path, "--along");
+  if (!options.chart.empty()) {
+    const auto [x, y] = chart_axes(options);
+    swept.emplace_back(x.path, "--chart");
+    swept.emplace_back(y.path, "--chart");
+  }
+  for (const std::string& set : sets) {
+    for (const auto& [path, option] : swept) {
+      sepdyn::check_input(set.substr(0, set.find('=')) != path, "--set", set,
+                          path + " is the " + option + " field, which sets it at every point; " +
+                              "leave out the --set");
+    }
+  }
   const std::string out_dir = results_folder(output, s, "-analyze");  // before the work
   if (!options.along.empty()) return analyze_along(file, sets, s, out_dir, options);
   if (!options.chart.empty()) return analyze_chart(file, sets, s, out_dir, options);

@@ -281,6 +281,7 @@ analyze $case1 --chart controller.kp=300:400:2 --chart controller.kp=1:2:2|--cha
 sweep $case1 $grid --grid controller.kp=500:600:2|--grid = controller.kp: is already an axis of the sweep (--grid)
 sweep $case1 $grid --set controller.kp=100|--set = controller.kp=100: controller.kp is an axis of the sweep
 analyze $case1 --chart controller.kp=300:400:2|--chart: given 1 times
+analyze $case1 --along controller.kp=300:400:2 --set controller.kp=1|--set = controller.kp=1: controller.kp is the --along field
 analyze $case1 --along controller.kp=3:1:2|--along = controller.kp=3:1:2: the range must be
 run --bogus|Run 'sepdyn run --help'
 frob|'frob' is not a command
