@@ -131,6 +131,10 @@ nlohmann::json& Reader::record(const std::string& key) const {
 }
 
 void Reader::expect_keys(const std::vector<std::string>& allowed) const {
+  // a list's element read as a map (a contact, a subsystem) may be a scalar or a list in the
+  // file or in a --set: say so, not that its first key is missing
+  if (node_->kind == DocNode::Kind::Scalar || node_->kind == DocNode::Kind::List)
+    fail("", scalar_text(node_), "expected a map");
   if (node_->kind != DocNode::Kind::Map) return;
   for (const auto& [key, value] : node_->map) {
     bool known = false;

@@ -134,6 +134,11 @@ TEST(ScenarioFileErrors, WrongType) {
                "contacts[0].at = '0.7': expected a pair [x, y]");
   expect_error(with("controller: {type: hip-pd, kp: 400, kd: 40}", "controller: 5"),
                "case.yaml:11: controller = '5': expected a map");
+  // a list's element that is not a map is named as such, not by its first missing key
+  expect_error(with("  - {name: foot3, point: foot3, at: [-sin(pi/4), 0]}", "  - 3"),
+               "case.yaml:10: contacts[1] = '3': expected a map");
+  expect_error(with("  - {name: foot3, point: foot3, at: [-sin(pi/4), 0]}", "  - [a, b]"),
+               "case.yaml:10: contacts[1] = a list: expected a map");
 }
 
 TEST(ScenarioFileErrors, MissingField) {
