@@ -163,6 +163,8 @@ def _axes(axes, name):
                 spec = f"{_value_text(spec[0])}:{_value_text(spec[1])}:{spec[2]}"
             out.append(f"{path}={spec}")
         return out
+    if isinstance(axes, str):  # one axis, "PATH=FROM:TO:COUNT" (not a list of its characters)
+        return [axes]
     return list(axes)
 
 
@@ -187,6 +189,9 @@ def sweep(scenario, grid=None, random=None, samples=1, seed=1, lhs=False, metric
         raise InputError(f"keep = {keep}: must be >= 0 (runs kept)")
     if not 0 <= seed < 2**64:
         raise InputError(f"seed = {seed}: must be a whole number from 0 to 2**64 - 1")
+    for r in runs or ():
+        if int(r) < 0:
+            raise InputError(f"runs = {r}: must be a run index (0, 1, ...)")
     return _sepdyn.sweep(s._path, s._text, s._sets, _axes(grid, "grid"), _axes(random, "random"),
                          int(samples), int(seed), bool(lhs), bool(fixed_seeds), list(metrics),
                          int(threads), None if runs is None else [int(r) for r in runs],

@@ -191,6 +191,11 @@ def test_errors_name_the_field():
         sepdyn.sweep(s, grid=grid, metrics=["th1:median"])
     with pytest.raises(sepdyn.InputError, match="metrics = th9:max: 'th9' is no column"):
         sepdyn.sweep(s, grid=grid, metrics=["th9:max"])
+    with pytest.raises(sepdyn.InputError, match=r"runs = -1: must be a run index"):
+        sepdyn.sweep(s, grid=grid, runs=[-1])
+    # one axis as a text is that axis (not a list of its characters)
+    one = sepdyn.sweep(s, grid="controller.kp=400:800:2")
+    assert list(one["controller.kp"]) == [400.0, 800.0]
     with pytest.raises(sepdyn.InputError, match="lognormal"):
         sepdyn.sweep(s, random={"controller.kp": "lognormal:1:-2"}, samples=2)
     with pytest.raises(sepdyn.InputError, match="nothing = a map: unknown key"):
