@@ -165,11 +165,11 @@ int sweep(const std::string& file,
   std::string csv = out_dir + "/sweep.csv";
   std::set<std::size_t> done;
   std::string refused;
+  const nlohmann::json resolved = sweep_json(spec, world ? world->size() : 1);
   try {
     if (root && options.resume) {
       std::filesystem::create_directories(out_dir);
-      check_resumes_same_sweep(sweep_json(spec, world ? world->size() : 1),
-                               out_dir + "/sweep.json");
+      check_resumes_same_sweep(resolved, out_dir + "/sweep.json");
       sepdyn::check_resumable(spec, csv);
       done = sepdyn::runs_in_sweep_csv(csv);
     } else if (root) {
@@ -198,7 +198,7 @@ int sweep(const std::string& file,
     out_dir = world->broadcast(out_dir);
   }
   spec.keep_folder = out_dir + "/runs";
-  if (root) write_sweep_json(sweep_json(spec, world ? world->size() : 1), out_dir + "/sweep.json");
+  if (root) write_sweep_json(resolved, out_dir + "/sweep.json");
   spec.interrupt = &handle_interrupts();
   const std::size_t total = sepdyn::sweep_size(spec);
   const auto start = std::chrono::steady_clock::now();
