@@ -250,10 +250,6 @@ std::optional<ScenarioFile> sweep_scenario(const SweepSpec& spec) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 std::vector<SweepMetric> standard_metrics(const Model& model) {
   std::vector<SweepMetric> out;
   for (int k = 0; k < model.num_body_coordinates(); ++k) {
