@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string_view>
+#include <utility>
 
 #include "builtin_scenarios.hpp"
 #include "command_support.hpp"
@@ -218,9 +219,12 @@ int main(int argc, char** argv) {
     // CLI11's own codes
     if (app.get_subcommands().empty() && !subcommand.empty() && subcommand[0] != '-') {
       // CLI11 would say only that a subcommand is required
-      std::cerr << "sepdyn: error: '" << subcommand << "' is not a command (expected run, check, "
-                << "list, compare, analyze, sweep or report)\nRun 'sepdyn --help' for more "
-                << "information.\n";
+      std::string names;
+      for (const CLI::App* c : std::as_const(app).get_subcommands({}))
+        names += (names.empty() ? "" : ", ") + c->get_name();
+      std::cerr << "sepdyn: error: '" << subcommand
+                << "' is not a command (expected one of: " << names
+                << ")\nRun 'sepdyn --help' for more information.\n";
       return cli::kInputError;
     }
     const int code = app.exit(e);

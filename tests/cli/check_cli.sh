@@ -284,7 +284,7 @@ analyze $case1 --chart controller.kp=300:400:2|--chart: given 1 times
 analyze $case1 --along controller.kp=300:400:2 --set controller.kp=1|--set = controller.kp=1: controller.kp is the --along field
 analyze $case1 --along controller.kp=3:1:2|--along = controller.kp=3:1:2: the range must be
 run --bogus|Run 'sepdyn run --help'
-frob|'frob' is not a command
+frob|'frob' is not a command (expected one of: run, check, compare, analyze, sweep, report, list)
 EOF2
 [ ! -e "$work/usage" ] || fail "a refused command must not make its folder"
 # a subcommand's help shows its own examples, not every command's
