@@ -63,6 +63,12 @@ RunFolder read_run_folder(const std::string& folder) {
   const std::string summary = (fs::path(folder) / "summary.json").string();
   const std::string csv = (fs::path(folder) / "timeseries.csv").string();
   std::ifstream in(summary);
+  if (!in && fs::exists(fs::path(folder) / "sweep.csv"))
+    throw InputError("run folder '" + folder +
+                     "': holds a sweep (sweep.csv), not a run: the sweep's report is its "
+                     "report.html; overlay the runs it kept (" +
+                     (fs::path(folder) / "runs" / "run-<index>").string() +
+                     ", sepdyn sweep --keep or --keep-if)");
   if (!in)
     throw InputError("run folder '" + folder +
                      "': no summary.json (expected the folder of a finished `sepdyn run`)");

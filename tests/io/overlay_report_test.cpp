@@ -128,6 +128,16 @@ TEST(OverlayReport, AFolderWithoutARunIsAnInputErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("no summary.json"), std::string::npos) << e.what();
   }
   EXPECT_THROW(read_run_folder((empty / "missing").string()), InputError);
+  // a sweep's folder is named as one, with where its kept runs are
+  std::ofstream((empty / "sweep.csv").string()) << "run\n";
+  try {
+    read_run_folder(empty.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds a sweep (sweep.csv), not a run"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("runs/run-<index>"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
