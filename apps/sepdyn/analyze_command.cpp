@@ -241,7 +241,9 @@ int analyze_chart(const std::string& file,
                   const sepdyn::ScenarioFile& s,
                   const std::string& out_dir,
                   const AnalyzeOptions& options) {
-  const auto [x, y] = chart_axes(options);
+  // (named, not bound: clang 14 cannot capture a structured binding in the lambda below)
+  const auto axes = chart_axes(options);
+  const sepdyn::ParameterAxis &x = axes.first, &y = axes.second;
   const auto scenario_at = [&](double vx, double vy) {
     std::vector<std::string> with = sets;
     for (const auto& [path, v] : {std::pair{&x.path, vx}, std::pair{&y.path, vy}}) {
