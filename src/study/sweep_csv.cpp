@@ -78,13 +78,14 @@ void write_sweep_csv(const SweepSpec& spec,
 }
 
 void check_resumable(const SweepSpec& spec, const std::string& path) {
-  const std::vector<std::string> lines = whole_lines(path);
-  if (lines.empty()) return;
+  std::ifstream in(path);
+  std::string first;  // the header alone: runs_in_sweep_csv reads the rows
+  if (!std::getline(in, first) || in.eof()) return;  // no whole line: no table yet
   std::string header = header_line(spec);
   header.pop_back();  // its line break
-  if (lines.front() != header)
+  if (first != header)
     throw InputError("output file '" + path + "': holds another sweep's table (its columns: " +
-                     lines.front() + "; this sweep's: " + header +
+                     first + "; this sweep's: " + header +
                      "); resume it with the same axes and --metrics, or pass --force to "
                      "replace it");
 }
