@@ -89,6 +89,8 @@ BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_adams, 1, IntegratorKind::CvodeAda
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_cvode_bdf, 1, IntegratorKind::CvodeBdf)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case1_rk4, 1, IntegratorKind::Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Simulate10s, case1_odeint_dopri5, 1, IntegratorKind::OdeintDopri5)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_arkode_erk, 2, IntegratorKind::ArkodeErk)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(
@@ -102,6 +104,8 @@ BENCHMARK_CAPTURE(BM_Simulate10s, case2_cvode_adams, 2, IntegratorKind::CvodeAda
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_cvode_bdf, 2, IntegratorKind::CvodeBdf)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Simulate10s, case2_rk4, 2, IntegratorKind::Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Simulate10s, case2_odeint_dopri5, 2, IntegratorKind::OdeintDopri5)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sepdyn

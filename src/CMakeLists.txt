@@ -55,6 +55,7 @@ add_library(sepdyn_objects OBJECT
   sim/cvode_integrator.cpp
   sim/arkode_integrator.cpp
   sim/rk4_integrator.cpp
+  sim/odeint_integrator.cpp
   sim/trajectory.cpp
   sim/simulate.cpp
   sim/state_history.cpp

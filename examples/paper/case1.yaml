@@ -24,10 +24,8 @@ simulation:
   # (Euler, Coriolis) loads are recorded as <foot>.lateral (docs/paper-cases.md)
   friction_check: in-plane
   output_interval: 0.01
-  integrator: cvode-bdf
-  # difference quotients of a unit's size: at rest the constrained rates are 1e-13 rad/s, and
-  # CVODE's own increments (scaled to them and to atol) give Jacobian columns of round-off
-  # (docs/simulation.md)
-  jacobian: unit-scaled
-  rtol: 1e-9
-  atol: 1e-11
+  # not stiff: Boost.Odeint's Dormand-Prince 5(4) takes 223-349 steps over kp = 300-1500, and
+  # every angle of every sample is within 3e-11 rad of a tight reference (docs/simulation.md)
+  integrator: odeint-dopri5
+  rtol: 1e-8
+  atol: 1e-10

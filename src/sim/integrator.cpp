@@ -21,17 +21,21 @@ const char* to_string(IntegratorKind kind) {
       return "arkode-erk";
     case IntegratorKind::Rk4:
       return "rk4";
+    case IntegratorKind::OdeintDopri5:
+      return "odeint-dopri5";
   }
   return "?";
 }
 
 IntegratorKind integrator_from_string(const std::string& name, const std::string& field) {
-  for (IntegratorKind k : {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
-                           IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+  for (IntegratorKind k :
+       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
+        IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
     if (name == to_string(k)) return k;
   }
   throw InputError(detail::field_message(
-      field, "'" + name + "'", "expected one of cvode-bdf, cvode-adams, arkode-erk, rk4"));
+      field, "'" + name + "'",
+      "expected one of cvode-bdf, cvode-adams, arkode-erk, rk4, odeint-dopri5"));
 }
 
 const char* to_string(ErkMethod method) {
@@ -78,6 +82,8 @@ std::unique_ptr<Integrator> make_integrator(const System& system,
       return detail::make_arkode(system, options);
     case IntegratorKind::Rk4:
       return detail::make_rk4(system, options);
+    case IntegratorKind::OdeintDopri5:
+      return detail::make_odeint(system, options);
   }
   SEPDYN_DEMAND(false);
   return nullptr;

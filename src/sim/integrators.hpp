@@ -215,5 +215,6 @@ ARKodeButcherTable first_same_as_last(ARKodeButcherTable table);
 std::unique_ptr<Integrator> make_cvode(const System& system, const IntegratorOptions& options);
 std::unique_ptr<Integrator> make_arkode(const System& system, const IntegratorOptions& options);
 std::unique_ptr<Integrator> make_rk4(const System& system, const IntegratorOptions& options);
+std::unique_ptr<Integrator> make_odeint(const System& system, const IntegratorOptions& options);
 
 }  // namespace sepdyn::detail

@@ -519,6 +519,15 @@ void check_run_options(const System& system, const SimulationOptions& options) {
          "is below the resolution of the run's times (start_time " + std::to_string(t0) +
              " s): time could not advance");
   }
+  if (options.integrator.kind == IntegratorKind::OdeintDopri5 &&
+      !system.controller().delays().empty()) {
+    // a delay reads the past between steps, as x and x' of the solver's interpolant; Odeint's
+    // dense output gives x only
+    throw InputError(detail::field_message(
+        "simulation.integrator", "'odeint-dopri5'",
+        "cannot integrate delayed feedback (the controller has a delay): use cvode-bdf, "
+        "cvode-adams or arkode-erk"));
+  }
   for (double d : system.controller().delays()) {
     if (!(d < t1 - t0))
       fail("controller.delay", d,

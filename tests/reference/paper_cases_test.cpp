@@ -90,6 +90,32 @@ TEST(PaperCase1, SettlesAtTheStaticBalanceWithTheOuterFootLoaded) {
               1e-6 * kWeight);
 }
 
+// The example's integrator (Odeint's Dormand-Prince at rtol 1e-8) against ARKODE Verner at rtol
+// 1e-13, every coordinate and rate at every sample, over the gains a sweep of it spans. BDF at
+// rtol 1e-9, atol 1e-11, the example's settings before, misses both bounds (3.9e-10 rad and
+// 5.5e-9 rad/s at the worst of these gains).
+TEST(PaperCase1, TheShippedSettingsFollowATightReference) {
+  for (const char* kp : {"300", "400", "700", "1500"}) {
+    const std::string gain = std::string("controller.kp=") + kp;
+    const CaseRun shipped = run_example(1, {gain});
+    ASSERT_EQ(shipped.file.scenario.simulation.integrator.kind, IntegratorKind::OdeintDopri5);
+    const CaseRun reference = run_example(1, {gain, "simulation.integrator=arkode-erk",
+                                              "simulation.rtol=1e-13", "simulation.atol=1e-15"});
+    const Trajectory &a = shipped.tr(), &b = reference.tr();
+    ASSERT_EQ(a.num_rows(), b.num_rows());
+    double angle = 0.0, rate = 0.0;
+    for (const char* c : {"x", "y", "th1", "th2", "th3"}) {
+      for (std::size_t i = 0; i < a.num_rows(); ++i) {
+        angle = std::max(angle, std::abs(a.at(i, c) - b.at(i, c)));
+        const std::string d = std::string(c) + "d";
+        rate = std::max(rate, std::abs(a.at(i, d) - b.at(i, d)));
+      }
+    }
+    EXPECT_LT(angle, 1e-10) << kp;
+    EXPECT_LT(rate, 1.5e-9) << kp;
+  }
+}
+
 TEST(PaperCase1, TorsoSettlesAsItsLinearisedDynamicsPredict) {
   const CaseRun r = run_example(1);
   const Trajectory& tr = r.tr();

@@ -53,7 +53,9 @@ INSTANTIATE_TEST_SUITE_P(Integrators,
                          PendulumPeriod,
                          ::testing::Values(PeriodCase{IntegratorKind::ArkodeErk, 0.0},
                                            PeriodCase{IntegratorKind::CvodeAdams, 0.0},
-                                           PeriodCase{IntegratorKind::ArkodeErk, 0.35}));
+                                           PeriodCase{IntegratorKind::ArkodeErk, 0.35},
+                                           PeriodCase{IntegratorKind::OdeintDopri5, 0.0},
+                                           PeriodCase{IntegratorKind::OdeintDopri5, 0.35}));
 
 TEST(SpinningPendulum, SettlesAtTheClosedFormAngle) {
   // in the spinning plane the effective potential -m g l cos th - 1/2 w^2 m (R + l sin th)^2 is

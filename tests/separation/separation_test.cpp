@@ -264,6 +264,25 @@ TEST(Events, DoNotDependOnTheMaximumStepOrTheOutputInterval) {
   }
 }
 
+// Odeint's Dormand-Prince locates each event on its dense output: the same events as CVODE at
+// each example's own tolerances, at the same times, and the drop's touchdown at the free-fall
+// time
+TEST(Events, OdeintDopri5FindsTheSameEvents) {
+  for (const char* name : {"drop", "hop", "slip", "slide-off"}) {
+    const ScenarioRun cvode = run_example(name);
+    const ScenarioRun odeint = run_example(name, {"simulation.integrator=odeint-dopri5"});
+    ASSERT_EQ(odeint.result.events.size(), cvode.result.events.size()) << name;
+    for (std::size_t i = 0; i < cvode.result.events.size(); ++i) {
+      const ContactEvent &a = odeint.result.events[i], &b = cvode.result.events[i];
+      EXPECT_EQ(a.contact, b.contact) << name << " event " << i;
+      EXPECT_EQ(a.kind, b.kind) << name << " event " << i;
+      EXPECT_NEAR(a.time, b.time, 1e-8) << name << " event " << i;
+    }
+  }
+  const ScenarioRun drop = run_example("drop", {"simulation.integrator=odeint-dopri5"});
+  EXPECT_NEAR(drop.result.events.front().time, std::sqrt(2 * 0.05 / kG), 1e-9);
+}
+
 TEST(Events, Rk4FindsTheSameEvents) {
   const ScenarioRun cvode = run_example("slip");
   const ScenarioRun rk4 =

@@ -9,6 +9,7 @@
 #include "sepdyn/dynamics/dynamics.hpp"
 #include "sepdyn/dynamics/kinematics.hpp"
 #include "sepdyn/io/scenario_file.hpp"
+#include "sepdyn/sim/integrator.hpp"
 #include "sepdyn/sim/paper_cases.hpp"
 
 namespace sepdyn {
@@ -39,6 +40,22 @@ TEST(Allocation, CounterSeesAllocations) {
 TEST(Allocation, DoubleSupportRightHandSide) {
   const Scenario s = paper_double_support_case(2);
   expect_rhs_allocation_free(*s.system, s.q0);
+}
+
+// Odeint's Dormand-Prince: its steps, its dense output at the samples and its event checks, on
+// paper case 2 (a time-varying spin: every step's event functions are new)
+TEST(Allocation, OdeintDopri5StepsAndInterpolates) {
+  const Scenario s = paper_double_support_case(2);
+  IntegratorOptions o;
+  o.kind = IntegratorKind::OdeintDopri5;
+  const auto integrator = make_integrator(*s.system, o);
+  Eigen::VectorXd x = s.system->make_state(s.q0, s.qd0);
+  integrator->reset(0.0, x);
+  ASSERT_FALSE(integrator->advance(0.01, x).event);
+  test::AllocationCounter counter;
+  for (int i = 2; i <= 200; ++i) ASSERT_FALSE(integrator->advance(0.01 * i, x).event);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(integrator->stats().steps, 20);
 }
 
 TEST(Allocation, SingleSupportRightHandSide) {

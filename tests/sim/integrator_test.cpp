@@ -35,6 +35,7 @@ TEST(Integrators, AllMethodsAgreeWithATightReference) {
   EXPECT_NEAR(final_th1(IntegratorKind::CvodeAdams, 1e-10), reference, 1e-7);
   EXPECT_NEAR(final_th1(IntegratorKind::ArkodeErk, 1e-10), reference, 1e-7);
   EXPECT_NEAR(final_th1(IntegratorKind::Rk4, 0.0 + 1e-8, 1e-3), reference, 1e-7);
+  EXPECT_NEAR(final_th1(IntegratorKind::OdeintDopri5, 1e-10), reference, 1e-7);
 }
 
 // Each table at tolerance 1e-10 on 4 s of case 2: every angle at every sample, against CVODE
@@ -141,8 +142,9 @@ class BreaksAtHalfASecond final : public Controller {
 // at the next output sample: with samples 5 s apart, the run flagged at its first sample ends
 // long before the second, and keeps the first.
 TEST(Simulation, AnInterruptStopsWithinTheNextStepNotAtTheNextSample) {
-  for (const IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
-                                    IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+  for (const IntegratorKind kind :
+       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
+        IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
     Scenario s = paper_double_support_case(2);
     s.simulation.end_time = 10.0;
     s.simulation.output_interval = 5.0;
@@ -182,8 +184,8 @@ TEST(Simulation, OnSampleSeesEveryRecordedSampleOnce) {
 }
 
 TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
-  for (IntegratorKind kind :
-       {IntegratorKind::CvodeBdf, IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+  for (IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::ArkodeErk,
+                              IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
     const PaperBipedParameters p;
     Model model = paper_biped(p);
     System system(std::move(model), paper_double_support(0.7),
@@ -204,7 +206,8 @@ TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
 }
 
 TEST(Simulation, MaxStepsBoundsTheStepsBetweenTwoOutputs) {
-  for (IntegratorKind kind : {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk}) {
+  for (IntegratorKind kind :
+       {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk, IntegratorKind::OdeintDopri5}) {
     Scenario s = paper_double_support_case(2);
     s.simulation.end_time = 2.0;
     s.simulation.output_interval = 1.0;
@@ -226,8 +229,8 @@ TEST(Simulation, MaxStepsBoundsTheStepsBetweenTwoOutputs) {
 // a sample reuses the integrator's evaluation at its output time (the event functions'):
 // every recorded column equals a fresh evaluation of the recorded state
 TEST(Simulation, ASampleThatReusesAnEvaluationEqualsAFreshOne) {
-  for (IntegratorKind kind :
-       {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+  for (IntegratorKind kind : {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
+                              IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
     Scenario s = paper_double_support_case(2);
     s.simulation.end_time = 1.0;
     s.simulation.output_interval = 0.05;
@@ -319,8 +322,9 @@ TEST(Integrators, ModelEvaluationsCountEveryEvaluationOfTheRun) {
   const ScenarioFile file =
       load_scenario(std::string(SEPDYN_SOURCE_DIR) + "/examples/separation/hop.yaml");
   const Scenario& base = file.scenario;
-  for (IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
-                              IntegratorKind::ArkodeErk, IntegratorKind::Rk4}) {
+  for (IntegratorKind kind :
+       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
+        IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
     auto counter = std::make_unique<CountingController>(base.system->controller());
     const CountingController& count = *counter;
     std::vector<ContactSpec> contacts;

@@ -226,6 +226,10 @@ TEST(DelayedSimulation, RefusesBadDelays) {
               ThrowsMessage<InputError>(HasSubstr("controller.delay")));
   EXPECT_THAT([] { load_scenario(kFile, {"controller.delay=30"}); },
               ThrowsMessage<InputError>(HasSubstr("shorter than the run")));
+  // Odeint's dense output has no derivative for the history: refused by name, not run wrong
+  EXPECT_THAT([] { load_scenario(kFile, {"simulation.integrator=odeint-dopri5"}); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("simulation.integrator = 'odeint-dopri5'"),
+                                              HasSubstr("delayed feedback"))));
 }
 
 // A delayed controller steps one solver step at a time to keep its history; a step that ends at

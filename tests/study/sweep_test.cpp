@@ -184,9 +184,11 @@ TEST(Sweep, TheStandardFiguresAreTheSummarysSettleTimesExcursionsFinalValuesAndP
     EXPECT_EQ(r.metrics[9], peak);
     // the drive's work at 1 rad/s is the time integral of its load, within the peak's bound
     EXPECT_LE(std::abs(summary["energy"]["work_drive_J"].get<double>()), std::abs(peak) * 10.0);
-    // the legs stay where the stance holds them (to round-off), and do not settle: nothing moved
-    EXPECT_LT(r.metrics[4], 1e-14);
-    EXPECT_LT(r.metrics[7], 1e-14);
+    // the legs stay where the stance holds them, and do not settle: nothing moved. Their
+    // constrained rates are round-off (about 1e-13 rad/s), and 10 s of them move the legs by
+    // less than 1e-12 rad
+    EXPECT_LT(r.metrics[4], 1e-12);
+    EXPECT_LT(r.metrics[7], 1e-12);
     EXPECT_TRUE(std::isnan(r.metrics[3]) && std::isnan(r.metrics[6]));
     EXPECT_GT(r.metrics[0], 0.3);  // the torso's lean settles, within the 10 s
     EXPECT_LT(r.metrics[0], 2.0);

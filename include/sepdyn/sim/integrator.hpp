@@ -17,10 +17,11 @@ namespace sepdyn {
 
 /// The integration method.
 enum class IntegratorKind {
-  CvodeBdf,    ///< CVODE, BDF orders 1-5, Newton iteration with a dense Jacobian (stiff)
-  CvodeAdams,  ///< CVODE, Adams-Moulton orders 1-12, fixed-point iteration (non-stiff)
-  ArkodeErk,   ///< ARKODE ERKStep, an explicit embedded pair (ErkMethod; non-stiff)
-  Rk4,         ///< classical fixed-step Runge-Kutta 4
+  CvodeBdf,      ///< CVODE, BDF orders 1-5, Newton iteration with a dense Jacobian (stiff)
+  CvodeAdams,    ///< CVODE, Adams-Moulton orders 1-12, fixed-point iteration (non-stiff)
+  ArkodeErk,     ///< ARKODE ERKStep, an explicit embedded pair (ErkMethod; non-stiff)
+  Rk4,           ///< classical fixed-step Runge-Kutta 4
+  OdeintDopri5,  ///< Boost.Odeint's Dormand-Prince 5(4) with dense output (non-stiff; no delays)
 };
 
 /// The Butcher table of ArkodeErk (all SUNDIALS' own, run at their order: docs/simulation.md).
@@ -31,7 +32,8 @@ enum class ErkMethod {
                     ///< degree-5 Hermite interpolant) limits what samples between steps reach
 };
 
-/// Name used in scenario files and summaries: cvode-bdf, cvode-adams, arkode-erk, rk4.
+/// Name used in scenario files and summaries: cvode-bdf, cvode-adams, arkode-erk, rk4,
+/// odeint-dopri5.
 const char* to_string(IntegratorKind kind);
 /// Parses a name; throws InputError naming `field` for an unknown one.
 IntegratorKind integrator_from_string(const std::string& name, const std::string& field);
