@@ -52,6 +52,7 @@ class OdeintIntegrator final : public Integrator {
     start_.assign(n, 0.0);
     probe_.assign(n, 0.0);
     slope_.assign(n, 0.0);
+    pending_state_.assign(n, 0.0);
     const auto ne = system.num_events();
     g_lo_.setZero(ne);
     g_hi_.setZero(ne);
@@ -68,7 +69,13 @@ class OdeintIntegrator final : public Integrator {
     t_ = stepped_to_ = t0;
     pending_ = false;
     if (g_lo_.size() > 0) events_at(t0, start_, g_lo_);
-    stepper_.initialize(start_, t0, first_step(t0));
+    double h = 0.0;
+    try {
+      h = first_step(t0);
+    } catch (const EvaluationFailed&) {
+      fail(t0);
+    }
+    stepper_.initialize(start_, t0, h);
   }
 
   AdvanceResult advance(double t, Eigen::VectorXd& x) override {
@@ -119,10 +126,7 @@ class OdeintIntegrator final : public Integrator {
     try {
       stepper_.do_step([this](const State& x, State& xdot, double t) { rhs(t, x, xdot); });
     } catch (const EvaluationFailed& e) {
-      if (context_.interrupted) {
-        throw SimulationError("interrupted at t = " + std::to_string(t_) + " s", t_);
-      }
-      if (e.code < 0) throw SimulationError("odeint-dopri5 failed " + context_.message, now);
+      if (e.code < 0) fail(now);
       // a non-finite value in a trial step: the step again, a quarter as long (evaluate_rhs
       // turns too many within one output interval into the model's fault)
       start_ = stepper_.current_state();
@@ -137,6 +141,14 @@ class OdeintIntegrator final : public Integrator {
     stats_.error_test_failures += std::max(0L, trials - 1);
     ++stats_.steps;
     stepped_to_ = stepper_.current_time();
+  }
+
+  // a right-hand side that failed for good (or the interrupt) as the run's SimulationError
+  [[noreturn]] void fail(double now) const {
+    if (context_.interrupted) {
+      throw SimulationError("interrupted at t = " + std::to_string(t_) + " s", t_);
+    }
+    throw SimulationError("odeint-dopri5 failed " + context_.message, now);
   }
 
   void rhs(double t, const State& x, State& xdot) {
@@ -212,7 +224,9 @@ class OdeintIntegrator final : public Integrator {
 
   // The starting step of Hairer, Norsett and Wanner (Solving ODEs I, II.4): a step whose
   // explicit Euler increment and second-derivative estimate are a hundredth of the tolerance,
-  // in the error test's norm. Two evaluations; the first is the step's first stage.
+  // in the error test's norm. Two evaluations, at the start and one Euler step on (the first
+  // step then evaluates the start again: the context holds one point). A start that cannot be
+  // evaluated fails the run; an Euler point that cannot be takes the Euler estimate alone.
   double first_step(double t0) {
     State& f0 = slope_;
     rhs(t0, start_, f0);
@@ -230,8 +244,12 @@ class OdeintIntegrator final : public Integrator {
     if (options_.max_step > 0.0) h0 = std::min(h0, options_.max_step);
     for (std::size_t i = 0; i < start_.size(); ++i) probe_[i] = start_[i] + h0 * f0[i];
     State& f1 = pending_state_;  // scratch until a root is found
-    f1.resize(start_.size());
-    rhs(t0 + h0, probe_, f1);
+    try {
+      rhs(t0 + h0, probe_, f1);
+    } catch (const EvaluationFailed& e) {
+      if (e.code < 0 && context_.interrupted) throw;
+      return h0;
+    }
     for (std::size_t i = 0; i < f1.size(); ++i) f1[i] -= f0[i];
     const double d2 = norm(f1, start_) / h0;
     const double d = std::max(d1, d2);

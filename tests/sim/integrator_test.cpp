@@ -205,6 +205,35 @@ TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
   }
 }
 
+// a controller that is broken from the start
+class AlwaysBroken final : public Controller {
+ public:
+  void compute(const ControlInput& in, VectorU& u) const override {
+    u.setConstant(in.model.num_actuators(), std::numeric_limits<double>::quiet_NaN());
+  }
+  std::string describe() const override { return "broken from the start"; }
+};
+
+// a start the dynamics cannot be evaluated at fails the run with a message, for every method
+// (Odeint's first-step estimate evaluates there before any step)
+TEST(Simulation, AStartThatCannotBeEvaluatedFailsTheRunNamingWhy) {
+  for (IntegratorKind kind :
+       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
+        IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
+    const PaperBipedParameters p;
+    System system(paper_biped(p), paper_double_support(0.7), std::make_unique<AlwaysBroken>());
+    SimulationOptions o;
+    o.end_time = 1.0;
+    o.output_interval = 0.1;
+    o.integrator.kind = kind;
+    const SimulationResult r = simulate(
+        system, system.make_state(paper_double_support_pose(p, 0.7), Eigen::VectorXd::Zero(6)), o);
+    EXPECT_FALSE(r.completed) << to_string(kind);
+    EXPECT_EQ(r.failed_at, 0.0) << to_string(kind);
+    EXPECT_THAT(r.error, ::testing::HasSubstr("at t = 0")) << to_string(kind);
+  }
+}
+
 TEST(Simulation, MaxStepsBoundsTheStepsBetweenTwoOutputs) {
   for (IntegratorKind kind :
        {IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk, IntegratorKind::OdeintDopri5}) {
