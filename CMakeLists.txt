@@ -22,6 +22,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)  # oneTBB: the sweep's worker pool
+# header-only: Odeint (the odeint-dopri5 integrator) and Math (its event location)
+find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # SLICOT (Fortran) solves the Riccati and Lyapunov equations; its shared library brings LAPACK

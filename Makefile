@@ -9,7 +9,7 @@ DEBIAN_PACKAGES := cmake make g++ pkg-config libeigen3-dev libsundials-dev libya
                    libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev \
                    nlohmann-json3-dev libmuparser-dev libslicot-dev libtbb-dev python3-pil \
                    pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed \
-                   libopenmpi-dev openmpi-bin
+                   libopenmpi-dev openmpi-bin libboost-dev
 CMAKE_FLAGS ?=
 EXTRA_PACKAGES ?=
 FUZZ_DIR ?= build-fuzz

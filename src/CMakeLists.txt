@@ -107,7 +107,7 @@ set(SEPDYN_SHARED_DEPS SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::
 target_include_directories(sepdyn_objects PUBLIC ${PROJECT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(sepdyn_objects PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                     PRIVATE sepdyn_options ${SEPDYN_SHARED_DEPS})
+                                     PRIVATE sepdyn_options Boost::headers ${SEPDYN_SHARED_DEPS})
 
 # The library, twice from the same objects: `sepdyn` with the shared libraries (the tests, the
 # benchmarks, the Python module) and `sepdyn_standalone` for the executable, with the C and
