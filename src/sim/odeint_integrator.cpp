@@ -34,8 +34,8 @@ struct EvaluationFailed {
   int code;
 };
 
-constexpr int kStagesPerTrial =
-    6;  // Dormand-Prince evaluations per trial step (first same as last)
+// Dormand-Prince's evaluations per trial step (its first stage is the last one's)
+constexpr int kStagesPerTrial = 6;
 
 class OdeintIntegrator final : public Integrator {
  public:
@@ -99,8 +99,7 @@ class OdeintIntegrator final : public Integrator {
                                   context_.message,
                               t_);
       }
-      step();
-      if (g_lo_.size() == 0) continue;
+      if (!step() || g_lo_.size() == 0) continue;
       events_at(stepped_to_, stepper_.current_state(), g_hi_);  // the step's last stage
       if (crossed(g_lo_, g_hi_)) {
         locate(stepper_.previous_time(), stepped_to_);
@@ -119,8 +118,9 @@ class OdeintIntegrator final : public Integrator {
   IntegratorStats stats() const override { return stats_; }
 
  private:
-  // one accepted step; its rejected trials are the error test's failures
-  void step() {
+  // One accepted step (its rejected trials are the error test's failures), or false when a trial
+  // met a non-finite value and the step starts again shorter.
+  bool step() {
     const double now = stepper_.current_time();
     const long before = stats_.rhs_evaluations;
     try {
@@ -131,7 +131,7 @@ class OdeintIntegrator final : public Integrator {
       // turns too many within one output interval into the model's fault)
       start_ = stepper_.current_state();
       stepper_.initialize(start_, now, 0.25 * stepper_.current_time_step());
-      return;
+      return false;
     } catch (const std::runtime_error& e) {  // Odeint's: the step size could not be adjusted
       throw SimulationError("odeint-dopri5 failed at t = " + std::to_string(now) +
                                 " s: " + e.what() + " " + context_.message,
@@ -141,6 +141,7 @@ class OdeintIntegrator final : public Integrator {
     stats_.error_test_failures += std::max(0L, trials - 1);
     ++stats_.steps;
     stepped_to_ = stepper_.current_time();
+    return true;
   }
 
   // a right-hand side that failed for good (or the interrupt) as the run's SimulationError
