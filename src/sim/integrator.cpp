@@ -217,6 +217,23 @@ int evaluate_rhs(RhsContext& context, double t, const double* x, double* xdot) {
   return retry ? 1 : -1;
 }
 
+bool crossed_from_above(const Eigen::VectorXd& before, const Eigen::VectorXd& after) {
+  for (Eigen::Index i = 0; i < before.size(); ++i) {
+    if (before[i] > 0.0 && after[i] <= 0.0) return true;
+  }
+  return false;
+}
+
+SimulationError too_much_work(
+    const char* solver, long max_steps, double target, const std::string& message, double at) {
+  return SimulationError(std::string(solver) + " failed: more than " + std::to_string(max_steps) +
+                             " steps before t = " + std::to_string(target) +
+                             " s (raise simulation.max_steps, or the problem is stiff: try "
+                             "cvode-bdf) " +
+                             message,
+                         at);
+}
+
 SundialsIntegrator::SundialsIntegrator(const System& system, const IntegratorOptions& options)
     : context_(system, options.kind == IntegratorKind::ArkodeErk, options.interrupt),
       options_(options),
@@ -261,15 +278,8 @@ void SundialsIntegrator::finish(int flag,
   if (flag < 0 && context_.interrupted) {
     throw SimulationError("interrupted at t = " + std::to_string(t_) + " s", t_);
   }
-  if (flag == kTooMuchWork) {
-    throw SimulationError(std::string(solver) + " failed: more than " +
-                              std::to_string(options_.max_steps) +
-                              " steps before t = " + std::to_string(target) +
-                              " s (raise simulation.max_steps, or the problem is stiff: try "
-                              "cvode-bdf) " +
-                              context_.message,
-                          t_);
-  }
+  if (flag == kTooMuchWork)
+    throw too_much_work(solver, options_.max_steps, target, context_.message, t_);
   if (flag < 0) {
     throw SimulationError(
         std::string(solver) + " failed (flag " + std::to_string(flag) + ") " + context_.message,

@@ -10,6 +10,7 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 
+#include "sepdyn/common/error.hpp"
 #include "sepdyn/sim/integrator.hpp"
 #include "sepdyn/sim/state_history.hpp"
 
@@ -98,6 +99,32 @@ void record_solver_message(RhsContext& context,
 
 /// Event functions at (t, x) into g (dim system.num_events()); -1 if they cannot be evaluated.
 int evaluate_events(RhsContext& context, double t, const double* x, double* g);
+
+/// An event function that crossed zero from above between two checks (CVODE's root direction),
+/// as the integrators written in sepdyn (RK4, Odeint's) detect them.
+bool crossed_from_above(const Eigen::VectorXd& before, const Eigen::VectorXd& after);
+
+/// The integrator's failure for more than `max_steps` steps before the output time `target`.
+SimulationError too_much_work(
+    const char* solver, long max_steps, double target, const std::string& message, double at);
+
+/// What the integrators written in sepdyn (RK4, Odeint's) share: their context, its answers, and
+/// their own counters.
+class ContextIntegrator : public Integrator {
+ public:
+  const std::vector<int>& events_found() const override { return context_.events; }
+  Workspace& workspace() override { return context_.workspace; }
+  const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
+    return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
+  }
+  IntegratorStats stats() const override { return stats_; }
+
+ protected:
+  ContextIntegrator(const System& system, const std::atomic<bool>* interrupt)
+      : context_(system, false, interrupt) {}
+  RhsContext context_;
+  IntegratorStats stats_;
+};
 
 /// SUNDIALS right-hand side: 0 ok, 1 recoverable (a non-finite value: the solver retries with a
 /// smaller step), -1 unrecoverable (a singular solve, or non-finite values that keep coming

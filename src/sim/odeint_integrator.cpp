@@ -37,10 +37,10 @@ struct EvaluationFailed {
 // Dormand-Prince's evaluations per trial step (its first stage is the last one's)
 constexpr int kStagesPerTrial = 6;
 
-class OdeintIntegrator final : public Integrator {
+class OdeintIntegrator final : public ContextIntegrator {
  public:
   OdeintIntegrator(const System& system, const IntegratorOptions& options)
-      : context_(system, false, options.interrupt),
+      : ContextIntegrator(system, options.interrupt),
         options_(options),
         // the error test of SUNDIALS' methods: |error_i| <= atol + rtol |x_i| (a_x = 1, and no
         // term in the step times the derivative), in the max norm
@@ -90,18 +90,11 @@ class OdeintIntegrator final : public Integrator {
         stepper_.calc_state(t, probe_);
         return finish_at(t, probe_, x, false);
       }
-      if (k == options_.max_steps) {
-        throw SimulationError("odeint-dopri5 failed: more than " +
-                                  std::to_string(options_.max_steps) +
-                                  " steps before t = " + std::to_string(t) +
-                                  " s (raise simulation.max_steps, or the problem is stiff: "
-                                  "try cvode-bdf) " +
-                                  context_.message,
-                              t_);
-      }
+      if (k == options_.max_steps)
+        throw too_much_work("odeint-dopri5", options_.max_steps, t, context_.message, t_);
       if (!step() || g_lo_.size() == 0) continue;
       events_at(stepped_to_, stepper_.current_state(), g_hi_);  // the step's last stage
-      if (crossed(g_lo_, g_hi_)) {
+      if (crossed_from_above(g_lo_, g_hi_)) {
         locate(stepper_.previous_time(), stepped_to_);
         pending_ = true;  // returned at once if before t, else after the outputs before it
       } else {
@@ -109,13 +102,6 @@ class OdeintIntegrator final : public Integrator {
       }
     }
   }
-
-  const std::vector<int>& events_found() const override { return context_.events; }
-  Workspace& workspace() override { return context_.workspace; }
-  const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
-    return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
-  }
-  IntegratorStats stats() const override { return stats_; }
 
  private:
   // One accepted step (its rejected trials are the error test's failures), or false when a trial
@@ -162,13 +148,6 @@ class OdeintIntegrator final : public Integrator {
     if (evaluate_events(context_, t, x.data(), g.data()) != 0) {
       throw SimulationError("odeint-dopri5 failed " + context_.message, t);
     }
-  }
-
-  static bool crossed(const Eigen::VectorXd& before, const Eigen::VectorXd& after) {
-    for (Eigen::Index i = 0; i < before.size(); ++i) {
-      if (before[i] > 0.0 && after[i] <= 0.0) return true;  // from above, as CVODE watches them
-    }
-    return false;
   }
 
   // The first root in (lo, hi] of the functions that crossed over the step, on the dense
@@ -260,7 +239,6 @@ class OdeintIntegrator final : public Integrator {
     return h;
   }
 
-  RhsContext context_;
   IntegratorOptions options_;
   DenseOutput stepper_;
   State start_, probe_, slope_, pending_state_;
@@ -269,7 +247,6 @@ class OdeintIntegrator final : public Integrator {
   double stepped_to_ = 0.0;  // the last step's end
   bool pending_ = false;     // a root found in the last step, not yet returned
   double pending_time_ = 0.0;
-  IntegratorStats stats_;
 };
 
 }  // namespace

@@ -14,10 +14,10 @@ namespace {
 
 constexpr int kBisections = 60;
 
-class Rk4Integrator final : public Integrator {
+class Rk4Integrator final : public ContextIntegrator {
  public:
   Rk4Integrator(const System& system, const IntegratorOptions& options)
-      : context_(system, false, options.interrupt), step_(options.fixed_step) {
+      : ContextIntegrator(system, options.interrupt), step_(options.fixed_step) {
     const auto n = system.state_size();
     for (auto* v : {&x_, &k1_, &k2_, &k3_, &k4_, &tmp_, &trial_}) v->setZero(n);
     const auto ne = system.num_events();
@@ -48,7 +48,7 @@ class Rk4Integrator final : public Integrator {
       ++stats_.steps;
       if (g0_.size() > 0) {
         events_at(t1, trial_, g1_);
-        if (crossed(g0_, g1_)) {
+        if (crossed_from_above(g0_, g1_)) {
           locate(t0, t1);
           x = x_;
           return {t_, true};
@@ -62,21 +62,7 @@ class Rk4Integrator final : public Integrator {
     return {t_, false};
   }
 
-  const std::vector<int>& events_found() const override { return context_.events; }
-  Workspace& workspace() override { return context_.workspace; }
-  const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const override {
-    return context_.holds(t, x.data()) ? &context_.workspace : nullptr;
-  }
-  IntegratorStats stats() const override { return stats_; }
-
  private:
-  static bool crossed(const Eigen::VectorXd& before, const Eigen::VectorXd& after) {
-    for (Eigen::Index i = 0; i < before.size(); ++i) {
-      if (before[i] > 0.0 && after[i] <= 0.0) return true;
-    }
-    return false;
-  }
-
   // bisection on the step length from (t0, x_): ends with x_ at the event, t_ its time
   void locate(double t0, double t1) {
     double lo = 0.0, hi = t1 - t0;
@@ -86,7 +72,7 @@ class Rk4Integrator final : public Integrator {
       const double mid = 0.5 * (lo + hi);
       step(t0, start, mid, trial_);
       events_at(t0 + mid, trial_, g1_);
-      (crossed(g_start, g1_) ? hi : lo) = mid;
+      (crossed_from_above(g_start, g1_) ? hi : lo) = mid;
     }
     step(t0, start, hi, trial_);
     events_at(t0 + hi, trial_, g1_);
@@ -125,11 +111,9 @@ class Rk4Integrator final : public Integrator {
     }
   }
 
-  RhsContext context_;
   double step_;
   double t_ = 0.0;
   Eigen::VectorXd x_, k1_, k2_, k3_, k4_, tmp_, trial_, g0_, g1_;
-  IntegratorStats stats_;
 };
 
 }  // namespace

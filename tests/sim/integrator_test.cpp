@@ -128,15 +128,31 @@ TEST(Integrators, AStopTimeJustPastAnOutputDoesNotAnswerTheNextOutput) {
   }
 }
 
-// a controller that breaks at t = 0.5 s
-class BreaksAtHalfASecond final : public Controller {
+// a controller that gives a non-finite torque after `from` (s)
+class BreaksAfter final : public Controller {
  public:
+  explicit BreaksAfter(double from) : from_(from) {}
   void compute(const ControlInput& in, VectorU& u) const override {
     u.setZero(in.model.num_actuators());
-    if (in.time > 0.5) u[0] = std::numeric_limits<double>::quiet_NaN();
+    if (in.time > from_) u[0] = std::numeric_limits<double>::quiet_NaN();
   }
   std::string describe() const override { return "broken"; }
+
+ private:
+  double from_;
 };
+
+// the paper biped in double support under a BreaksAfter(from), sampled every 0.1 s
+SimulationResult run_breaking(IntegratorKind kind, double from, double end_time) {
+  const PaperBipedParameters p;
+  System system(paper_biped(p), paper_double_support(0.7), std::make_unique<BreaksAfter>(from));
+  SimulationOptions o;
+  o.end_time = end_time;
+  o.output_interval = 0.1;
+  o.integrator.kind = kind;
+  return simulate(
+      system, system.make_state(paper_double_support_pose(p, 0.7), Eigen::VectorXd::Zero(6)), o);
+}
 
 // An interrupt (a signal handler's flag) stops the run within the integrator's next step, not
 // at the next output sample: with samples 5 s apart, the run flagged at its first sample ends
@@ -186,16 +202,7 @@ TEST(Simulation, OnSampleSeesEveryRecordedSampleOnce) {
 TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
   for (IntegratorKind kind : {IntegratorKind::CvodeBdf, IntegratorKind::ArkodeErk,
                               IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
-    const PaperBipedParameters p;
-    Model model = paper_biped(p);
-    System system(std::move(model), paper_double_support(0.7),
-                  std::make_unique<BreaksAtHalfASecond>());
-    SimulationOptions o;
-    o.end_time = 2.0;
-    o.output_interval = 0.1;
-    o.integrator.kind = kind;
-    const SimulationResult r = simulate(
-        system, system.make_state(paper_double_support_pose(p, 0.7), Eigen::VectorXd::Zero(6)), o);
+    const SimulationResult r = run_breaking(kind, 0.5, 2.0);
     EXPECT_FALSE(r.completed) << to_string(kind);
     // t = 0 .. 0.4 at least (a method that steps past 0.5 to interpolate fails before 0.5)
     EXPECT_GE(r.trajectory.num_rows(), 5u) << to_string(kind);
@@ -205,29 +212,13 @@ TEST(Simulation, AFailedRunKeepsTheSamplesRecordedBeforeIt) {
   }
 }
 
-// a controller that is broken from the start
-class AlwaysBroken final : public Controller {
- public:
-  void compute(const ControlInput& in, VectorU& u) const override {
-    u.setConstant(in.model.num_actuators(), std::numeric_limits<double>::quiet_NaN());
-  }
-  std::string describe() const override { return "broken from the start"; }
-};
-
 // a start the dynamics cannot be evaluated at fails the run with a message, for every method
 // (Odeint's first-step estimate evaluates there before any step)
 TEST(Simulation, AStartThatCannotBeEvaluatedFailsTheRunNamingWhy) {
   for (IntegratorKind kind :
        {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
         IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
-    const PaperBipedParameters p;
-    System system(paper_biped(p), paper_double_support(0.7), std::make_unique<AlwaysBroken>());
-    SimulationOptions o;
-    o.end_time = 1.0;
-    o.output_interval = 0.1;
-    o.integrator.kind = kind;
-    const SimulationResult r = simulate(
-        system, system.make_state(paper_double_support_pose(p, 0.7), Eigen::VectorXd::Zero(6)), o);
+    const SimulationResult r = run_breaking(kind, -1.0, 1.0);
     EXPECT_FALSE(r.completed) << to_string(kind);
     EXPECT_EQ(r.failed_at, 0.0) << to_string(kind);
     EXPECT_THAT(r.error, ::testing::HasSubstr("at t = 0")) << to_string(kind);
