@@ -42,6 +42,11 @@ for bad in 'simulation.output_interval=1e-9' 'simulation.max_steps=1e19' \
   code=$?
   [ $code -eq 2 ] || fail "--set '$bad' must exit 2, not $code: $(cat "$work/err4.txt")"
 done
+# a span too long for its samples names the span as well as the interval
+"$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set simulation.end_time=1e308 2> "$work/err5.txt"
+[ $? -eq 2 ] || fail "end_time=1e308 must exit 2: $(cat "$work/err5.txt")"
+grep -q 'too many samples over the run from start_time 0 s to end_time 1e+308 s' "$work/err5.txt" ||
+  fail "end_time=1e308 must name the span: $(cat "$work/err5.txt")"
 "$sepdyn" run "$src/examples/paper/case1.yaml" -q -o "$work/bad3" --set simulation.output_interval=1e-9 2> "$work/err5.txt"
 grep -q -- '--allow-large' "$work/err5.txt" || fail "the sample limit must name --allow-large: $(cat "$work/err5.txt")"
 [ -z "$(ls -A "$work/bad3" 2> /dev/null)" ] || fail "a refused run must leave its folder as it was: $(ls "$work/bad3")"
