@@ -503,8 +503,8 @@ void check_run_options(const System& system, const SimulationOptions& options) {
   if (!(count < 9e18)) {  // the span's fault as much as the interval's: both are named
     std::ostringstream span;
     span.precision(15);
-    span << "gives too many samples over the run from start_time " << t0 << " s to end_time "
-         << t1 << " s";
+    span << "gives too many samples over the run from start_time " << t0 << " s to end_time " << t1
+         << " s";
     throw InputError(detail::field_message("simulation.output_interval", dt, span.str()));
   }
   const auto fail = [](const char* field, double value, const std::string& rule) {
