@@ -152,8 +152,8 @@ class OdeintIntegrator final : public ContextIntegrator {
 
   // The first root in (lo, hi] of the functions that crossed over the step, on the dense
   // output: the root of their least value, which is positive at lo and not at hi. Ends with the
-  // root's time and state in pending_time_ and probe_, and the functions that crossed by then
-  // marked -1 in context_.events.
+  // root's time and state in pending_time_ and pending_state_, and the functions that crossed by
+  // then marked -1 in context_.events.
   void locate(double lo, double hi) {
     auto least = [&](const Eigen::VectorXd& g) {
       double m = std::numeric_limits<double>::infinity();

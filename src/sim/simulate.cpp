@@ -500,16 +500,16 @@ void check_run_options(const System& system, const SimulationOptions& options) {
               options.max_switches_at_one_instant, "must be >= 0");
   const double t0 = options.start_time, t1 = options.end_time, dt = options.output_interval;
   const double count = std::floor((t1 - t0) / dt + 1e-9);
+  const auto fail = [](const char* field, double value, const std::string& rule) {
+    throw InputError(detail::field_message(field, value, rule));
+  };
   if (!(count < 9e18)) {  // the span's fault as much as the interval's: both are named
     std::ostringstream span;
     span.precision(15);
     span << "gives too many samples over the run from start_time " << t0 << " s to end_time " << t1
          << " s";
-    throw InputError(detail::field_message("simulation.output_interval", dt, span.str()));
+    fail("simulation.output_interval", dt, span.str());
   }
-  const auto fail = [](const char* field, double value, const std::string& rule) {
-    throw InputError(detail::field_message(field, value, rule));
-  };
   if (options.max_samples > 0.0 && count > options.max_samples) {
     const std::size_t columns = make_trajectory(system).num_columns();
     fail("simulation.output_interval", dt,
