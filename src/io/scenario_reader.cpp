@@ -823,10 +823,8 @@ SimulationOptions parse_simulation(const Reader& root, SystemOptions& system) {
   o.end_time = s->number(
       "end_time", 10.0, [&](double v) { return v > o.start_time; }, "must be > start_time (s)");
   o.output_interval = s->number("output_interval", 0.01, positive, "must be > 0 (s)");
-  o.integrator.kind = integrator_from_string(
-      s->choice("integrator", {"cvode-bdf", "cvode-adams", "arkode-erk", "rk4", "odeint-dopri5"},
-                "cvode-bdf"),
-      "");
+  o.integrator.kind =
+      integrator_from_string(s->choice("integrator", integrator_names(), "cvode-bdf"), "");
   o.integrator.relative_tolerance = s->number("rtol", 1e-8, positive, "must be > 0");
   o.integrator.absolute_tolerance = s->number("atol", 1e-10, positive, "must be > 0");
   o.integrator.erk_method = erk_method_from_string(

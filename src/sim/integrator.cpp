@@ -27,15 +27,25 @@ const char* to_string(IntegratorKind kind) {
   return "?";
 }
 
+namespace {
+constexpr IntegratorKind kIntegrators[] = {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams,
+                                           IntegratorKind::ArkodeErk, IntegratorKind::Rk4,
+                                           IntegratorKind::OdeintDopri5};
+}  // namespace
+
+std::vector<std::string> integrator_names() {
+  std::vector<std::string> names;
+  for (IntegratorKind k : kIntegrators) names.emplace_back(to_string(k));
+  return names;
+}
+
 IntegratorKind integrator_from_string(const std::string& name, const std::string& field) {
-  for (IntegratorKind k :
-       {IntegratorKind::CvodeBdf, IntegratorKind::CvodeAdams, IntegratorKind::ArkodeErk,
-        IntegratorKind::Rk4, IntegratorKind::OdeintDopri5}) {
+  for (IntegratorKind k : kIntegrators) {
     if (name == to_string(k)) return k;
   }
-  throw InputError(detail::field_message(
-      field, "'" + name + "'",
-      "expected one of cvode-bdf, cvode-adams, arkode-erk, rk4, odeint-dopri5"));
+  std::string names;
+  for (const std::string& n : integrator_names()) names += (names.empty() ? "" : ", ") + n;
+  throw InputError(detail::field_message(field, "'" + name + "'", "expected one of " + names));
 }
 
 const char* to_string(ErkMethod method) {

@@ -92,7 +92,8 @@ TEST(Integrators, OptionsAreValidated) {
                   ::testing::HasSubstr("simulation.rtol = -1: must be finite and > 0")));
   EXPECT_THAT([] { integrator_from_string("euler", "simulation.integrator"); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
-                  "simulation.integrator = 'euler': expected one of cvode-bdf, cvode-adams")));
+                  "simulation.integrator = 'euler': expected one of cvode-bdf, cvode-adams, "
+                  "arkode-erk, rk4, odeint-dopri5")));
 }
 
 // A stop time within rounding past an output time (a delay's 3 x 0.2 = 0.6000000000000001

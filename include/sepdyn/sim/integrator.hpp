@@ -8,6 +8,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -37,6 +38,8 @@ enum class ErkMethod {
 const char* to_string(IntegratorKind kind);
 /// Parses a name; throws InputError naming `field` for an unknown one.
 IntegratorKind integrator_from_string(const std::string& name, const std::string& field);
+/// Every integrator's name, in IntegratorKind's order (the scenario reader's choices).
+std::vector<std::string> integrator_names();
 
 /// Name used in scenario files: verner-6-5, dormand-prince-5-4, fehlberg-7-8.
 const char* to_string(ErkMethod method);
