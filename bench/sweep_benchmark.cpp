@@ -41,6 +41,27 @@ BENCHMARK(BM_SweepRuns)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// a sweep of the start (the torso's initial rate, projected onto the contacts): each worker
+// keeps its system and Simulator for all its runs, where a gain's axis builds one a run
+void BM_SweepStarts(benchmark::State& state) {
+  SweepSpec spec;
+  spec.file = kCase1;
+  spec.sets = {"initial.project=true"};
+  spec.grid.push_back(parse_parameter_axis("grid", "initial.qd.th1=-0.3:0.3:64"));
+  spec.threads = static_cast<int>(state.range(0));
+  add_standard_metrics(spec);
+  std::size_t runs = 0;
+  for (auto _ : state) runs += run_sweep(spec).size();
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepStarts)
+    ->Name("Sweep/case1_64_starts/threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // one run's simulation alone, the scenario parsed once: the floor of a sweep's cost per run
 void BM_RunAlone(benchmark::State& state) {
   const ScenarioFile file = load_scenario(kCase1);
@@ -70,6 +91,18 @@ void BM_BuildFromParsed(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(parsed.build({"controller.kp=500"}).scenario.q0[0]);
 }
 BENCHMARK(BM_BuildFromParsed)->Name("Sweep/case1_build_from_parsed")->Unit(benchmark::kMicrosecond);
+
+// what a worker does for a run of a sweep of the start: the start built on its kept system
+void BM_StartOnKeptSystem(benchmark::State& state) {
+  std::ifstream in(kCase1);
+  const ParsedScenario parsed(std::string(std::istreambuf_iterator<char>(in), {}), kCase1);
+  const std::vector<std::string> sets = {"initial.project=true", "initial.qd.th1=0.1"};
+  const std::shared_ptr<const System> kept = parsed.build(sets).scenario.system;
+  for (auto _ : state) benchmark::DoNotOptimize(parsed.build(sets, kept).scenario.q0[0]);
+}
+BENCHMARK(BM_StartOnKeptSystem)
+    ->Name("Sweep/case1_start_on_kept_system")
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_Summary(benchmark::State& state) {
   const ScenarioFile file = load_scenario(kCase1);

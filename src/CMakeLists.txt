@@ -57,6 +57,7 @@ add_library(sepdyn_objects OBJECT
   sim/rk4_integrator.cpp
   sim/odeint_integrator.cpp
   sim/trajectory.cpp
+  sim/samples.cpp
   sim/simulate.cpp
   sim/state_history.cpp
   sim/paper_cases.cpp

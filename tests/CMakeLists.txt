@@ -26,6 +26,7 @@ set(SEPDYN_TESTS
   sim/integrator_test.cpp
   sim/allocation_test.cpp
   sim/base_profile_cache_test.cpp
+  sim/simulator_test.cpp
   reference/pendulum_test.cpp
   reference/conservation_test.cpp
   reference/double_support_test.cpp

@@ -228,14 +228,27 @@ void check_initial_evaluation(const Scenario& s, const std::string& where) {
 
 }  // namespace
 
-ScenarioFile build_scenario(ScenarioSpec spec) {
+std::shared_ptr<const System> build_system(const ScenarioSpec& spec) {
+  Model model = build_model(spec);
+  auto controller = build_controllers(spec, model);
+  return located(spec.contacts_where, [&] {
+    return std::make_shared<const System>(std::move(model), spec.contacts, std::move(controller),
+                                          spec.system);
+  });
+}
+
+namespace {
+
+// the start on a built system; `columns`: check the names of its time series (once a system)
+ScenarioFile start_scenario(ScenarioSpec spec, std::shared_ptr<const System> system, bool columns) {
+  SEPDYN_DEMAND(system != nullptr);
   ScenarioFile out;
   Scenario& s = out.scenario;
   s.name = spec.name;
   s.description = spec.description;
   s.simulation = spec.simulation;
-  Model model = build_model(spec);
-  auto controller = build_controllers(spec, model);
+  s.system = std::move(system);
+  const Model& model = s.system->model();
 
   // initial state: base coordinates from their profiles, body coordinates from the spec
   const int n = model.num_coordinates();
@@ -245,7 +258,7 @@ ScenarioFile build_scenario(ScenarioSpec spec) {
   set_initial_values(spec.initial.q, model, s.q0);
   set_initial_values(spec.initial.qd, model, s.qd0);
   // delayed feedback: the past before the start, per body coordinate (docs/senses.md)
-  if (!spec.initial.history.empty() && controller->delays().empty()) {
+  if (!spec.initial.history.empty() && s.system->controller().delays().empty()) {
     spec.initial.history_source.fail(
         "given", "the controller reads no delayed signal, so the run has no past to give");
   }
@@ -259,10 +272,6 @@ ScenarioFile build_scenario(ScenarioSpec spec) {
     }
     s.simulation.initial_history.push_back({k, profile});
   }
-  s.system = located(spec.contacts_where, [&] {
-    return std::make_unique<System>(std::move(model), spec.contacts, std::move(controller),
-                                    spec.system);
-  });
   if (spec.initial.project) {
     project_onto_constraints(*s.system, s.q0, s.qd0);
   } else {
@@ -281,7 +290,8 @@ ScenarioFile build_scenario(ScenarioSpec spec) {
     // the sample limit depends on `--allow-large`: run and check apply it themselves
     SimulationOptions unlimited = s.simulation;
     unlimited.max_samples = 0.0;
-    located(spec.simulation_where, [&] { check_simulation_options(*s.system, unlimited); });
+    located(spec.simulation_where,
+            [&] { check_simulation_options(*s.system, unlimited, columns); });
   }
   out.resolved = std::move(spec.resolved);
   for (int k = 0; k < n; ++k) {
@@ -293,6 +303,18 @@ ScenarioFile build_scenario(ScenarioSpec spec) {
   out.disturbance_period = spec.disturbance_period;
   out.warnings = std::move(spec.warnings);
   return out;
+}
+
+}  // namespace
+
+ScenarioFile build_scenario(ScenarioSpec spec) {
+  std::shared_ptr<const System> system = build_system(spec);
+  return start_scenario(std::move(spec), std::move(system), true);
+}
+
+ScenarioFile build_scenario(ScenarioSpec spec, std::shared_ptr<const System> system) {
+  // a kept system's columns were checked when it was built (and every run checks them again)
+  return start_scenario(std::move(spec), std::move(system), false);
 }
 
 ScenarioSpec with_linear_feedback(ScenarioSpec spec,

@@ -85,6 +85,13 @@ ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides) co
   return parse_scenario(text_, source_, overrides);
 }
 
+ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides,
+                                   std::shared_ptr<const System> system) const {
+  ScenarioSpec spec = document_ ? io::read_scenario_document(document_->root, source_, overrides)
+                                : read_scenario_spec(text_, source_, overrides);
+  return build_scenario(std::move(spec), std::move(system));
+}
+
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   return build_scenario(load_scenario_spec(path, overrides));
 }

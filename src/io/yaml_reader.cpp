@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -511,6 +512,14 @@ DocPtr load_document(const std::string& text, const std::string& file) {
   return convert(root, nullptr);
 }
 
+bool is_plain_number(const std::string& text) {
+  // digits, signs, points and exponents only, and all of it a number (not YAML's "---" or "...")
+  if (text.empty() || text.find_first_not_of("0123456789.eE+-") != std::string::npos) return false;
+  char* end = nullptr;
+  (void)std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
 DocPtr with_override(const DocPtr& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
@@ -532,6 +541,16 @@ DocPtr with_override(const DocPtr& root, const std::string& assignment) {
   if (!part.empty()) parts.push_back(part);
   if (parts.empty())
     throw InputError("--set '" + cut(assignment) + "': expected key=value, e.g. controller.kp=600");
+  auto set_by = std::make_shared<const std::string>(assignment);
+  // a plain number (what each run of a sweep sets) is the scalar YAML reads, without its parser
+  // (which cost a sweep's run a third of reading its whole scenario)
+  if (is_plain_number(text)) {
+    auto scalar = std::make_shared<DocNode>();
+    scalar->kind = DocNode::Kind::Scalar;
+    scalar->scalar = text;
+    scalar->set_by = std::move(set_by);
+    return replaced(root.get(), parts, 0, scalar, assignment);
+  }
   YAML::Node value;
   try {
     value = YAML::Load(text);
@@ -540,8 +559,7 @@ DocPtr with_override(const DocPtr& root, const std::string& assignment) {
                      "' is not valid YAML (" + e.msg + ")");
   }
   check_structure(value, "--set '" + cut(assignment) + "'");
-  const DocPtr converted = convert(value, std::make_shared<const std::string>(assignment));
-  return replaced(root.get(), parts, 0, converted, assignment);
+  return replaced(root.get(), parts, 0, convert(value, set_by), assignment);
 }
 
 YAML::Node to_yaml(const DocNode& node) {

@@ -43,6 +43,10 @@ DocPtr load_document(const std::string& text, const std::string& file);
 /// Throws InputError "--set '...': ..." for a path or a value it cannot apply.
 DocPtr with_override(const DocPtr& root, const std::string& assignment);
 
+/// Whether an override's value is a plain number, which with_override takes as the scalar YAML
+/// would read without parsing it.
+bool is_plain_number(const std::string& text);
+
 /// The document as a yaml-cpp tree again (to write it out).
 YAML::Node to_yaml(const DocNode& node);
 

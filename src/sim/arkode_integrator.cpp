@@ -101,6 +101,12 @@ class ArkodeIntegrator final : public SundialsIntegrator {
     SEPDYN_DEMAND(ERKStepSetStopTime(mem_, t) == ARK_SUCCESS);
   }
 
+  // ERKStepReInit keeps something of the steps before it: a run after another takes the same
+  // steps to the bit but a few more (or fewer) right-hand sides and event checks (measured on
+  // examples/separation/hop.yaml: 3 534 model evaluations after a whole run, 3 520 after a short
+  // one, 3 523 new). A Simulator makes it again for each run.
+  bool resets_as_new() const override { return false; }
+
   IntegratorStats stats() const override {
     IntegratorStats s;
     long steps = 0, rhs = 0, fails = 0;

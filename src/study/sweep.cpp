@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "number_text.hpp"
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -148,7 +149,45 @@ std::vector<std::string> row_columns(const SweepSpec& spec, const System& system
   return columns;
 }
 
+// What a worker thread keeps from one run to the next (SweepRunner): the system of its last
+// run, the overrides that built it but for the `initial` section's, and a Simulator on it.
+struct SweepWorker {
+  std::vector<std::string> built_by;
+  std::shared_ptr<const System> system;
+  std::unique_ptr<Simulator> simulator;  // on *system
+  std::size_t systems_built = 0;
+};
+
+// the overrides that reach the system: all but the start's (`initial`)
+std::vector<std::string> system_overrides(const std::vector<std::string>& sets) {
+  std::vector<std::string> out;
+  for (const std::string& set : sets) {
+    const std::string path = set.substr(0, set.find('='));
+    const bool start =
+        path.rfind("initial", 0) == 0 && (path.size() == 7 || path[7] == '.' || path[7] == '[');
+    if (!start) out.push_back(set);
+  }
+  return out;
+}
+
+// the run's scenario, on the worker's kept system when only the start differs from the run
+// that built it; the worker keeps a system it builds
+ScenarioFile worker_scenario(SweepWorker& worker,
+                             const ParsedScenario& parsed,
+                             const std::vector<std::string>& sets) {
+  std::vector<std::string> built_by = system_overrides(sets);
+  if (worker.system && built_by == worker.built_by) return parsed.build(sets, worker.system);
+  ScenarioFile file = parsed.build(sets);
+  worker.simulator.reset();  // before the system it runs on
+  worker.system = file.scenario.system;
+  worker.built_by = std::move(built_by);
+  worker.simulator = std::make_unique<Simulator>(*worker.system);
+  ++worker.systems_built;
+  return file;
+}
+
 SweepRow sweep_run(const SweepSpec& spec,
+                   SweepWorker& worker,
                    const ParsedScenario* parsed,
                    std::size_t index,
                    const std::vector<std::vector<std::size_t>>& strata,
@@ -173,13 +212,18 @@ SweepRow sweep_run(const SweepSpec& spec,
   try {
     // the text read and parsed once a sweep (SweepRunner); a file that cannot be read
     // says so in every row
-    ScenarioFile file = parsed ? parsed->build(sets) : load_scenario(spec.file, sets);
+    ScenarioFile file =
+        parsed ? worker_scenario(worker, *parsed, sets) : load_scenario(spec.file, sets);
     file.scenario.simulation.interrupt = spec.interrupt;
+    const auto simulate_run = [&](const Scenario& scenario) {
+      if (parsed) return worker.simulator->run(scenario.initial_state(), scenario.simulation);
+      return run(scenario);
+    };
     // a run whose time series is not kept computes only the columns its row reads; one kept by
     // --keep-if is run again whole (the same run: the same numbers)
     const bool keeps_first = index < spec.keep_first && !spec.keep_folder.empty();
     if (!keeps_first) file.scenario.simulation.columns = row_columns(spec, *file.scenario.system);
-    SimulationResult r = run(file.scenario);
+    SimulationResult r = simulate_run(file.scenario);
     row.wall_time = r.wall_time;
     row.status = r.completed ? (r.stopped_by.empty() ? "completed" : "stopped") : "failed";
     if (r.interrupted) row.status = "interrupted";
@@ -217,7 +261,7 @@ SweepRow sweep_run(const SweepSpec& spec,
         (!spec.keep_if.empty() && evaluate_keep_if(spec, keep_values(spec, row)) != 0.0);
     if (keep && !spec.keep_folder.empty() && !file.scenario.simulation.columns.empty()) {
       file.scenario.simulation.columns.clear();
-      r = run(file.scenario);
+      r = simulate_run(file.scenario);
     }
     if (keep && !spec.keep_folder.empty()) {
       const std::filesystem::path dir =
@@ -345,6 +389,7 @@ struct SweepRunner::Shared {
   bool readable = false;
   // the text parsed once; every worker reads the one document (immutable) for each of its runs
   const ParsedScenario parsed;
+  oneapi::tbb::enumerable_thread_specific<SweepWorker> workers;
 };
 
 SweepRunner::SweepRunner(const SweepSpec& spec) : shared_(std::make_unique<Shared>(spec)) {}
@@ -366,8 +411,8 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
         [&](const oneapi::tbb::blocked_range<std::size_t>& range) {
           for (std::size_t k = range.begin(); k != range.end(); ++k) {
             if (spec.interrupt && spec.interrupt->load()) return;
-            rows[k] = sweep_run(spec, sh.readable ? &sh.parsed : nullptr, todo[k], sh.strata,
-                                sh.seed_paths);
+            rows[k] = sweep_run(spec, sh.workers.local(), sh.readable ? &sh.parsed : nullptr,
+                                todo[k], sh.strata, sh.seed_paths);
             if (rows[k].status == "interrupted") return;
             finished[k] = 1;
             if (finished_one) finished_one(rows[k]);
@@ -379,6 +424,12 @@ std::vector<SweepRow> SweepRunner::run(const std::vector<std::size_t>& todo,
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (finished[k]) out.push_back(std::move(rows[k]));
   return out;
+}
+
+std::size_t SweepRunner::systems_built() const {
+  std::size_t n = 0;
+  for (const SweepWorker& w : shared_->workers) n += w.systems_built;
+  return n;
 }
 
 std::vector<std::string> sweep_keep_variables(const SweepSpec& spec) {

@@ -58,6 +58,30 @@ TEST(ScenarioDocument, AnOverrideCopiesOnlyThePathItChanges) {
   EXPECT_TRUE(at(mapped, "d").find("v")->list[0]->set_by);
 }
 
+// A plain number is taken without the YAML parser: the same scalar the parser reads. What only
+// looks like one ("---" and "..." end a YAML document, "-" starts a list) goes to the parser.
+TEST(ScenarioDocument, ANumberOverrideIsTheScalarYamlReads) {
+  const DocPtr doc = load_document(kText, "f.yaml");
+  for (const char* text : {"300", "-0.3", "+2", ".5", "5.", "1e-05", "4.5E+3", "-1e300", "0"}) {
+    EXPECT_TRUE(is_plain_number(text)) << text;
+    const std::string set = std::string("d=") + text;
+    const DocPtr overridden = with_override(doc, set);
+    const DocNode& fast = at(overridden, "d");
+    const YAML::Node parsed = YAML::Load(text);
+    ASSERT_TRUE(parsed.IsScalar()) << text;
+    EXPECT_EQ(fast.kind, DocNode::Kind::Scalar);
+    EXPECT_EQ(fast.scalar, parsed.Scalar()) << text;
+    ASSERT_TRUE(fast.set_by);
+    EXPECT_EQ(*fast.set_by, set);
+    EXPECT_EQ(fast.line, -1);
+  }
+  for (const char* text : {"", "-", "---", "...", "1.2.3", "e5", "--5", "0x10", "1 2", "inf"})
+    EXPECT_FALSE(is_plain_number(text)) << text;
+  // "---" is YAML's document marker: the parser's null, not a scalar
+  const DocPtr marker = with_override(doc, "d=---");
+  EXPECT_EQ(at(marker, "d").kind, DocNode::Kind::Null);
+}
+
 TEST(ScenarioDocument, AnOverrideItCannotApplyIsRefusedNamingIt) {
   const DocPtr doc = load_document(kText, "f.yaml");
   const auto refused = [&](const char* set, const char* message) {

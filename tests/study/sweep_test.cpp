@@ -211,6 +211,55 @@ TEST(Sweep, TheRowsDoNotDependOnTheNumberOfWorkers) {
   }
 }
 
+// A worker keeps its last run's system while the runs change only their start (the `initial`
+// section), and builds one otherwise; a row is its run alone either way, to the bit.
+TEST(Sweep, AWorkerKeepsItsSystemWhileOnlyTheStartChanges) {
+  const auto sweep = [](const std::vector<std::string>& axes, int threads) {
+    SweepSpec spec;
+    spec.file = kCase1;
+    spec.sets = {"simulation.end_time=2", "initial.project=true"};
+    for (const std::string& a : axes) spec.grid.push_back(parse_parameter_axis("--grid", a));
+    spec.metrics = {parse_sweep_metric("--metrics", "th1:max"),
+                    parse_sweep_metric("--metrics", "th1d:final")};
+    spec.threads = threads;
+    std::vector<std::size_t> all(sweep_size(spec));
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    SweepRunner runner(spec);
+    std::vector<SweepRow> rows = runner.run(all);
+    return std::make_pair(std::move(rows), runner.systems_built());
+  };
+  const std::string start = "initial.qd.th1=-0.3:0.3:5";
+  const auto [started, built_once] = sweep({start}, 1);
+  EXPECT_EQ(built_once, 1u);
+  const auto [gains, built_each] = sweep({"controller.kp=300:700:5"}, 1);
+  EXPECT_EQ(built_each, 5u);
+  // the gain the slower axis: a system per gain, its starts on it
+  const auto [both, built_per_gain] = sweep({"controller.kp=300:700:2", start}, 1);
+  EXPECT_EQ(built_per_gain, 2u);
+  ASSERT_EQ(both.size(), 10u);
+  for (const SweepRow& r : both) {
+    ASSERT_EQ(r.status, "completed") << r.message;
+    std::vector<std::string> sets = {"simulation.end_time=2", "initial.project=true"};
+    for (const std::string& s : split_set(r.set)) sets.push_back(s);
+    const SimulationResult alone = run(load_scenario(kCase1, sets).scenario);
+    const Trajectory& tr = alone.trajectory;
+    double th1_max = -INFINITY, least = INFINITY;
+    for (std::size_t k = 0; k < tr.num_rows(); ++k) {
+      th1_max = std::max(th1_max, tr.at(k, "th1"));
+      least = std::min({least, tr.at(k, "foot2.normal"), tr.at(k, "foot3.normal")});
+    }
+    EXPECT_EQ(r.metrics[0], th1_max) << r.set;
+    EXPECT_EQ(r.metrics[1], tr.at(tr.num_rows() - 1, "th1d")) << r.set;
+    EXPECT_EQ(r.min_normal, least) << r.set;
+  }
+  // the starts differ: the kept system ran each one's
+  EXPECT_NE(started.front().metrics[1], started.back().metrics[1]);
+  // and on two workers, each keeping its own
+  const auto [two, built_by_two] = sweep({start}, 2);
+  EXPECT_LE(built_by_two, 2u);
+  for (std::size_t i = 0; i < two.size(); ++i) EXPECT_EQ(two[i].metrics, started[i].metrics);
+}
+
 TEST(Sweep, AFailingOrInvalidRunIsARowAndTheSweepGoesOn) {
   SweepSpec spec = case1_grid(2);
   spec.grid = {parse_parameter_axis("--grid", "simulation.rtol=-1:1:3")};

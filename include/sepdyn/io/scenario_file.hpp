@@ -34,6 +34,15 @@ struct ScenarioFile {
 /// no consistent contact modes.
 ScenarioFile build_scenario(ScenarioSpec spec);
 
+/// The system part of build_scenario: the model, the controllers and the contacts, all that a
+/// run does not change. Throws InputError as build_scenario does.
+std::shared_ptr<const System> build_system(const ScenarioSpec& spec);
+
+/// build_scenario on a system already built from a spec that differs from `spec` at most in its
+/// `initial` section (a sweep's worker keeps it while only the start changes): the initial
+/// state, its checks and the run's settings, from `spec`. The system is shared, not copied.
+ScenarioFile build_scenario(ScenarioSpec spec, std::shared_ptr<const System> system);
+
 /// Parses scenario text: read_scenario_spec, then build_scenario. `source` names it in messages;
 /// `overrides` are "key.path=value" pairs applied before parsing (--set). Throws InputError
 /// "file:line: field = value: rule".
@@ -62,6 +71,10 @@ class ParsedScenario {
   ParsedScenario(std::string text, std::string source);
   ~ParsedScenario();
   ScenarioFile build(const std::vector<std::string>& overrides) const;
+  /// build(overrides) on a system kept from an earlier build whose overrides differed from
+  /// these only in the `initial` section (build_scenario's second form).
+  ScenarioFile build(const std::vector<std::string>& overrides,
+                     std::shared_ptr<const System> system) const;
 
  private:
   struct Document;

@@ -67,9 +67,11 @@ struct IntegratorOptions {
   /// When set and true (a signal handler's flag), the next right-hand side fails and advance()
   /// throws SimulationError("interrupted at t = ..."), at the last step the solver completed.
   const std::atomic<bool>* interrupt = nullptr;
+  bool operator==(const IntegratorOptions&) const = default;
 };
 
-/// Counters since reset().
+/// Counters: Integrator::stats() counts from when the integrator was made, a SimulationResult's
+/// from its run's start.
 struct IntegratorStats {
   long steps = 0;
   /// The solver's own count of its right-hand-side calls. CVODE's leaves out its event checks;
@@ -119,6 +121,9 @@ class Integrator {
   /// null: a sample at a point the integrator has just evaluated need not evaluate it again.
   virtual const Workspace* evaluation_at(double t, const Eigen::VectorXd& x) const = 0;
   virtual IntegratorStats stats() const = 0;
+  /// Whether reset() leaves it as a new integrator would be (so that a Simulator may keep it
+  /// for the next run): every step, evaluation and counter the same.
+  virtual bool resets_as_new() const { return true; }
 
  protected:
   StateHistory* history_ = nullptr;

@@ -12,7 +12,9 @@ namespace sepdyn {
 struct Scenario {
   std::string name;
   std::string description;
-  std::unique_ptr<System> system;
+  /// Shared, not owned: the system is immutable while it runs, and a sweep's worker keeps one
+  /// for every run that changes only the start (its initial state).
+  std::shared_ptr<const System> system;
   Eigen::VectorXd q0;   ///< every coordinate at start_time (prescribed ones are overwritten)
   Eigen::VectorXd qd0;  ///< every rate at start_time
   SimulationOptions simulation;

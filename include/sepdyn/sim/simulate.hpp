@@ -129,9 +129,12 @@ void append_sample(const System& system,
 
 /// Throws InputError for options a run would refuse before its first step: times that are not
 /// finite or not ordered, an interval that gives more than `max_samples` samples or that is lost
-/// in the start time's rounding, more than 1e12 RK4 steps, column names that clash. simulate()
-/// calls it; loading a scenario calls it too, so that `sepdyn check` finds the same.
-void check_simulation_options(const System& system, const SimulationOptions& options);
+/// in the start time's rounding, more than 1e12 RK4 steps, column names that clash (unless
+/// `columns` is false: they depend on the system alone). simulate() calls it; loading a scenario
+/// calls it too, so that `sepdyn check` finds the same.
+void check_simulation_options(const System& system,
+                              const SimulationOptions& options,
+                              bool columns = true);
 
 /// Runs from x0 (a System state vector) over [start_time, end_time]. Throws InputError for bad
 /// options; a failure during the run ends it and is reported in the result.
@@ -139,5 +142,38 @@ SimulationResult simulate(const System& system,
                           const Eigen::VectorXd& x0,
                           const SimulationOptions& options,
                           const ProgressFn& progress = {});
+
+/// Runs one system again and again (a sweep's worker, from one start after another), keeping
+/// what simulate() would make for each run: the workspaces, and the integrator while the
+/// integrator options stay the same (reset, not made again; ARKODE's, whose reset is not a new
+/// one's, is made for each run: Integrator::resets_as_new). Each run gives what a fresh
+/// simulate() gives, bit for bit: both workspaces start from the system's blank one (no mode,
+/// kept null basis or profile sample carried over), the integrator from its reset, and the
+/// counters are the run's own. An integrator whose run failed is made again. The system must
+/// outlive the Simulator. Not thread-safe: one per thread.
+class Simulator {
+ public:
+  explicit Simulator(const System& system);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// simulate(system(), x0, options, progress).
+  SimulationResult run(const Eigen::VectorXd& x0,
+                       const SimulationOptions& options,
+                       const ProgressFn& progress = {});
+  const System& system() const { return system_; }
+  /// How many integrators the runs so far have made (1 while the options stay the same).
+  int integrators_made() const { return integrators_made_; }
+
+ private:
+  const System& system_;
+  Trajectory columns_;  // make_trajectory(system): each run's table starts as a copy
+  Workspace blank_;     // make_workspace(), copied over the workspaces at each run's start
+  Workspace ws_;        // the samples'
+  std::unique_ptr<Integrator> integrator_;
+  IntegratorOptions made_with_;  // integrator_'s options (with the delays' step limits)
+  int integrators_made_ = 0;
+};
 
 }  // namespace sepdyn

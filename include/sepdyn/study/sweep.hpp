@@ -100,6 +100,13 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec,
 /// caller that hands them out itself (the MPI sweep). What every run shares (the file's text, the
 /// seeds' paths, the Latin hypercube's strata, the parsed document every worker reads) is
 /// prepared once, not once a batch.
+///
+/// Each worker thread keeps, from one run to the next, the system its last run built (the model,
+/// the contacts, the controllers) and a Simulator on it, whose workspaces and integrator are
+/// reset for each run, not made again. A run whose overrides differ from that run's only in the
+/// `initial` section (a sweep of the start) builds its start on the kept system; any other
+/// builds its own (an axis of a gain, a mass, a seed changes what the system is). Either way a
+/// row holds what `sepdyn run` with the row's `--set` gives, bit for bit.
 class SweepRunner {
  public:
   explicit SweepRunner(const SweepSpec& spec);
@@ -111,6 +118,9 @@ class SweepRunner {
   /// One batch at a time.
   std::vector<SweepRow> run(const std::vector<std::size_t>& runs,
                             const std::function<void(const SweepRow&)>& finished_one = {});
+  /// The systems the workers have built so far: one a worker while the runs change only their
+  /// start, one a run otherwise.
+  std::size_t systems_built() const;
 
  private:
   struct Shared;
