@@ -53,7 +53,11 @@ class Scenario:
         """Sets a field, as `--set path=value` does; raises InputError naming it if it is bad.
         Returns the scenario, so that calls chain."""
         sets = self._sets + [f"{path}={_value_text(value)}"]
-        resolved, _, name = _sepdyn.check(self._path, self._text, sets)
+        try:
+            resolved, _, name = _sepdyn.check(self._path, self._text, sets)
+        except InputError as e:
+            raise _in_python_terms(e, [(f"--set '{sets[-1]}'", f"set({path!r}, {value!r})")]) \
+                from None
         self._sets, self._resolved, self.name = sets, json.loads(resolved), name
         return self
 
@@ -151,6 +155,29 @@ def analyze(scenario):
     return Analysis(_sepdyn.analyze(s._path, s._text, s._sets))
 
 
+def _in_python_terms(error, wordings):
+    """The error with the command line's wording of what Python gave (`--set 'PATH=VALUE'`,
+    `grid = PATH=FROM:TO:COUNT`) put as it was given: pairs (command line's, Python's)."""
+    text = str(error)
+    for command_line, python in wordings:
+        text = text.replace(command_line, python)
+    return InputError(text)
+
+
+def _sweep_wordings(scenario, grid, random):
+    """_in_python_terms' pairs for a sweep: the scenario's set() calls, and each axis given as a
+    dict entry, as the whole axis and as one run's value of it."""
+    out = [(f"--set '{a}'", "set({!r}, {})".format(*a.split("=", 1))) for a in scenario._sets]
+    for name, axes in (("grid", grid), ("random", random)):
+        if not isinstance(axes, dict):
+            continue
+        for path, spec in axes.items():
+            given = f"{name}[{path!r}]"
+            out += [(f"{name} = {a}", f"{given} = {spec!r}") for a in _axes({path: spec}, name)]
+            out += [(f"{name} {path}:", f"{given}:"), (f"--set '{path}=", f"{given} at '")]
+    return out
+
+
 def _axes(axes, name):
     if axes is None:
         return []
@@ -192,7 +219,11 @@ def sweep(scenario, grid=None, random=None, samples=1, seed=1, lhs=False, metric
     for r in runs or ():
         if int(r) < 0:
             raise InputError(f"runs = {r}: must be a run index (0, 1, ...)")
-    return _sepdyn.sweep(s._path, s._text, s._sets, _axes(grid, "grid"), _axes(random, "random"),
-                         int(samples), int(seed), bool(lhs), bool(fixed_seeds), list(metrics),
-                         int(threads), None if runs is None else [int(r) for r in runs],
-                         int(keep), str(keep_if), os.fspath(keep_folder))
+    try:
+        return _sepdyn.sweep(s._path, s._text, s._sets, _axes(grid, "grid"),
+                             _axes(random, "random"), int(samples), int(seed), bool(lhs),
+                             bool(fixed_seeds), list(metrics), int(threads),
+                             None if runs is None else [int(r) for r in runs], int(keep),
+                             str(keep_if), os.fspath(keep_folder))
+    except InputError as e:
+        raise _in_python_terms(e, _sweep_wordings(s, grid, random)) from None

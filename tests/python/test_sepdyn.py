@@ -196,6 +196,17 @@ def test_errors_name_the_field():
     # one axis as a text is that axis (not a list of its characters)
     one = sepdyn.sweep(s, grid="controller.kp=400:800:2")
     assert list(one["controller.kp"]) == [400.0, 800.0]
+    # in Python's terms, not the command line's
+    with pytest.raises(sepdyn.InputError,
+                       match=r"^set\('controller.kp', 'abc'\): controller.kp = 'abc'"):
+        s.set("controller.kp", "abc")
+    with pytest.raises(sepdyn.InputError, match=r"grid\['controller.kp'\] = \(800, 400, 0\)"):
+        sepdyn.sweep(s, grid={"controller.kp": (800, 400, 0)})
+    with pytest.raises(sepdyn.InputError,
+                       match=r"the first: grid\['controller.kq'\] at '400': controller.kq"):
+        sepdyn.sweep(s, grid={"controller.kq": (400, 800, 2)})
+    with pytest.raises(sepdyn.InputError, match=r"random\['controller.kp'\]: normal: the spread"):
+        sepdyn.sweep(s, random={"controller.kp": "normal:1:-1"}, samples=2)
     with pytest.raises(sepdyn.InputError, match="lognormal"):
         sepdyn.sweep(s, random={"controller.kp": "lognormal:1:-2"}, samples=2)
     with pytest.raises(sepdyn.InputError, match="nothing = a map: unknown key"):

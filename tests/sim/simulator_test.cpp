@@ -116,6 +116,28 @@ TEST(Simulator, ASystemKeptForANewStartRunsAsOneBuiltAfresh) {
   }
 }
 
+// docs/simulation.md's example, as written there
+TEST(Simulator, TheDocsExampleGivesFreshRuns) {
+  const std::string file = example("paper/case1.yaml");
+  const ScenarioFile first = load_scenario(file, {"initial.project=true"});
+  Simulator simulator(*first.scenario.system);
+  std::vector<double> early;
+  for (const char* rate : {"-0.2", "0.1", "0.3"}) {
+    const ScenarioSpec spec =
+        load_scenario_spec(file, {"initial.project=true", std::string("initial.qd.th1=") + rate});
+    const ScenarioFile start = build_scenario(spec, first.scenario.system);
+    SimulationResult r = simulator.run(start.scenario.initial_state(), start.scenario.simulation);
+    const ScenarioFile alone =
+        load_scenario(file, {"initial.project=true", std::string("initial.qd.th1=") + rate});
+    expect_identical(r, run(alone.scenario));
+    early.push_back(r.trajectory.at(1, "th1"));
+  }
+  // three different starts: the torso leaves each at its own rate
+  EXPECT_LT(early[0], 0.0);
+  EXPECT_LT(early[1], early[2]);
+  EXPECT_EQ(simulator.integrators_made(), 1);
+}
+
 TEST(Simulator, NewIntegratorOptionsOrAFailedRunMakeANewIntegrator) {
   const ScenarioFile file = load_scenario(example("separation/hop.yaml"));
   Simulator simulator(*file.scenario.system);
