@@ -311,6 +311,8 @@ std::vector<SweepMetric> standard_metrics(const Model& model) {
 void add_standard_metrics(SweepSpec& spec, const std::string& field) {
   const std::optional<ScenarioFile> file = sweep_scenario(spec);
   if (!file) return;
+  spec.seed_fields.emplace();
+  collect_seed_paths(file->resolved, "", *spec.seed_fields);
   const Trajectory columns = make_trajectory(*file->scenario.system);
   const std::vector<std::string>& names = columns.names();
   for (const SweepMetric& m : spec.metrics) {
@@ -332,10 +334,12 @@ void add_standard_metrics(SweepSpec& spec, const std::string& field) {
 
 std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
   if (spec.fixed_seeds) return {};
-  std::vector<std::string> found, out;
-  const std::optional<ScenarioFile> file = sweep_scenario(spec);
-  if (!file) return {};
-  collect_seed_paths(file->resolved, "", found);
+  std::vector<std::string> found;
+  if (spec.seed_fields) {
+    found = *spec.seed_fields;
+  } else if (const std::optional<ScenarioFile> file = sweep_scenario(spec)) {
+    collect_seed_paths(file->resolved, "", found);
+  }
   const auto fixed = [&](const std::string& path) {
     for (const auto& a : spec.grid)
       if (a.path == path) return true;
@@ -345,6 +349,7 @@ std::vector<std::string> sweep_seed_paths(const SweepSpec& spec) {
       if (set.rfind(path + "=", 0) == 0) return true;
     return false;
   };
+  std::vector<std::string> out;
   for (const std::string& path : found)
     if (!fixed(path)) out.push_back(path);
   return out;

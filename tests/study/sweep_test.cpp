@@ -405,6 +405,13 @@ TEST(Sweep, TheTableOnDiskKeepsEveryFinishedRunAndEndsInRunOrder) {
 TEST(Sweep, EachRunDrawsItsOwnSeasAndNoiseFromTheSweepsSeed) {
   const SweepSpec spec = sea_twice();
   EXPECT_EQ(sweep_seed_paths(spec), std::vector<std::string>{"base.y.profile.seed"});
+  // the same from the fields add_standard_metrics found, and none once an axis sets the seed
+  SweepSpec resolved = spec;
+  add_standard_metrics(resolved);
+  ASSERT_TRUE(resolved.seed_fields);
+  EXPECT_EQ(sweep_seed_paths(resolved), sweep_seed_paths(spec));
+  resolved.grid.push_back(parse_parameter_axis("--grid", "base.y.profile.seed=1:2:2"));
+  EXPECT_TRUE(sweep_seed_paths(resolved).empty());
   const std::vector<SweepRow> rows = run_sweep(spec);
   ASSERT_EQ(rows.size(), 2u);
   for (const SweepRow& r : rows) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +59,10 @@ struct SweepSpec {
   std::string keep_folder;
   int threads = 0;                               ///< workers (0: every core)
   const std::atomic<bool>* interrupt = nullptr;  ///< stops the sweep: runs not done are left out
+  /// Every field named `seed` in the scenario as `sets` builds it, found by add_standard_metrics
+  /// from the load it makes anyway (so that sweep_seed_paths need not load it again); none: not
+  /// yet looked for.
+  std::optional<std::vector<std::string>> seed_fields;
 };
 
 /// One run of the sweep.
@@ -84,6 +89,7 @@ struct SweepRow {
 /// them is kept once, in the standard's place. Throws InputError, naming `field` and the columns
 /// there are, for a metric of a column the runs do not record. The command line and Python do
 /// this before a sweep. (A scenario that does not load is not checked: every row says why.)
+/// It also fills `spec.seed_fields` from the same load.
 void add_standard_metrics(SweepSpec& spec, const std::string& field = "--metrics");
 
 /// Rows in grid order; runs in `done` (indices) are skipped, and runs an interrupt stopped are
