@@ -205,6 +205,7 @@ int sweep(const std::string& file,
   std::mutex print;
   std::size_t first_done = done.size();
   const bool terminal = isatty(2);
+  double last_line = 0.0;  // s from the start, of the last plain line
   const auto progress = [&](std::size_t n, std::size_t all) {
     if (options.quiet) return;
     std::lock_guard<std::mutex> lock(print);
@@ -216,7 +217,10 @@ int sweep(const std::string& file,
       std::fprintf(stderr, "\rsepdyn: sweep %zu / %zu runs, %.1f runs/s, %.0f s left   ", n, all,
                    rate, eta);
       if (n == all) std::fprintf(stderr, "\n");
-    } else if (n == all || (n * 10) / all != ((n - 1) * 10) / all) {
+    } else if (n == all || (n * 10) / all != ((n - 1) * 10) / all || s - last_line >= 60.0) {
+      // a log's line each tenth of the runs, and each minute between (a long sweep's log shows
+      // that it goes on)
+      last_line = s;
       std::fprintf(stderr, "sepdyn: sweep %zu / %zu runs, %.1f runs/s, %.0f s left\n", n, all, rate,
                    eta);
     }

@@ -231,6 +231,12 @@ resumed=$("$sepdyn" sweep "$src/examples/paper/case2.yaml" -q -o "$work/sweep" -
   --set simulation.end_time=40 --grid controller.kp=300:500:400 --metrics th1:max --resume 2>&1)
 [ $? = 2 ] && grep -q 'holds another sweep (its metrics is .*"th1:max"' <<< "$resumed" \
   || fail "resuming another sweep's table must be refused: $resumed"
+# off a terminal, progress is a plain line each tenth of the runs (and each minute between)
+progress=$("$sepdyn" sweep "$src/examples/paper/case1.yaml" -o "$work/progress" --force \
+  --grid controller.kp=300:700:25 --set simulation.end_time=0.5 2>&1 > /dev/null)
+lines=$(grep -c '^sepdyn: sweep [0-9]* / 25 runs, [0-9.]* runs/s, [0-9]* s left$' <<< "$progress")
+[ "$lines" = 10 ] && grep -q '^sepdyn: sweep 25 / 25 runs' <<< "$progress" \
+  || fail "a sweep off a terminal must print a progress line each tenth of its runs: $progress"
 # --keep and --keep-if keep the time series of exactly the runs they name (case 1: kp = 100 lets
 # foot3 slip, so its least normal force is far below the others'); --force clears them
 "$sepdyn" sweep "$src/examples/paper/case1.yaml" -q -o "$work/keep" --grid controller.kp=100:700:4 \
