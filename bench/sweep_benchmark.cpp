@@ -23,16 +23,23 @@ namespace {
 
 const std::string kCase1 = std::string(SEPDYN_SOURCE_DIR) + "/examples/paper/case1.yaml";
 
-void BM_SweepRuns(benchmark::State& state) {
+// 64 runs of case 1 along `axis` on state.range(0) workers, with the row the command writes
+void time_sweep(benchmark::State& state, const char* axis, std::vector<std::string> sets = {}) {
   SweepSpec spec;
   spec.file = kCase1;
-  spec.grid.push_back(parse_parameter_axis("grid", "controller.kp=300:700:64"));
+  spec.sets = std::move(sets);
+  spec.grid.push_back(parse_parameter_axis("grid", axis));
   spec.threads = static_cast<int>(state.range(0));
-  add_standard_metrics(spec);  // the row the command writes
+  add_standard_metrics(spec);
   std::size_t runs = 0;
   for (auto _ : state) runs += run_sweep(spec).size();
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+
+// a gain's axis: each run builds its system
+void BM_SweepRuns(benchmark::State& state) {
+  time_sweep(state, "controller.kp=300:700:64");
 }
 BENCHMARK(BM_SweepRuns)
     ->Name("Sweep/case1_64_runs/threads")
@@ -41,19 +48,10 @@ BENCHMARK(BM_SweepRuns)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// a sweep of the start (the torso's initial rate, projected onto the contacts): each worker
-// keeps its system and Simulator for all its runs, where a gain's axis builds one a run
+// an axis of the start (the torso's initial rate, projected onto the contacts): each worker
+// keeps its system and Simulator for all its runs
 void BM_SweepStarts(benchmark::State& state) {
-  SweepSpec spec;
-  spec.file = kCase1;
-  spec.sets = {"initial.project=true"};
-  spec.grid.push_back(parse_parameter_axis("grid", "initial.qd.th1=-0.3:0.3:64"));
-  spec.threads = static_cast<int>(state.range(0));
-  add_standard_metrics(spec);
-  std::size_t runs = 0;
-  for (auto _ : state) runs += run_sweep(spec).size();
-  state.counters["runs_per_s"] =
-      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+  time_sweep(state, "initial.qd.th1=-0.3:0.3:64", {"initial.project=true"});
 }
 BENCHMARK(BM_SweepStarts)
     ->Name("Sweep/case1_64_starts/threads")
