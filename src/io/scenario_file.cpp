@@ -77,19 +77,20 @@ ParsedScenario::ParsedScenario(std::string text, std::string source)
 
 ParsedScenario::~ParsedScenario() = default;
 
-ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides) const {
+ScenarioSpec ParsedScenario::spec(const std::vector<std::string>& overrides) const {
   // the document is shared, not copied: a --set copies the nodes on its path alone, and every
   // node keeps its line for the messages
-  if (document_)
-    return build_scenario(io::read_scenario_document(document_->root, source_, overrides));
-  return parse_scenario(text_, source_, overrides);
+  if (document_) return io::read_scenario_document(document_->root, source_, overrides);
+  return read_scenario_spec(text_, source_, overrides);
+}
+
+ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides) const {
+  return build_scenario(spec(overrides));
 }
 
 ScenarioFile ParsedScenario::build(const std::vector<std::string>& overrides,
                                    std::shared_ptr<const System> system) const {
-  ScenarioSpec spec = document_ ? io::read_scenario_document(document_->root, source_, overrides)
-                                : read_scenario_spec(text_, source_, overrides);
-  return build_scenario(std::move(spec), std::move(system));
+  return build_scenario(spec(overrides), std::move(system));
 }
 
 ScenarioFile load_scenario(const std::string& path, const std::vector<std::string>& overrides) {

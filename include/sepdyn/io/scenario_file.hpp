@@ -77,6 +77,7 @@ class ParsedScenario {
                      std::shared_ptr<const System> system) const;
 
  private:
+  ScenarioSpec spec(const std::vector<std::string>& overrides) const;  // read, not built
   struct Document;
   std::string text_, source_;
   std::unique_ptr<const Document> document_;  // null when the text does not parse
